@@ -1,0 +1,19 @@
+//! Jacobian coloring: modes, the [`Coloring`] type, and the algorithms behind it.
+//!
+//! - `side_graph`: the implicit conflict graph of one side (columns or rows)
+//! - `ordering`: largest-first, smallest-last and incidence-degree orderings
+//! - `greedy`: first-fit coloring, best over the orderings
+//! - `bidirectional`: the forward/reverse split search
+//! - `partition`: the [`Coloring`] type and its constructors
+//! - `recover`: recovery and validation
+
+mod bidirectional;
+mod greedy;
+mod mode;
+mod ordering;
+mod partition;
+mod recover;
+mod side_graph;
+
+pub use mode::{ColoringMode, Direction};
+pub use partition::Coloring;

@@ -1,0 +1,235 @@
+//! Recovery of Jacobian nonzeros from compressed products, and the validity check.
+
+use super::mode::ColoringMode;
+use super::partition::{Coloring, check_len};
+use crate::row_index::RowIndex;
+use crate::{SparseError, compress};
+
+impl Coloring {
+    /// Recovers `J`'s nonzeros, in the pattern's CSC order, from the seed products.
+    ///
+    /// `fwd[c]` (length `nrows`) is `J` times the sum of `e_j` over `fwd_groups()[c]`;
+    /// `rev[c]` (length `ncols`) is the sum of `e_i^T` over `rev_groups()[c]` times `J`.
+    /// Each value is copied from one product entry, so recovery is exact. Returns
+    /// [`SparseError::LengthMismatch`] if a slice has the wrong length.
+    pub fn recover(
+        &self,
+        fwd: &[Vec<f64>],
+        rev: &[Vec<f64>],
+        values: &mut [f64],
+    ) -> Result<(), SparseError> {
+        let p = &self.pattern;
+        check_len("fwd", self.n_fwd(), fwd.len())?;
+        check_len("rev", self.n_rev(), rev.len())?;
+        for (c, y) in fwd.iter().enumerate() {
+            check_len(&format!("fwd[{c}]"), p.nrows(), y.len())?;
+        }
+        for (c, z) in rev.iter().enumerate() {
+            check_len(&format!("rev[{c}]"), p.ncols(), z.len())?;
+        }
+        check_len("values", p.nnz(), values.len())?;
+        for j in 0..p.ncols() {
+            for k in p.col_range(j) {
+                let i = p.row_idx()[k];
+                values[k] = if self.fwd_entry[k] {
+                    fwd[self.col_color[j].expect("forward entries have a colored column")][i]
+                } else {
+                    rev[self.row_color[i].expect("reverse entries have a colored row")][j]
+                };
+            }
+        }
+        Ok(())
+    }
+
+    /// Checks that the coloring gives exact direct recovery.
+    ///
+    /// Checks the shapes, that groups and colors agree, that the mode's constraints hold,
+    /// and that every nonzero read from a forward product is the only nonzero of its row
+    /// among the columns of its color (likewise for reverse). Finally it compresses
+    /// pseudo-random values, recovers them and compares exactly.
+    pub fn validate(&self) -> Result<(), SparseError> {
+        let p = &self.pattern;
+        check_len("column colors", p.ncols(), self.col_color.len())?;
+        check_len("row colors", p.nrows(), self.row_color.len())?;
+        check_len("entry directions", p.nnz(), self.fwd_entry.len())?;
+        check_groups(&self.fwd_groups, &self.col_color, "forward", "column")?;
+        check_groups(&self.rev_groups, &self.row_color, "reverse", "row")?;
+        self.check_mode()?;
+        self.check_forward_entries()?;
+        self.check_reverse_entries()?;
+        self.check_by_simulation()
+    }
+
+    fn check_mode(&self) -> Result<(), SparseError> {
+        let all_fwd = self.fwd_entry.iter().all(|&f| f);
+        let all_rev = self.fwd_entry.iter().all(|&f| !f);
+        let singletons = |g: &[Vec<usize>], n: usize| {
+            g.len() == n && g.iter().enumerate().all(|(c, grp)| grp[..] == [c])
+        };
+        let ok = match self.mode {
+            ColoringMode::Forward => all_fwd && self.rev_groups.is_empty(),
+            ColoringMode::Reverse => all_rev && self.fwd_groups.is_empty(),
+            ColoringMode::ForwardUncolored => {
+                all_fwd
+                    && self.rev_groups.is_empty()
+                    && singletons(&self.fwd_groups, self.pattern.ncols())
+            }
+            ColoringMode::ReverseUncolored => {
+                all_rev
+                    && self.fwd_groups.is_empty()
+                    && singletons(&self.rev_groups, self.pattern.nrows())
+            }
+            ColoringMode::Bidirectional => true,
+        };
+        if ok {
+            Ok(())
+        } else {
+            Err(SparseError::InvalidColoring(format!(
+                "the groups and entry directions do not fit mode {:?}",
+                self.mode
+            )))
+        }
+    }
+
+    fn check_forward_entries(&self) -> Result<(), SparseError> {
+        let p = &self.pattern;
+        let mut hits = vec![0usize; p.nrows()];
+        for (c, group) in self.fwd_groups.iter().enumerate() {
+            for &j in group {
+                for &i in p.col(j) {
+                    hits[i] += 1;
+                }
+            }
+            for &j in group {
+                for k in p.col_range(j) {
+                    let i = p.row_idx()[k];
+                    if self.fwd_entry[k] && hits[i] != 1 {
+                        return Err(SparseError::InvalidColoring(format!(
+                            "nonzero ({i}, {j}) is read from forward color {c}, but {} columns \
+                             of that color have a nonzero in row {i}",
+                            hits[i]
+                        )));
+                    }
+                }
+            }
+            for &j in group {
+                for &i in p.col(j) {
+                    hits[i] = 0;
+                }
+            }
+        }
+        let unseeded = p
+            .entries()
+            .enumerate()
+            .find(|&(k, (_, j))| self.fwd_entry[k] && self.col_color[j].is_none());
+        if let Some((_, (i, j))) = unseeded {
+            return Err(SparseError::InvalidColoring(format!(
+                "nonzero ({i}, {j}) is read forward but column {j} has no forward color"
+            )));
+        }
+        Ok(())
+    }
+
+    fn check_reverse_entries(&self) -> Result<(), SparseError> {
+        let p = &self.pattern;
+        let rows = RowIndex::new(p);
+        let mut hits = vec![0usize; p.ncols()];
+        for (c, group) in self.rev_groups.iter().enumerate() {
+            for &i in group {
+                for q in rows.range(i) {
+                    hits[rows.col[q]] += 1;
+                }
+            }
+            for &i in group {
+                for q in rows.range(i) {
+                    let j = rows.col[q];
+                    if !self.fwd_entry[rows.entry[q]] && hits[j] != 1 {
+                        return Err(SparseError::InvalidColoring(format!(
+                            "nonzero ({i}, {j}) is read from reverse color {c}, but {} rows \
+                             of that color have a nonzero in column {j}",
+                            hits[j]
+                        )));
+                    }
+                }
+            }
+            for &i in group {
+                for q in rows.range(i) {
+                    hits[rows.col[q]] = 0;
+                }
+            }
+        }
+        let unseeded = p
+            .entries()
+            .enumerate()
+            .find(|&(k, (i, _))| !self.fwd_entry[k] && self.row_color[i].is_none());
+        if let Some((_, (i, j))) = unseeded {
+            return Err(SparseError::InvalidColoring(format!(
+                "nonzero ({i}, {j}) is read in reverse but row {i} has no reverse color"
+            )));
+        }
+        Ok(())
+    }
+
+    fn check_by_simulation(&self) -> Result<(), SparseError> {
+        let mut state = 0x9E37_79B9_7F4A_7C15_u64 ^ self.pattern.nnz() as u64;
+        let values: Vec<f64> = (0..self.pattern.nnz())
+            .map(|_| {
+                let bits = splitmix64(&mut state);
+                let magnitude = 1.0 + (bits >> 11) as f64 / (1u64 << 53) as f64;
+                if bits & 1 == 0 { magnitude } else { -magnitude }
+            })
+            .collect();
+        let (fwd, rev) = compress(self, &values);
+        let mut recovered = vec![0.0; values.len()];
+        self.recover(&fwd, &rev, &mut recovered)?;
+        match (0..values.len()).find(|&k| recovered[k] != values[k]) {
+            None => Ok(()),
+            Some(k) => Err(SparseError::InvalidColoring(format!(
+                "simulated recovery of nonzero {k} gave {} instead of {}",
+                recovered[k], values[k]
+            ))),
+        }
+    }
+}
+
+/// Checks that `groups[c]` is exactly the set of indices colored `c`, with no group empty.
+fn check_groups(
+    groups: &[Vec<usize>],
+    colors: &[Option<usize>],
+    dir: &str,
+    axis: &str,
+) -> Result<(), SparseError> {
+    let invalid = |msg: String| Err(SparseError::InvalidColoring(msg));
+    let mut members = 0;
+    for (c, group) in groups.iter().enumerate() {
+        if group.is_empty() {
+            return invalid(format!("{dir} color {c} is unused"));
+        }
+        if group.windows(2).any(|w| w[0] >= w[1]) {
+            return invalid(format!("{dir} group {c} is not strictly increasing"));
+        }
+        for &v in group {
+            if colors.get(v).copied().flatten() != Some(c) {
+                return invalid(format!(
+                    "{axis} {v} is in {dir} group {c} but not colored {c}"
+                ));
+            }
+        }
+        members += group.len();
+    }
+    let colored = colors.iter().flatten().count();
+    if colored != members {
+        return invalid(format!(
+            "{colored} {axis}s have a {dir} color but the groups hold {members}"
+        ));
+    }
+    Ok(())
+}
+
+fn splitmix64(state: &mut u64) -> u64 {
+    *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    let mut z = *state;
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}

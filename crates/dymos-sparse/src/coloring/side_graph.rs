@@ -1,0 +1,162 @@
+//! The implicit conflict graph of one side (columns or rows) of a partial coloring.
+//!
+//! Every nonzero is assigned to one direction: forward (recovered from the product of its
+//! column's forward color) or reverse (from the product of its row's reverse color). To color
+//! the columns, the *vertices* are the columns and the *others* are the rows; an entry is
+//! *mine* if it is recovered forward. Rows are colored the same way with the roles swapped.
+//!
+//! A vertex is *active* (needs a color) if it has at least one mine entry. Two active
+//! vertices `u != v` conflict iff some other `o` has nonzeros `(u, o)` and `(v, o)` of which at
+//! least one is mine: seeding `u` and `v` together would then add the other's nonzero to the
+//! product entry that a mine entry is read from. Coloring without conflicts is exactly the
+//! condition for direct recovery of all mine entries, so the graph is never stored: the
+//! neighbours of `v` are enumerated through the others it touches.
+
+use crate::Pattern;
+use crate::row_index::RowIndex;
+
+/// Which side of the pattern is colored.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Side {
+    /// Color columns (forward seeding); mine entries are the forward ones.
+    Columns,
+    /// Color rows (reverse seeding); mine entries are the reverse ones.
+    Rows,
+}
+
+/// The conflict graph of one side, see the module docs.
+#[derive(Clone, Debug)]
+pub(crate) struct SideGraph {
+    /// Vertex `v` touches `vert_other[vert_ptr[v]..vert_ptr[v + 1]]`.
+    vert_ptr: Vec<usize>,
+    vert_other: Vec<usize>,
+    vert_mine: Vec<bool>,
+    /// Active vertices touching other `o`: `all_vert[all_ptr[o]..all_ptr[o + 1]]`.
+    all_ptr: Vec<usize>,
+    all_vert: Vec<usize>,
+    /// Vertices whose entry in other `o` is mine: `mine_vert[mine_ptr[o]..mine_ptr[o + 1]]`.
+    mine_ptr: Vec<usize>,
+    mine_vert: Vec<usize>,
+    active: Vec<bool>,
+}
+
+impl SideGraph {
+    /// Builds the graph of `side` for the split `fwd` (per CSC entry: recovered forward).
+    pub(crate) fn new(p: &Pattern, rows: &RowIndex, fwd: &[bool], side: Side) -> SideGraph {
+        let (vert_ptr, vert_other, vert_mine, n_other) = match side {
+            Side::Columns => (
+                p.col_ptr().to_vec(),
+                p.row_idx().to_vec(),
+                fwd.to_vec(),
+                p.nrows(),
+            ),
+            Side::Rows => (
+                rows.row_ptr.clone(),
+                rows.col.clone(),
+                rows.entry.iter().map(|&k| !fwd[k]).collect(),
+                p.ncols(),
+            ),
+        };
+        let n = vert_ptr.len() - 1;
+        let active: Vec<bool> = (0..n)
+            .map(|v| vert_mine[vert_ptr[v]..vert_ptr[v + 1]].iter().any(|&m| m))
+            .collect();
+        let mut all_ptr = vec![0usize; n_other + 1];
+        let mut mine_ptr = vec![0usize; n_other + 1];
+        for v in (0..n).filter(|&v| active[v]) {
+            for q in vert_ptr[v]..vert_ptr[v + 1] {
+                all_ptr[vert_other[q] + 1] += 1;
+                if vert_mine[q] {
+                    mine_ptr[vert_other[q] + 1] += 1;
+                }
+            }
+        }
+        for o in 0..n_other {
+            all_ptr[o + 1] += all_ptr[o];
+            mine_ptr[o + 1] += mine_ptr[o];
+        }
+        let (mut all_next, mut mine_next) = (all_ptr.clone(), mine_ptr.clone());
+        let mut all_vert = vec![0usize; all_ptr[n_other]];
+        let mut mine_vert = vec![0usize; mine_ptr[n_other]];
+        for v in (0..n).filter(|&v| active[v]) {
+            for q in vert_ptr[v]..vert_ptr[v + 1] {
+                let o = vert_other[q];
+                all_vert[all_next[o]] = v;
+                all_next[o] += 1;
+                if vert_mine[q] {
+                    mine_vert[mine_next[o]] = v;
+                    mine_next[o] += 1;
+                }
+            }
+        }
+        SideGraph {
+            vert_ptr,
+            vert_other,
+            vert_mine,
+            all_ptr,
+            all_vert,
+            mine_ptr,
+            mine_vert,
+            active,
+        }
+    }
+
+    /// Number of vertices (active or not).
+    pub(crate) fn n_vertices(&self) -> usize {
+        self.active.len()
+    }
+
+    /// The active vertices in increasing order.
+    pub(crate) fn active_vertices(&self) -> Vec<usize> {
+        (0..self.n_vertices()).filter(|&v| self.active[v]).collect()
+    }
+
+    /// Calls `f(u)` for every neighbour `u` of `v` (possibly more than once per neighbour).
+    pub(crate) fn for_each_neighbor(&self, v: usize, mut f: impl FnMut(usize)) {
+        for q in self.vert_ptr[v]..self.vert_ptr[v + 1] {
+            let o = self.vert_other[q];
+            let list = if self.vert_mine[q] {
+                &self.all_vert[self.all_ptr[o]..self.all_ptr[o + 1]]
+            } else {
+                &self.mine_vert[self.mine_ptr[o]..self.mine_ptr[o + 1]]
+            };
+            for &u in list {
+                if u != v {
+                    f(u);
+                }
+            }
+        }
+    }
+
+    /// Calls `f(u)` exactly once for every neighbour `u` of `v`, using `mark` (length
+    /// `n_vertices()`, initialised to `usize::MAX`) as scratch: entries are set to `v`.
+    pub(crate) fn for_each_distinct_neighbor(
+        &self,
+        v: usize,
+        mark: &mut [usize],
+        mut f: impl FnMut(usize),
+    ) {
+        mark[v] = v;
+        self.for_each_neighbor(v, |u| {
+            if mark[u] != v {
+                mark[u] = v;
+                f(u);
+            }
+        });
+    }
+
+    /// A lower bound on the number of colors: the largest clique formed at one other `o`
+    /// (all mine vertices there, plus one non-mine active vertex if there is a mine one).
+    pub(crate) fn lower_bound(&self) -> usize {
+        let any_active = self.active.iter().any(|&a| a);
+        let mut lb = usize::from(any_active);
+        for o in 0..self.all_ptr.len() - 1 {
+            let mine = self.mine_ptr[o + 1] - self.mine_ptr[o];
+            let all = self.all_ptr[o + 1] - self.all_ptr[o];
+            if mine > 0 {
+                lb = lb.max(mine + usize::from(all > mine));
+            }
+        }
+        lb
+    }
+}
