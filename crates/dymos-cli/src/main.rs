@@ -1,0 +1,2 @@
+//! The `dymos` command.
+fn main() {}

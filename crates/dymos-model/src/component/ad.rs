@@ -1,0 +1,398 @@
+//! Components written once, generic over the scalar, differentiated by dual numbers.
+//!
+//! The user writes the function for one node (or the whole component when it is not
+//! vectorized) as `fn compute<D: Scalar>(...)`; [`AdComponent`] evaluates it with `f64`
+//! for values, [`num_dual::Dual64`] for exact first derivatives and
+//! [`num_dual::HyperDual64`] for exact second derivatives. Each node's partials form a
+//! dense block, so a vectorized component has a block-diagonal Jacobian.
+
+use super::{ComponentSetup, ExplicitComponent, Partials, Vals, ValsMut, VarLayout};
+use crate::vars::{Shape, VarSpec};
+use dymos_nlp::EvalError;
+use num_dual::{Dual64, DualNum, HyperDual64};
+use std::ops::{Index, IndexMut};
+
+/// The scalar type an AD function is generic over: `f64` and the dual numbers.
+pub trait Scalar: DualNum<Primitive = f64> + Copy + Send + Sync {}
+impl<T: DualNum<Primitive = f64> + Copy + Send + Sync> Scalar for T {}
+
+/// What an [`AdFunction`] declares: its number of nodes and its per-node variables.
+#[derive(Debug, Clone)]
+pub struct AdSetup {
+    n_nodes: usize,
+    inputs: Vec<VarSpec>,
+    outputs: Vec<VarSpec>,
+    depends: Vec<(String, Vec<String>)>,
+}
+
+impl Default for AdSetup {
+    fn default() -> Self {
+        AdSetup { n_nodes: 1, inputs: Vec::new(), outputs: Vec::new(), depends: Vec::new() }
+    }
+}
+
+impl AdSetup {
+    /// Vectorize over `n` nodes: every variable then has shape `(n, per-node shape)`.
+    pub fn nodes(&mut self, n: usize) -> &mut Self {
+        self.n_nodes = n;
+        self
+    }
+    /// Number of nodes.
+    pub fn n_nodes(&self) -> usize {
+        self.n_nodes
+    }
+    /// Declare an input by its per-node shape.
+    pub fn add_input(&mut self, name: &str, shape: impl Into<Shape>) -> &mut VarSpec {
+        self.inputs.push(VarSpec::new(name, shape.into()));
+        self.inputs.last_mut().expect("just pushed")
+    }
+    /// Declare an output by its per-node shape.
+    pub fn add_output(&mut self, name: &str, shape: impl Into<Shape>) -> &mut VarSpec {
+        self.outputs.push(VarSpec::new(name, shape.into()));
+        self.outputs.last_mut().expect("just pushed")
+    }
+    /// Restrict the inputs an output depends on (default: all inputs), which makes the
+    /// declared partials sparser.
+    pub fn depends(&mut self, output: &str, inputs: &[&str]) -> &mut Self {
+        self.depends
+            .push((output.to_string(), inputs.iter().map(|s| s.to_string()).collect()));
+        self
+    }
+}
+
+/// Read access to one node's inputs: `x["v"][0]`, or `x.scalar("v")`.
+#[derive(Debug)]
+pub struct AdVals<'a, D> {
+    layout: &'a VarLayout,
+    data: &'a [D],
+}
+
+impl<D: Copy> AdVals<'_, D> {
+    /// The first (or only) entry of a variable.
+    pub fn scalar(&self, name: &str) -> D {
+        self[name][0]
+    }
+}
+
+impl<D> Index<&str> for AdVals<'_, D> {
+    type Output = [D];
+    fn index(&self, name: &str) -> &[D] {
+        &self.data[range_of(self.layout, name)]
+    }
+}
+
+/// Write access to one node's outputs: `y["xdot"][0] = v * theta.sin()`.
+#[derive(Debug)]
+pub struct AdValsMut<'a, D> {
+    layout: &'a VarLayout,
+    data: &'a mut [D],
+}
+
+impl<D: Copy> AdValsMut<'_, D> {
+    /// Set the first (or only) entry of a variable.
+    pub fn set(&mut self, name: &str, value: D) {
+        self[name][0] = value;
+    }
+}
+
+impl<D> Index<&str> for AdValsMut<'_, D> {
+    type Output = [D];
+    fn index(&self, name: &str) -> &[D] {
+        &self.data[range_of(self.layout, name)]
+    }
+}
+
+impl<D> IndexMut<&str> for AdValsMut<'_, D> {
+    fn index_mut(&mut self, name: &str) -> &mut [D] {
+        let r = range_of(self.layout, name);
+        &mut self.data[r]
+    }
+}
+
+fn range_of(layout: &VarLayout, name: &str) -> std::ops::Range<usize> {
+    match layout.index_of(name) {
+        Some(k) => layout.range(k),
+        None => panic!(
+            "no variable '{name}' in this AD function (it has: {}); declare it in setup",
+            layout.names().join(", ")
+        ),
+    }
+}
+
+/// A function of one node, written once for every scalar type.
+///
+/// ```
+/// use dymos_model::{AdFunction, AdSetup, AdVals, AdValsMut, Scalar};
+/// struct Paraboloid;
+/// impl AdFunction for Paraboloid {
+///     fn setup(&mut self, s: &mut AdSetup) {
+///         s.add_input("x", 1);
+///         s.add_input("y", 1);
+///         s.add_output("f_xy", 1);
+///     }
+///     fn compute<D: Scalar>(&self, i: &AdVals<D>, o: &mut AdValsMut<D>) {
+///         let (x, y) = (i.scalar("x"), i.scalar("y"));
+///         o.set("f_xy", (x - 3.0).powi(2) + x * y + (y + 4.0).powi(2) - 3.0);
+///     }
+/// }
+/// ```
+pub trait AdFunction: Send + 'static {
+    /// Declare the nodes and per-node variables.
+    fn setup(&mut self, s: &mut AdSetup);
+    /// Compute one node's outputs from its inputs.
+    fn compute<D: Scalar>(&self, inputs: &AdVals<D>, outputs: &mut AdValsMut<D>);
+}
+
+/// The explicit component that evaluates an [`AdFunction`] with exact derivatives.
+pub struct AdComponent<F: AdFunction> {
+    f: F,
+    n_nodes: usize,
+    in_node: VarLayout,
+    out_node: VarLayout,
+    /// Per output scalar (node-local), the node-local input scalars it depends on.
+    deps: Vec<Vec<usize>>,
+    /// Per output var and input var, the (row, col) pairs of the node-local block.
+    block_entries: Vec<Vec<Vec<(usize, usize)>>>,
+    in_names: Vec<String>,
+    out_names: Vec<String>,
+}
+
+impl<F: AdFunction> AdComponent<F> {
+    /// Wrap a function.
+    pub fn new(f: F) -> Self {
+        AdComponent {
+            f,
+            n_nodes: 1,
+            in_node: VarLayout::default(),
+            out_node: VarLayout::default(),
+            deps: Vec::new(),
+            block_entries: Vec::new(),
+            in_names: Vec::new(),
+            out_names: Vec::new(),
+        }
+    }
+
+    /// Gather node `k`'s inputs from the component's flat inputs (var-major, node-major).
+    fn gather<D: Scalar>(&self, inputs: &[f64], k: usize, out: &mut [D]) {
+        let mut off = 0;
+        for v in 0..self.in_node.names.len() {
+            let r = self.in_node.range(v);
+            let sz = r.len();
+            let base = off + k * sz;
+            for e in 0..sz {
+                out[r.start + e] = D::from(inputs[base + e]);
+            }
+            off += sz * self.n_nodes;
+        }
+    }
+
+    /// Flat index in the component's concatenated inputs of node `k`, node-local input `j`.
+    fn in_flat(&self, k: usize, j: usize) -> usize {
+        let v = self.in_node.offsets.partition_point(|&o| o <= j) - 1;
+        let r = self.in_node.range(v);
+        self.in_node.offsets[v] * self.n_nodes + k * r.len() + (j - r.start)
+    }
+
+    fn out_flat(&self, k: usize, i: usize) -> usize {
+        let v = self.out_node.offsets.partition_point(|&o| o <= i) - 1;
+        let r = self.out_node.range(v);
+        self.out_node.offsets[v] * self.n_nodes + k * r.len() + (i - r.start)
+    }
+
+    fn eval_node<D: Scalar>(&self, x: &[D], y: &mut [D]) {
+        let xi = AdVals { layout: &self.in_node, data: x };
+        let mut yo = AdValsMut { layout: &self.out_node, data: y };
+        self.f.compute(&xi, &mut yo);
+    }
+}
+
+impl<F: AdFunction> ExplicitComponent for AdComponent<F> {
+    fn setup(&mut self, s: &mut ComponentSetup) {
+        let mut a = AdSetup::default();
+        self.f.setup(&mut a);
+        self.n_nodes = a.n_nodes.max(1);
+        let n = self.n_nodes;
+        let node_shape = |v: &VarSpec| {
+            if n == 1 {
+                return v.shape.clone();
+            }
+            let mut d = vec![n];
+            if v.size() != 1 || v.shape.0.len() > 1 {
+                d.extend(v.shape.0.iter().copied());
+            }
+            Shape(d)
+        };
+        for v in &a.inputs {
+            let mut spec = v.clone();
+            spec.shape = node_shape(v);
+            s.inputs.push(spec);
+        }
+        for v in &a.outputs {
+            let mut spec = v.clone();
+            spec.shape = node_shape(v);
+            s.outputs.push(spec);
+        }
+        self.in_names = a.inputs.iter().map(|v| v.name.clone()).collect();
+        self.out_names = a.outputs.iter().map(|v| v.name.clone()).collect();
+        let in_sizes: Vec<usize> = a.inputs.iter().map(VarSpec::size).collect();
+        let out_sizes: Vec<usize> = a.outputs.iter().map(VarSpec::size).collect();
+        self.in_node = VarLayout::new(self.in_names.clone(), &in_sizes);
+        self.out_node = VarLayout::new(self.out_names.clone(), &out_sizes);
+        // Dependencies per node-local output scalar.
+        let n_in = self.in_node.size();
+        self.deps = vec![(0..n_in).collect(); self.out_node.size()];
+        for (out, ins) in &a.depends {
+            if let Some(ov) = self.out_node.index_of(out) {
+                let allowed: Vec<usize> = ins
+                    .iter()
+                    .filter_map(|i| self.in_node.index_of(i))
+                    .flat_map(|iv| self.in_node.range(iv))
+                    .collect();
+                for i in self.out_node.range(ov) {
+                    self.deps[i] = allowed.clone();
+                }
+            }
+        }
+        // Declare one sparse block per (output, input) pair with the per-node structure.
+        self.block_entries = vec![vec![Vec::new(); self.in_names.len()]; self.out_names.len()];
+        for ov in 0..self.out_names.len() {
+            let orng = self.out_node.range(ov);
+            for iv in 0..self.in_names.len() {
+                let irng = self.in_node.range(iv);
+                let mut local = Vec::new();
+                for i in orng.clone() {
+                    for &j in &self.deps[i] {
+                        if irng.contains(&j) {
+                            local.push((i - orng.start, j - irng.start));
+                        }
+                    }
+                }
+                if local.is_empty() {
+                    continue;
+                }
+                let (osz, isz) = (orng.len(), irng.len());
+                let mut rows = Vec::with_capacity(local.len() * n);
+                let mut cols = Vec::with_capacity(local.len() * n);
+                for k in 0..n {
+                    for &(r, c) in &local {
+                        rows.push(k * osz + r);
+                        cols.push(k * isz + c);
+                    }
+                }
+                s.declare_partials_sparse(&self.out_names[ov], &self.in_names[iv], rows, cols);
+                self.block_entries[ov][iv] = local;
+            }
+        }
+        // Hessian: per node, the dense lower triangle over the node's inputs.
+        let mut hess = Vec::with_capacity(n * n_in * (n_in + 1) / 2);
+        for k in 0..n {
+            for a_ in 0..n_in {
+                for b in 0..=a_ {
+                    let (fa, fb) = (self.in_flat(k, a_), self.in_flat(k, b));
+                    hess.push((fa.max(fb), fa.min(fb)));
+                }
+            }
+        }
+        s.declare_hessian(hess);
+    }
+
+    fn compute(&mut self, inputs: &Vals, outputs: &mut ValsMut) -> Result<(), EvalError> {
+        let (n_in, n_out) = (self.in_node.size(), self.out_node.size());
+        let mut x = vec![0.0f64; n_in];
+        let mut y = vec![0.0f64; n_out];
+        let flat_in = inputs.as_slice();
+        let flat_out = outputs.as_mut_slice();
+        for k in 0..self.n_nodes {
+            self.gather(flat_in, k, &mut x);
+            y.iter_mut().for_each(|v| *v = 0.0);
+            self.eval_node(&x, &mut y);
+            for (i, &yi) in y.iter().enumerate() {
+                if !yi.is_finite() {
+                    return Err(EvalError::new(format!(
+                        "output '{}' is not finite at node {k}",
+                        self.out_names[self.out_node.offsets.partition_point(|&o| o <= i) - 1]
+                    )));
+                }
+                flat_out[self.out_flat(k, i)] = yi;
+            }
+        }
+        Ok(())
+    }
+
+    fn compute_partials(&mut self, inputs: &Vals, partials: &mut Partials) -> Result<(), EvalError> {
+        let (n_in, n_out) = (self.in_node.size(), self.out_node.size());
+        let flat_in = inputs.as_slice();
+        let mut x = vec![Dual64::from(0.0); n_in];
+        let mut y = vec![Dual64::from(0.0); n_out];
+        // jac[i * n_in + j] for the current node.
+        let mut jac = vec![0.0; n_out * n_in];
+        let n = self.n_nodes;
+        for k in 0..n {
+            self.gather(flat_in, k, &mut x);
+            for j in 0..n_in {
+                x[j].eps = 1.0;
+                y.iter_mut().for_each(|v| *v = Dual64::from(0.0));
+                self.eval_node(&x, &mut y);
+                for i in 0..n_out {
+                    jac[i * n_in + j] = y[i].eps;
+                }
+                x[j].eps = 0.0;
+            }
+            for ov in 0..self.out_names.len() {
+                let orng = self.out_node.range(ov);
+                for iv in 0..self.in_names.len() {
+                    let local = &self.block_entries[ov][iv];
+                    if local.is_empty() {
+                        continue;
+                    }
+                    let irng = self.in_node.range(iv);
+                    let dst = partials
+                        .get_mut(&self.out_names[ov], &self.in_names[iv])
+                        .expect("declared in setup");
+                    let base = k * local.len();
+                    for (e, &(r, c)) in local.iter().enumerate() {
+                        let v = jac[(orng.start + r) * n_in + irng.start + c];
+                        if !v.is_finite() {
+                            return Err(EvalError::new(format!(
+                                "d {}/d {} is not finite at node {k}",
+                                self.out_names[ov], self.in_names[iv]
+                            )));
+                        }
+                        dst[base + e] = v;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn compute_hessian(&mut self, inputs: &Vals, weights: &Vals, hess: &mut [f64]) -> Result<(), EvalError> {
+        let (n_in, n_out) = (self.in_node.size(), self.out_node.size());
+        let flat_in = inputs.as_slice();
+        let w = weights.as_slice();
+        let mut x = vec![HyperDual64::from(0.0); n_in];
+        let mut y = vec![HyperDual64::from(0.0); n_out];
+        let mut p = 0;
+        for k in 0..self.n_nodes {
+            self.gather(flat_in, k, &mut x);
+            let wk: Vec<f64> = (0..n_out).map(|i| w[self.out_flat(k, i)]).collect();
+            for a in 0..n_in {
+                for b in 0..=a {
+                    x[a].eps1 = 1.0;
+                    x[b].eps2 = 1.0;
+                    y.iter_mut().for_each(|v| *v = HyperDual64::from(0.0));
+                    self.eval_node(&x, &mut y);
+                    let h: f64 = y.iter().zip(&wk).map(|(yi, wi)| wi * yi.eps1eps2).sum();
+                    if !h.is_finite() {
+                        return Err(EvalError::new(format!("second derivative is not finite at node {k}")));
+                    }
+                    hess[p] = h;
+                    p += 1;
+                    x[a].eps1 = 0.0;
+                    x[b].eps2 = 0.0;
+                }
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,225 @@
+//! The exact Hessian of the Lagrangian through the model.
+//!
+//! With the Lagrangian `L = c^T u` (objective and constraints are outputs, `c` holds the
+//! objective factor and multipliers), the adjoint `psi` from one transposed solve
+//! `(dR/du)^T psi = -c`, the second-derivative blocks `W = sum_k psi_k d2 R_k / du2`
+//! of the components, and `Z = du/dx` from colored forward solves, the reduced Hessian is
+//! `H = Z^T W Z`. Every product has its structure planned once; each evaluation only
+//! refreshes values.
+
+use super::totals::{TotalJac, reach};
+use crate::component::{Vals, ValsMut};
+use crate::model::{CompKind, Model, catch};
+use dymos_sparse::{Coloring, Pattern};
+use std::collections::HashMap;
+
+/// One component's contribution to `W`.
+struct CompHess {
+    comp: usize,
+    /// Per local Hessian entry: (W value index, factor).
+    map: Vec<(u32, f64)>,
+    buf: Vec<f64>,
+}
+
+/// The symbolic plan of `H = Z^T W Z` over the design variables.
+pub(crate) struct HessianPlan {
+    comps: Vec<CompHess>,
+    w_vals: Vec<f64>,
+    /// `u` index of each support row of `Z`.
+    support: Vec<usize>,
+    z_pattern: Pattern,
+    z_coloring: Coloring,
+    z_vals: Vec<f64>,
+    /// T = W Z: (t index, w index, z index).
+    t_plan: Vec<(u32, u32, u32)>,
+    t_len: usize,
+    /// H (lower): (h index, z index, t index).
+    h_plan: Vec<(u32, u32, u32)>,
+    /// Lower-triangle entries `(row, col)` of `H` over the design variables.
+    pub structure: Vec<(usize, usize)>,
+    pub values: Vec<f64>,
+    psi: Vec<f64>,
+}
+
+impl HessianPlan {
+    /// Plan the Hessian, or explain which component cannot give second derivatives.
+    pub fn new(model: &Model, tj: &TotalJac) -> Result<Self, String> {
+        let mut w_index: HashMap<(usize, usize), u32> = HashMap::new();
+        let mut comps = Vec::new();
+        for (c, comp) in model.comps.iter().enumerate() {
+            let Some(h) = &comp.hessian else {
+                let linear = comp.partials.iter().all(|d| d.constant.is_some());
+                if matches!(comp.kind, CompKind::Ivc) || linear {
+                    continue;
+                }
+                return Err(format!("component '{}' provides no second derivatives", comp.path));
+            };
+            let n_in = comp.in_layout.size();
+            let local_u = |a: usize| -> (usize, f64) {
+                if a < n_in {
+                    let k = comp.in_layout.offsets.partition_point(|&o| o <= a) - 1;
+                    let inv = &model.inputs[comp.inputs[k]];
+                    (inv.src_u(&model.outputs, a - comp.in_layout.offsets[k]), inv.scale)
+                } else {
+                    (comp.u_range.start + a - n_in, 1.0)
+                }
+            };
+            let mut map = Vec::with_capacity(h.len());
+            for &(a, b) in h {
+                let ((ua, fa), (ub, fb)) = (local_u(a), local_u(b));
+                let key = (ua.max(ub), ua.min(ub));
+                let next = w_index.len() as u32;
+                let wi = *w_index.entry(key).or_insert(next);
+                let mult = if a != b && ua == ub { 2.0 } else { 1.0 };
+                map.push((wi, mult * fa * fb));
+            }
+            comps.push(CompHess { comp: c, map, buf: vec![0.0; h.len()] });
+        }
+        let mut w_entries: Vec<((usize, usize), u32)> = w_index.into_iter().collect();
+        w_entries.sort_unstable();
+        let mut support: Vec<usize> = w_entries.iter().flat_map(|((p, q), _)| [*p, *q]).collect();
+        support.sort_unstable();
+        support.dedup();
+        let n = model.n_u();
+        let mut sup_row = vec![usize::MAX; n];
+        for (r, &u) in support.iter().enumerate() {
+            sup_row[u] = r;
+        }
+        // Z pattern: support rows reachable from each design variable.
+        let a = &tj.asm.pattern;
+        let (mut stamp, mut seen, mut z_entries) = (vec![usize::MAX; n], Vec::new(), Vec::new());
+        for (j, &w) in tj.wrt_u.iter().enumerate() {
+            reach(a, w, &mut stamp, j, &mut seen);
+            z_entries.extend(seen.iter().filter(|&&u| sup_row[u] != usize::MAX).map(|&u| (sup_row[u], j)));
+        }
+        let nx = tj.wrt_u.len();
+        let z_pattern = Pattern::new(support.len(), nx, z_entries).map_err(|e| e.to_string())?;
+        let z_coloring = Coloring::forward(&z_pattern);
+        // Z rows as (col, z index).
+        let mut z_rows: Vec<Vec<(usize, usize)>> = vec![Vec::new(); support.len()];
+        for (k, (r, c)) in z_pattern.entries().enumerate() {
+            z_rows[r].push((c, k));
+        }
+        // T = W Z with W symmetric.
+        let mut t_index: HashMap<(usize, usize), u32> = HashMap::new();
+        let mut t_plan = Vec::new();
+        for &((p, q), wi) in &w_entries {
+            let (rp, rq) = (sup_row[p], sup_row[q]);
+            let mut add = |row: usize, col_src: usize| {
+                for &(b, zk) in &z_rows[col_src] {
+                    let next = t_index.len() as u32;
+                    let ti = *t_index.entry((row, b)).or_insert(next);
+                    t_plan.push((ti, wi, zk as u32));
+                }
+            };
+            add(rp, rq);
+            if rp != rq {
+                add(rq, rp);
+            }
+        }
+        let mut t_rows: Vec<Vec<(usize, u32)>> = vec![Vec::new(); support.len()];
+        for (&(r, b), &ti) in &t_index {
+            t_rows[r].push((b, ti));
+        }
+        // H = Z^T T, lower triangle.
+        let mut h_index: HashMap<(usize, usize), u32> = HashMap::new();
+        let mut h_plan = Vec::new();
+        for p in 0..support.len() {
+            for &(a_, zk) in &z_rows[p] {
+                for &(b, ti) in &t_rows[p] {
+                    if a_ >= b {
+                        let next = h_index.len() as u32;
+                        let hi = *h_index.entry((a_, b)).or_insert(next);
+                        h_plan.push((hi, zk as u32, ti));
+                    }
+                }
+            }
+        }
+        let mut structure = vec![(0, 0); h_index.len()];
+        for (&rc, &hi) in &h_index {
+            structure[hi as usize] = rc;
+        }
+        Ok(HessianPlan {
+            comps,
+            w_vals: vec![0.0; w_entries.len()],
+            support,
+            z_vals: vec![0.0; z_pattern.nnz()],
+            z_pattern,
+            z_coloring,
+            t_plan,
+            t_len: t_index.len(),
+            values: vec![0.0; structure.len()],
+            h_plan,
+            structure,
+            psi: vec![0.0; n],
+        })
+    }
+
+    /// Number of forward solves for `Z`.
+    pub fn n_z_colors(&self) -> usize {
+        self.z_coloring.n_fwd()
+    }
+
+    /// Compute `Z = du/dx` (after the totals' linearization at the same point).
+    pub fn compute_z(&mut self, tj: &TotalJac) -> Result<(), String> {
+        let n = tj.asm.u_range.len();
+        let groups = self.z_coloring.fwd_groups();
+        let mut fwd = Vec::with_capacity(groups.len());
+        for chunk in groups.chunks(32) {
+            let mut rhs = vec![0.0; n * chunk.len()];
+            for (c, g) in chunk.iter().enumerate() {
+                for &j in g {
+                    rhs[c * n + tj.wrt_u[j]] += 1.0;
+                }
+            }
+            tj.lu.solve(&mut rhs, chunk.len())?;
+            for c in 0..chunk.len() {
+                fwd.push(self.support.iter().map(|&u| rhs[c * n + u]).collect::<Vec<f64>>());
+            }
+        }
+        self.z_coloring.recover(&fwd, &[], &mut self.z_vals).map_err(|e| e.to_string())
+    }
+
+    /// The Hessian values for the Lagrangian weights `c` over `u` (after [`Self::compute_z`]).
+    pub fn compute(&mut self, model: &mut Model, tj: &TotalJac, c: &[f64]) -> Result<(), String> {
+        self.psi.iter_mut().zip(c).for_each(|(p, &ci)| *p = -ci);
+        tj.lu.solve_transpose(&mut self.psi, 1)?;
+        self.w_vals.iter_mut().for_each(|v| *v = 0.0);
+        for ch in &mut self.comps {
+            model.gather(ch.comp);
+            let comp = &mut model.comps[ch.comp];
+            let r = comp.u_range.clone();
+            let inputs = Vals::new(&comp.in_layout, &comp.in_buf);
+            let res = match &mut comp.kind {
+                CompKind::Explicit(e) => {
+                    let mut w: Vec<f64> = self.psi[r].iter().map(|p| -p).collect();
+                    let wv = ValsMut::new(&comp.out_layout, &mut w);
+                    catch(|| e.compute_hessian(&inputs, &wv.as_vals(), &mut ch.buf))
+                }
+                CompKind::Implicit(im) => {
+                    let mut w: Vec<f64> = self.psi[r.clone()].to_vec();
+                    let outs = Vals::new(&comp.out_layout, &model.u[r]);
+                    let wv = ValsMut::new(&comp.out_layout, &mut w);
+                    catch(|| im.compute_hessian(&inputs, &outs, &wv.as_vals(), &mut ch.buf))
+                }
+                CompKind::Ivc => Ok(()),
+            };
+            res.map_err(|m| format!("component '{}' second derivatives: {m}", comp.path))?;
+            for (k, &(wi, f)) in ch.map.iter().enumerate() {
+                self.w_vals[wi as usize] += f * ch.buf[k];
+            }
+        }
+        let mut t = vec![0.0; self.t_len];
+        for &(ti, wi, zk) in &self.t_plan {
+            t[ti as usize] += self.w_vals[wi as usize] * self.z_vals[zk as usize];
+        }
+        self.values.iter_mut().for_each(|v| *v = 0.0);
+        for &(hi, zk, ti) in &self.h_plan {
+            self.values[hi as usize] += self.z_vals[zk as usize] * t[ti as usize];
+        }
+        if self.values.iter().any(|v| !v.is_finite()) {
+            return Err("the Hessian of the Lagrangian has non-finite entries".into());
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,12 @@
+//! Partial and total derivatives.
+
+mod hessian;
+mod jacobian;
+mod partials;
+mod totals;
+
+pub(crate) use hessian::HessianPlan;
+pub(crate) use jacobian::Assembler;
+pub(crate) use partials::{block_entry, eval as eval_comp, linearize_comp};
+pub use totals::DerivMode;
+pub(crate) use totals::TotalJac;

@@ -1,0 +1,197 @@
+//! Total derivatives by the unified derivative equations, with coloring.
+//!
+//! With all outputs `u` and residuals `R`, `(dR/du) (du/dx) = I` on the design-variable
+//! columns: one forward solve per column color gives `J s`, one transposed solve per row
+//! color gives `w^T J`. The total Jacobian's sparsity is propagated structurally from the
+//! declared partials (reachability in the graph of `dR/du`), computed once per setup.
+
+use super::jacobian::Assembler;
+use super::partials::linearize_comp;
+use crate::model::Model;
+use crate::solvers::linear::SparseLu;
+use dymos_sparse::{Coloring, ColoringMode, Pattern};
+use std::time::Instant;
+
+/// How total derivatives are computed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DerivMode {
+    /// The colored mode with the fewest linear solves (forward, reverse or bidirectional).
+    #[default]
+    Auto,
+    /// Forward mode, colored.
+    Fwd,
+    /// Reverse mode, colored.
+    Rev,
+    /// Forward mode, one solve per design variable.
+    FwdUncolored,
+    /// Reverse mode, one solve per response.
+    RevUncolored,
+    /// Bidirectional coloring (Coleman-Verma).
+    Bidirectional,
+}
+
+impl DerivMode {
+    /// Parse the CLI names `auto|fwd|rev|fwd-uncolored|rev-uncolored|bidirectional`.
+    pub fn parse(s: &str) -> Option<Self> {
+        Some(match s {
+            "auto" => DerivMode::Auto,
+            "fwd" | "forward" => DerivMode::Fwd,
+            "rev" | "reverse" => DerivMode::Rev,
+            "fwd-uncolored" => DerivMode::FwdUncolored,
+            "rev-uncolored" => DerivMode::RevUncolored,
+            "bidirectional" | "bidir" => DerivMode::Bidirectional,
+            _ => return None,
+        })
+    }
+    /// The CLI name.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            DerivMode::Auto => "auto",
+            DerivMode::Fwd => "fwd",
+            DerivMode::Rev => "rev",
+            DerivMode::FwdUncolored => "fwd-uncolored",
+            DerivMode::RevUncolored => "rev-uncolored",
+            DerivMode::Bidirectional => "bidirectional",
+        }
+    }
+}
+
+/// Right-hand sides solved together.
+const BATCH: usize = 32;
+
+/// The total Jacobian `d(of)/d(wrt)` in unscaled units, with its structure and coloring.
+pub(crate) struct TotalJac {
+    pub wrt_u: Vec<usize>,
+    pub of_u: Vec<usize>,
+    pub pattern: Pattern,
+    pub coloring: Coloring,
+    pub values: Vec<f64>,
+    pub asm: Assembler,
+    pub lu: SparseLu,
+    /// Seconds spent on structure and coloring.
+    pub coloring_time_s: f64,
+    /// Linear solves in the last evaluation.
+    pub n_solves: usize,
+}
+
+/// The `u` indices reachable from `start` in the graph of `dR/du` (including itself).
+pub(crate) fn reach(p: &Pattern, start: usize, stamp: &mut [usize], tag: usize, out: &mut Vec<usize>) {
+    out.clear();
+    stamp[start] = tag;
+    out.push(start);
+    let mut k = 0;
+    while k < out.len() {
+        let j = out[k];
+        for &i in p.col(j) {
+            if stamp[i] != tag {
+                stamp[i] = tag;
+                out.push(i);
+            }
+        }
+        k += 1;
+    }
+}
+
+impl TotalJac {
+    /// Structure and coloring for these design-variable and response `u` indices.
+    pub fn new(model: &Model, wrt_u: Vec<usize>, of_u: Vec<usize>, mode: DerivMode) -> Self {
+        let t0 = Instant::now();
+        let n = model.n_u();
+        let asm = Assembler::new(model, 0..model.comps.len(), 0..n);
+        let a = &asm.pattern;
+        let mut rows_of_u: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for (i, &u) in of_u.iter().enumerate() {
+            rows_of_u[u].push(i);
+        }
+        let mut entries = Vec::new();
+        let mut stamp = vec![usize::MAX; n];
+        let mut seen = Vec::new();
+        for (j, &w) in wrt_u.iter().enumerate() {
+            reach(a, w, &mut stamp, j, &mut seen);
+            for &u in &seen {
+                for &i in &rows_of_u[u] {
+                    entries.push((i, j));
+                }
+            }
+        }
+        let pattern = Pattern::new(of_u.len(), wrt_u.len(), entries).expect("in range");
+        let coloring = Coloring::compute(&pattern, coloring_mode(mode, &pattern));
+        let lu = SparseLu::new(n, a.col_ptr().to_vec(), a.row_idx().to_vec());
+        let values = vec![0.0; pattern.nnz()];
+        TotalJac {
+            wrt_u,
+            of_u,
+            pattern,
+            coloring,
+            values,
+            asm,
+            lu,
+            coloring_time_s: t0.elapsed().as_secs_f64(),
+            n_solves: 0,
+        }
+    }
+
+    /// Linearize every component and factorize `dR/du` at the current point.
+    pub fn linearize(&mut self, model: &mut Model) -> Result<(), String> {
+        for c in 0..model.comps.len() {
+            linearize_comp(model, c)?;
+        }
+        self.asm.assemble(model);
+        self.lu.factor(&self.asm.values)
+    }
+
+    /// Compute the totals (after [`TotalJac::linearize`]).
+    pub fn compute(&mut self) -> Result<(), String> {
+        let n = self.asm.u_range.len();
+        let groups = self.coloring.fwd_groups().to_vec();
+        let mut fwd = Vec::with_capacity(groups.len());
+        for chunk in groups.chunks(BATCH) {
+            let mut rhs = vec![0.0; n * chunk.len()];
+            for (c, g) in chunk.iter().enumerate() {
+                for &j in g {
+                    rhs[c * n + self.wrt_u[j]] += 1.0;
+                }
+            }
+            self.lu.solve(&mut rhs, chunk.len())?;
+            for c in 0..chunk.len() {
+                fwd.push(self.of_u.iter().map(|&u| rhs[c * n + u]).collect::<Vec<f64>>());
+            }
+        }
+        let groups = self.coloring.rev_groups().to_vec();
+        let mut rev = Vec::with_capacity(groups.len());
+        for chunk in groups.chunks(BATCH) {
+            let mut rhs = vec![0.0; n * chunk.len()];
+            for (c, g) in chunk.iter().enumerate() {
+                for &i in g {
+                    rhs[c * n + self.of_u[i]] += 1.0;
+                }
+            }
+            self.lu.solve_transpose(&mut rhs, chunk.len())?;
+            for c in 0..chunk.len() {
+                rev.push(self.wrt_u.iter().map(|&u| rhs[c * n + u]).collect::<Vec<f64>>());
+            }
+        }
+        self.n_solves = fwd.len() + rev.len();
+        self.coloring.recover(&fwd, &rev, &mut self.values).map_err(|e| e.to_string())
+    }
+
+    /// Dense copy of the totals, row-major (for checks and small problems).
+    pub fn dense(&self) -> Vec<Vec<f64>> {
+        let mut d = vec![vec![0.0; self.pattern.ncols()]; self.pattern.nrows()];
+        for (k, (i, j)) in self.pattern.entries().enumerate() {
+            d[i][j] = self.values[k];
+        }
+        d
+    }
+}
+
+fn coloring_mode(mode: DerivMode, p: &Pattern) -> ColoringMode {
+    match mode {
+        DerivMode::Fwd => ColoringMode::Forward,
+        DerivMode::Rev => ColoringMode::Reverse,
+        DerivMode::FwdUncolored => ColoringMode::ForwardUncolored,
+        DerivMode::RevUncolored => ColoringMode::ReverseUncolored,
+        DerivMode::Bidirectional => ColoringMode::Bidirectional,
+        DerivMode::Auto => Coloring::best(p).mode(),
+    }
+}

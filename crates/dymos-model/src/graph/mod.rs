@@ -1,0 +1,9 @@
+//! The model tree: groups, promotion, connections, setup into a flat model.
+
+mod flatten;
+mod group;
+mod order;
+mod partials;
+
+pub(crate) use flatten::{setup, suggest};
+pub use group::{Group, System};

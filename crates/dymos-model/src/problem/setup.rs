@@ -1,0 +1,206 @@
+//! Resolving design variables and responses into `u` indices, scalings and bounds.
+
+use super::options::{Constraint, DesignVar, Objective, Scaling};
+use super::{input_source, unknown};
+use crate::derivatives::{DerivMode, HessianPlan, TotalJac};
+use crate::error::ModelError;
+use crate::model::{CompKind, Model};
+
+/// The NLP's view of the model, computed at setup.
+pub(crate) struct Layout {
+    pub x_u: Vec<usize>,
+    pub x_scale: Vec<Scaling>,
+    pub x_lb: Vec<f64>,
+    pub x_ub: Vec<f64>,
+    /// (design variable name, flat index) per NLP variable.
+    pub x_names: Vec<(String, usize)>,
+    pub obj_u: usize,
+    pub obj_scale: Scaling,
+    pub g_u: Vec<usize>,
+    pub g_scale: Vec<Scaling>,
+    pub g_lb: Vec<f64>,
+    pub g_ub: Vec<f64>,
+    /// (constraint name, flat index) per NLP constraint.
+    pub g_names: Vec<(String, usize)>,
+    pub tj: TotalJac,
+    pub hess: Result<HessianPlan, String>,
+    /// Constraint Jacobian: (position in the totals, row, col).
+    pub jac_map: Vec<(usize, usize, usize)>,
+    /// Objective gradient: (position in the totals, col).
+    pub grad_map: Vec<(usize, usize)>,
+    pub last_run: Option<Vec<f64>>,
+    pub run_result: Result<(), String>,
+    pub last_lin: Option<Vec<f64>>,
+    pub lin_result: Result<(), String>,
+    pub last_z: Option<Vec<f64>>,
+    /// Counters and times of derivative work.
+    pub n_totals: usize,
+    pub totals_time_s: f64,
+    pub n_hess: usize,
+    pub hess_time_s: f64,
+}
+
+impl Layout {
+    pub fn new(
+        model: &Model,
+        dvs: &[(String, DesignVar)],
+        objective: &Option<(String, Objective)>,
+        cons: &[(String, Constraint)],
+        mode: DerivMode,
+    ) -> Result<Self, ModelError> {
+        if dvs.is_empty() {
+            return Err(ModelError::BadProblem(
+                "no design variables; add one with Problem::add_design_var".into(),
+            ));
+        }
+        let (obj_name, obj) = objective
+            .as_ref()
+            .ok_or_else(|| ModelError::BadProblem("no objective; set one with Problem::add_objective".into()))?;
+        let (mut x_u, mut x_scale, mut x_lb, mut x_ub, mut x_names) = (vec![], vec![], vec![], vec![], vec![]);
+        for (name, dv) in dvs {
+            let o = match model.out_names.get(name.as_str()) {
+                Some(&o) => o,
+                None => input_source(model, name)?,
+            };
+            let out = &model.outputs[o];
+            if !matches!(model.comps[out.comp].kind, CompKind::Ivc) {
+                return Err(ModelError::BadProblem(format!(
+                    "design variable '{name}' is computed by component '{}'; use an independent output or an unconnected (promoted) input",
+                    model.comps[out.comp].path
+                )));
+            }
+            if dv.lower > dv.upper {
+                return Err(ModelError::BadProblem(format!(
+                    "design variable '{name}' has lower {} > upper {}; swap them",
+                    dv.lower, dv.upper
+                )));
+            }
+            let idx: Vec<usize> = dv.indices.clone().unwrap_or_else(|| (0..out.size).collect());
+            for &k in &idx {
+                if k >= out.size {
+                    return Err(ModelError::BadProblem(format!(
+                        "design variable '{name}' index {k} is out of range (size {})",
+                        out.size
+                    )));
+                }
+                let u = out.start + k;
+                if x_u.contains(&u) {
+                    return Err(ModelError::BadProblem(format!(
+                        "design variable '{name}' entry {k} is already a design variable (added twice?)"
+                    )));
+                }
+                let (lo, hi) = dv.scaling.bounds(dv.lower, dv.upper);
+                x_u.push(u);
+                x_scale.push(dv.scaling);
+                x_lb.push(lo);
+                x_ub.push(hi);
+                x_names.push((name.clone(), k));
+            }
+        }
+        let (obj_out, obj_map) = response(model, obj_name)?;
+        if obj.index >= obj_map.len() {
+            return Err(ModelError::BadProblem(format!(
+                "objective '{obj_name}' index {} is out of range (size {})",
+                obj.index,
+                obj_map.len()
+            )));
+        }
+        let obj_u = model.outputs[obj_out].start + obj_map[obj.index];
+        let (mut g_u, mut g_scale, mut g_lb, mut g_ub, mut g_names) = (vec![], vec![], vec![], vec![], vec![]);
+        for (name, c) in cons {
+            if c.lower > c.upper {
+                return Err(ModelError::BadProblem(format!(
+                    "constraint '{name}' has lower {} > upper {}; swap them",
+                    c.lower, c.upper
+                )));
+            }
+            if c.lower == f64::NEG_INFINITY && c.upper == f64::INFINITY {
+                return Err(ModelError::BadProblem(format!(
+                    "constraint '{name}' has no bounds; give lower, upper or equals"
+                )));
+            }
+            let (o, map) = response(model, name)?;
+            let idx: Vec<usize> = c.indices.clone().unwrap_or_else(|| (0..map.len()).collect());
+            for &k in &idx {
+                if k >= map.len() {
+                    return Err(ModelError::BadProblem(format!(
+                        "constraint '{name}' index {k} is out of range (size {})",
+                        map.len()
+                    )));
+                }
+                let (lo, hi) = c.scaling.bounds(c.lower, c.upper);
+                g_u.push(model.outputs[o].start + map[k]);
+                g_scale.push(c.scaling);
+                g_lb.push(lo);
+                g_ub.push(hi);
+                g_names.push((name.clone(), k));
+            }
+        }
+        let mut of_u = vec![obj_u];
+        of_u.extend(&g_u);
+        let tj = TotalJac::new(model, x_u.clone(), of_u, mode);
+        let mut jac_map = Vec::new();
+        let mut grad_map = Vec::new();
+        for (pos, (r, c)) in tj.pattern.entries().enumerate() {
+            if r == 0 {
+                grad_map.push((pos, c));
+            } else {
+                jac_map.push((pos, r - 1, c));
+            }
+        }
+        let hess = HessianPlan::new(model, &tj);
+        Ok(Layout {
+            x_u,
+            x_scale,
+            x_lb,
+            x_ub,
+            x_names,
+            obj_u,
+            obj_scale: obj.scaling,
+            g_u,
+            g_scale,
+            g_lb,
+            g_ub,
+            g_names,
+            tj,
+            hess,
+            jac_map,
+            grad_map,
+            last_run: None,
+            run_result: Ok(()),
+            last_lin: None,
+            lin_result: Ok(()),
+            last_z: None,
+            n_totals: 0,
+            totals_time_s: 0.0,
+            n_hess: 0,
+            hess_time_s: 0.0,
+        })
+    }
+
+    pub fn n_x(&self) -> usize {
+        self.x_u.len()
+    }
+
+    pub fn n_g(&self) -> usize {
+        self.g_u.len()
+    }
+
+    /// Forget cached evaluations (the model's values changed outside the NLP).
+    pub fn invalidate(&mut self) {
+        self.last_run = None;
+        self.last_lin = None;
+        self.last_z = None;
+    }
+}
+
+/// A response's source output and the map from its flat entries to the output's entries.
+fn response(model: &Model, name: &str) -> Result<(usize, Vec<usize>), ModelError> {
+    if let Some(&o) = model.out_names.get(name) {
+        return Ok((o, (0..model.outputs[o].size).collect()));
+    }
+    let ids = model.in_names.get(name).ok_or_else(|| unknown(model, name))?;
+    let inv = &model.inputs[ids[0]];
+    let map = (0..inv.size).map(|k| inv.src_indices.as_ref().map_or(k, |ix| ix[k])).collect();
+    Ok((inv.src, map))
+}

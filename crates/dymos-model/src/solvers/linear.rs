@@ -1,0 +1,67 @@
+//! Sparse direct linear solves with faer's LU: symbolic once, numeric per linearization.
+
+use faer::linalg::solvers::SolveCore;
+use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
+use faer::{Conj, MatMut};
+
+/// An LU factorization of a square sparse matrix with a fixed pattern.
+pub(crate) struct SparseLu {
+    n: usize,
+    col_ptr: Vec<usize>,
+    row_idx: Vec<usize>,
+    symbolic: Option<SymbolicLu<usize>>,
+    lu: Option<Lu<usize, f64>>,
+}
+
+impl SparseLu {
+    /// A solver for matrices with this CSC pattern (rows sorted within columns).
+    pub fn new(n: usize, col_ptr: Vec<usize>, row_idx: Vec<usize>) -> Self {
+        SparseLu { n, col_ptr, row_idx, symbolic: None, lu: None }
+    }
+
+    /// Factorize the matrix with these values (in the pattern's CSC order).
+    pub fn factor(&mut self, values: &[f64]) -> Result<(), String> {
+        if values.iter().any(|v| !v.is_finite()) {
+            return Err("the partial-derivative matrix has non-finite entries".into());
+        }
+        let sym = SymbolicSparseColMatRef::new_checked(self.n, self.n, &self.col_ptr, None, &self.row_idx);
+        if self.symbolic.is_none() {
+            self.symbolic = Some(SymbolicLu::try_new(sym).map_err(|e| format!("symbolic LU failed: {e:?}"))?);
+        }
+        let mat = SparseColMatRef::new(sym, values);
+        let symbolic = self.symbolic.clone().expect("set above");
+        let lu = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| Lu::try_new_with_symbolic(symbolic, mat)))
+            .map_err(|_| "LU factorization panicked".to_string())?
+            .map_err(|e| format!("the partial-derivative matrix is singular ({e:?})"))?;
+        self.lu = Some(lu);
+        Ok(())
+    }
+
+    /// Solve `A X = B` in place for `k` right-hand sides stored column-major in `rhs`.
+    pub fn solve(&self, rhs: &mut [f64], k: usize) -> Result<(), String> {
+        self.solve_impl(rhs, k, false)
+    }
+
+    /// Solve `A^T X = B` in place.
+    pub fn solve_transpose(&self, rhs: &mut [f64], k: usize) -> Result<(), String> {
+        self.solve_impl(rhs, k, true)
+    }
+
+    fn solve_impl(&self, rhs: &mut [f64], k: usize, transpose: bool) -> Result<(), String> {
+        let lu = self.lu.as_ref().ok_or("solve before factor")?;
+        if self.n == 0 || k == 0 {
+            return Ok(());
+        }
+        let m = MatMut::from_column_major_slice_mut(rhs, self.n, k);
+        if transpose {
+            lu.solve_transpose_in_place_with_conj(Conj::No, m);
+        } else {
+            lu.solve_in_place_with_conj(Conj::No, m);
+        }
+        if rhs.iter().any(|v| !v.is_finite()) {
+            return Err("linear solve produced non-finite values (singular partial-derivative matrix)".into());
+        }
+        Ok(())
+    }
+}
