@@ -42,7 +42,8 @@ pub use derivatives::DerivMode;
 pub use error::ModelError;
 pub use graph::{Group, System};
 pub use problem::{
-    Constraint, DesignVar, DriverResult, HessianSource, Objective, PartialsCheck, PartialsRow, Problem,
+    Constraint, DesignVar, DriverResult, HessianCheck, HessianSource, Objective, PartialsCheck, PartialsRow,
+    Problem,
     Scaling, TotalsCheck,
 };
 pub use solvers::{NewtonOptions, NlbgsOptions, NonlinearSolver};

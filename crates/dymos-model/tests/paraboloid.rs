@@ -1,13 +1,13 @@
 //! The Paraboloid: min -27.3333 at x = 6.6667, y = -7.3333 (OpenMDAO's first tutorial).
 
-mod common;
+
 use dymos_model::*;
 use dymos_nlp::{NlpSettings, Status, default_solver};
 
 #[test]
 fn paraboloid_minimum() {
     let mut model = Group::new();
-    model.add_ad("parab", common::Paraboloid, &["*"]);
+    model.add_ad("parab", dymos_problems::paraboloid::Paraboloid, &["*"]);
     let mut p = Problem::new(model);
     p.add_design_var("x", DesignVar::new().bounds(-50.0, 50.0));
     p.add_design_var("y", DesignVar::new().bounds(-50.0, 50.0));
@@ -38,7 +38,7 @@ fn paraboloid_constrained_with_scaling() {
         }
     }
     let mut model = Group::new();
-    model.add_ad("parab", common::Paraboloid, &["*"]).add_ad("con", Con, &["*"]);
+    model.add_ad("parab", dymos_problems::paraboloid::Paraboloid, &["*"]).add_ad("con", Con, &["*"]);
     let mut p = Problem::new(model);
     p.add_design_var("x", DesignVar::new().bounds(-50.0, 50.0).refs(0.0, 10.0));
     p.add_design_var("y", DesignVar::new().bounds(-50.0, 50.0).refs(-5.0, 5.0));

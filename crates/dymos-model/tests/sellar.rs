@@ -1,6 +1,6 @@
 //! The Sellar MDA: objective 3.18339 at z = (1.9776, 0), x = 0, with each nonlinear solver.
 
-mod common;
+
 use dymos_model::*;
 use dymos_nlp::{NlpSettings, Status, default_solver};
 
@@ -21,30 +21,30 @@ fn check_optimum(mut p: Problem, expect_exact: bool) {
 
 #[test]
 fn sellar_newton_hand_partials() {
-    check_optimum(common::sellar(NonlinearSolver::newton(), false), false);
+    check_optimum(dymos_problems::sellar::sellar(NonlinearSolver::newton(), false), false);
 }
 
 #[test]
 fn sellar_nlbgs_hand_partials() {
-    check_optimum(common::sellar(NonlinearSolver::nlbgs(), false), false);
+    check_optimum(dymos_problems::sellar::sellar(NonlinearSolver::nlbgs(), false), false);
 }
 
 #[test]
 fn sellar_newton_dual_numbers_exact_hessian() {
-    check_optimum(common::sellar(NonlinearSolver::newton(), true), true);
+    check_optimum(dymos_problems::sellar::sellar(NonlinearSolver::newton(), true), true);
 }
 
 #[test]
 fn sellar_nlbgs_without_aitken() {
     let o = NlbgsOptions { aitken: false, ..Default::default() };
-    check_optimum(common::sellar(NonlinearSolver::Nlbgs(o), true), true);
+    check_optimum(dymos_problems::sellar::sellar(NonlinearSolver::Nlbgs(o), true), true);
 }
 
 #[test]
 fn sellar_mda_values() {
     // At the start point z = (5, 2), x = 1 the coupled solution is y1 = 25.5883, y2 = 12.0585
     // (OpenMDAO's Sellar tests assert these values).
-    let mut p = common::sellar(NonlinearSolver::newton(), false);
+    let mut p = dymos_problems::sellar::sellar(NonlinearSolver::newton(), false);
     p.setup().unwrap();
     p.run_model().unwrap();
     assert!((p.get_val("y1").unwrap()[0] - 25.58830237).abs() < 1e-6);
@@ -55,7 +55,7 @@ fn sellar_mda_values() {
 fn sellar_totals_match_fd() {
     for ad in [false, true] {
         for s in [NonlinearSolver::newton(), NonlinearSolver::nlbgs()] {
-            let mut p = common::sellar(s, ad);
+            let mut p = dymos_problems::sellar::sellar(s, ad);
             p.setup().unwrap();
             p.run_model().unwrap();
             let c = p.check_totals(1e-6).unwrap();
@@ -66,10 +66,32 @@ fn sellar_totals_match_fd() {
 
 #[test]
 fn sellar_partials_check() {
-    let mut p = common::sellar(NonlinearSolver::newton(), false);
+    let mut p = dymos_problems::sellar::sellar(NonlinearSolver::newton(), false);
     p.setup().unwrap();
     p.run_model().unwrap();
     let c = p.check_partials(1e-6).unwrap();
     assert!(c.worst_rel() < 1e-6, "{c}");
     assert!(c.rows.iter().all(|r| r.declared), "{c}");
+}
+
+#[test]
+fn sellar_exact_hessian_through_newton_matches_fd() {
+    let mut p = dymos_problems::sellar::sellar(NonlinearSolver::newton(), true);
+    p.setup().unwrap();
+    p.run_model().unwrap();
+    let c = p.check_hessian(1.0, &[0.7, -0.3], 1e-5).unwrap();
+    assert!(c.max_rel_err < 1e-6, "{c:?}");
+}
+
+#[test]
+fn sellar_hand_partials_fall_back_to_limited_memory_with_a_reason() {
+    let mut p = dymos_problems::sellar::sellar(NonlinearSolver::newton(), false);
+    p.setup().unwrap();
+    let e = p.check_hessian(1.0, &[0.0, 0.0], 1e-5).unwrap_err().to_string();
+    assert!(e.contains("no exact Hessian"), "{e}");
+    let r = p.run_driver(&*default_solver(), &NlpSettings { tol: 1e-6, ..Default::default() }).unwrap();
+    match r.hessian {
+        HessianSource::LimitedMemory(why) => assert!(why.contains("d1") && why.contains("second derivatives"), "{why}"),
+        HessianSource::Exact => panic!("expected limited memory"),
+    }
 }

@@ -1,1 +1,28 @@
-//! Reference problems with known answers.
+//! Reference problems with known answers, shared by tests, benchmarks, examples and the
+//! `dymos` command. Each is a [`BuiltinProblem`]: build, solve, summarize.
+//!
+//! | name | known answer | source |
+//! |---|---|---|
+//! | `hs071` | f = 17.0140173 | Hock and Schittkowski 1981 |
+//! | `paraboloid` | f = -27.3333 at (6.6667, -7.3333) | closed form |
+//! | `sellar` | f = 3.18339 at z = (1.9776, 0), x = 0 | Sellar et al. 1996 |
+
+pub mod hs071;
+pub mod paraboloid;
+mod run;
+pub mod sellar;
+
+pub use run::{BuiltinProblem, ProblemError, RunOptions, RunSummary, Timings, solve_and_summarize};
+
+/// Every built-in problem, in listing order.
+pub fn all() -> Vec<&'static dyn BuiltinProblem> {
+    vec![&hs071::Hs071Problem, &paraboloid::ParaboloidProblem, &sellar::SellarProblem]
+}
+
+/// The built-in problem called `name`.
+pub fn by_name(name: &str) -> Result<&'static dyn BuiltinProblem, ProblemError> {
+    all().into_iter().find(|p| p.name() == name).ok_or_else(|| ProblemError::UnknownProblem {
+        name: name.to_string(),
+        available: all().iter().map(|p| p.name()).collect::<Vec<_>>().join(", "),
+    })
+}

@@ -200,3 +200,74 @@ fn set(model: &mut crate::model::Model, c: usize, j: usize, n_in: usize, v: f64)
         model.u[s + j - n_in] = v;
     }
 }
+
+/// The result of [`Problem::check_hessian`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct HessianCheck {
+    /// The exact Hessian of the (scaled) Lagrangian, dense and symmetric.
+    pub exact: Vec<Vec<f64>>,
+    /// Central differences of the Lagrangian's gradient.
+    pub fd: Vec<Vec<f64>>,
+    /// Largest absolute difference.
+    pub max_abs_err: f64,
+    /// Largest difference relative to the largest FD magnitude (at least 1).
+    pub max_rel_err: f64,
+}
+
+impl Problem {
+    /// Compare the exact Hessian of the scaled Lagrangian `obj_factor f + lambda^T g` at the
+    /// current design point with central differences of its gradient. Errors when the model
+    /// cannot give second derivatives.
+    pub fn check_hessian(&mut self, obj_factor: f64, lambda: &[f64], step: f64) -> Result<HessianCheck, ModelError> {
+        use dymos_nlp::Nlp;
+        let mut nlp = super::nlp::ProblemNlp::new(self)?;
+        let (n, m) = (nlp.n_vars(), nlp.n_cons());
+        if lambda.len() != m {
+            return Err(ModelError::BadProblem(format!("{} multipliers given for {m} constraints", lambda.len())));
+        }
+        let structure = nlp
+            .hessian_structure()
+            .ok_or_else(|| ModelError::BadProblem("this model provides no exact Hessian".into()))?;
+        let mut x = vec![0.0; n];
+        nlp.initial_point(&mut x);
+        let ev = |e: dymos_nlp::EvalError| ModelError::Evaluation(e.message);
+        let mut hv = vec![0.0; structure.len()];
+        nlp.hessian_values(&x, obj_factor, lambda, &mut hv).map_err(ev)?;
+        let mut exact = vec![vec![0.0; n]; n];
+        for (k, &(r, c)) in structure.iter().enumerate() {
+            exact[r][c] += hv[k];
+            if r != c {
+                exact[c][r] += hv[k];
+            }
+        }
+        let jac_s = nlp.jacobian_structure();
+        let mut grad_l = |nlp: &mut super::nlp::ProblemNlp, x: &[f64]| -> Result<Vec<f64>, ModelError> {
+            let mut g = vec![0.0; n];
+            nlp.gradient(x, &mut g).map_err(ev)?;
+            let mut jv = vec![0.0; jac_s.len()];
+            nlp.jacobian_values(x, &mut jv).map_err(ev)?;
+            let mut out: Vec<f64> = g.iter().map(|v| obj_factor * v).collect();
+            for (k, &(r, c)) in jac_s.iter().enumerate() {
+                out[c] += lambda[r] * jv[k];
+            }
+            Ok(out)
+        };
+        let mut fd = vec![vec![0.0; n]; n];
+        for j in 0..n {
+            let h = step * x[j].abs().max(1.0);
+            let mut xp = x.clone();
+            xp[j] += h;
+            let gp = grad_l(&mut nlp, &xp)?;
+            xp[j] -= 2.0 * h;
+            let gm = grad_l(&mut nlp, &xp)?;
+            for i in 0..n {
+                fd[i][j] = (gp[i] - gm[i]) / (2.0 * h);
+            }
+        }
+        // Leave the model at the design point.
+        let _ = nlp.objective(&x);
+        let mag = fd.iter().flatten().fold(1.0f64, |a, v| a.max(v.abs()));
+        let max_abs = exact.iter().flatten().zip(fd.iter().flatten()).fold(0.0f64, |a, (e, f)| a.max((e - f).abs()));
+        Ok(HessianCheck { exact, fd, max_abs_err: max_abs, max_rel_err: max_abs / mag })
+    }
+}

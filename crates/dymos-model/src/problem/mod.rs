@@ -6,7 +6,7 @@ mod nlp;
 mod options;
 mod setup;
 
-pub use check::{PartialsCheck, PartialsRow, TotalsCheck};
+pub use check::{HessianCheck, PartialsCheck, PartialsRow, TotalsCheck};
 pub use driver::{DriverResult, HessianSource};
 pub use options::{Constraint, DesignVar, Objective, Scaling};
 

@@ -1,21 +1,11 @@
-//! Test models shared by the model tests: the Paraboloid and the Sellar MDA.
-#![allow(dead_code)]
+//! The Sellar MDA (Sellar, Batill and Renaud 1996; OpenMDAO's coupled-solver test): two
+//! coupled disciplines `y1 = z1^2 + z2 + x - 0.2 y2`, `y2 = sqrt(y1) + z1 + z2`; minimize
+//! `x^2 + z2 + y1 + exp(-y2)` subject to `3.16 - y1 <= 0`, `y2 - 24 <= 0`,
+//! `-10 <= z1 <= 10`, `0 <= z2 <= 10`, `0 <= x <= 10`. Optimum 3.18339 at
+//! `z = (1.9776, 0), x = 0`.
 
+use crate::run::{BuiltinProblem, ProblemError, RunOptions, RunSummary, solve_and_summarize};
 use dymos_model::*;
-
-/// OpenMDAO's Paraboloid: f = (x-3)^2 + xy + (y+4)^2 - 3.
-pub struct Paraboloid;
-impl AdFunction for Paraboloid {
-    fn setup(&mut self, s: &mut AdSetup) {
-        s.add_input("x", 1).val(&[3.0]);
-        s.add_input("y", 1).val(&[-4.0]);
-        s.add_output("f_xy", 1);
-    }
-    fn compute<D: Scalar>(&self, i: &AdVals<D>, o: &mut AdValsMut<D>) {
-        let (x, y) = (i.scalar("x"), i.scalar("y"));
-        o.set("f_xy", (x - 3.0).powi(2) + x * y + (y + 4.0).powi(2) - 3.0);
-    }
-}
 
 /// Sellar discipline 1 with hand-written partials: y1 = z1^2 + z2 + x - 0.2 y2.
 pub struct SellarDis1;
@@ -137,4 +127,44 @@ pub fn sellar(solver: NonlinearSolver, ad: bool) -> Problem {
     p.add_constraint("con1", Constraint::new().upper(0.0));
     p.add_constraint("con2", Constraint::new().upper(0.0));
     p
+}
+
+/// The built-in `sellar`: Newton on the coupled group by default (`solver = newton|nlbgs`),
+/// disciplines by dual numbers (`partials = ad`) or hand-written (`partials = analytic`).
+pub struct SellarProblem;
+
+impl BuiltinProblem for SellarProblem {
+    fn name(&self) -> &'static str {
+        "sellar"
+    }
+    fn description(&self) -> &'static str {
+        "Sellar MDA, coupled disciplines under Newton or NLBGS; objective 3.18339 at z = (1.9776, 0), x = 0"
+    }
+    fn options(&self) -> &'static [(&'static str, &'static str)] {
+        &[("mda", "newton|nlbgs (default newton)"), ("partials", "ad|analytic (default ad)")]
+    }
+    fn run(&self, opts: &RunOptions) -> Result<RunSummary, ProblemError> {
+        let t0 = std::time::Instant::now();
+        let solver = match opts.get("mda", "newton".to_string())?.as_str() {
+            "newton" => NonlinearSolver::newton(),
+            "nlbgs" => NonlinearSolver::nlbgs(),
+            other => return Err(ProblemError::BadOption { option: "mda".into(), value: other.into() }),
+        };
+        let ad = match opts.get("partials", "ad".to_string())?.as_str() {
+            "ad" => true,
+            "analytic" => false,
+            other => return Err(ProblemError::BadOption { option: "partials".into(), value: other.into() }),
+        };
+        solve_and_summarize(self.name(), sellar(solver, ad), opts, t0, |p| {
+            let z = p.get_val("z")?;
+            Ok(vec![
+                ("obj".into(), p.get_val("obj")?[0]),
+                ("z1".into(), z[0]),
+                ("z2".into(), z[1]),
+                ("x".into(), p.get_val("x")?[0]),
+                ("y1".into(), p.get_val("y1")?[0]),
+                ("y2".into(), p.get_val("y2")?[0]),
+            ])
+        })
+    }
 }
