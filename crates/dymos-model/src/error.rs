@@ -31,7 +31,9 @@ pub enum ModelError {
         name: String,
     },
     /// Two outputs are promoted to the same name.
-    #[error("outputs '{first}' and '{second}' are both promoted to '{name}' in group '{group}'; promote only one of them or rename")]
+    #[error(
+        "outputs '{first}' and '{second}' are both promoted to '{name}' in group '{group}'; promote only one of them or rename"
+    )]
     PromotedOutputClash {
         /// The group where they meet.
         group: String,
@@ -81,7 +83,9 @@ pub enum ModelError {
         source: UnitError,
     },
     /// A group whose children form a cycle has no nonlinear solver.
-    #[error("group '{group}' has a coupled cycle ({cycle}) but no nonlinear solver; set one with Group::nonlinear_solver(NonlinearSolver::newton()) or NonlinearSolver::nlbgs()")]
+    #[error(
+        "group '{group}' has a coupled cycle ({cycle}) but no nonlinear solver; set one with Group::nonlinear_solver(NonlinearSolver::newton()) or NonlinearSolver::nlbgs()"
+    )]
     CycleWithoutSolver {
         /// The group's path.
         group: String,

@@ -39,13 +39,12 @@ pub use component::{
     VarLayout,
 };
 pub use derivatives::DerivMode;
+pub use dymos_nlp::EvalError;
 pub use error::ModelError;
 pub use graph::{Group, System};
 pub use problem::{
-    Constraint, DesignVar, DriverResult, HessianCheck, HessianSource, Objective, PartialsCheck, PartialsRow,
-    Problem,
-    Scaling, TotalsCheck,
+    Constraint, DesignVar, DriverResult, HessianCheck, HessianSource, Objective, PartialsCheck,
+    PartialsRow, Problem, Scaling, TotalsCheck,
 };
 pub use solvers::{NewtonOptions, NlbgsOptions, NonlinearSolver};
 pub use vars::{Shape, VarSpec};
-pub use dymos_nlp::EvalError;

@@ -23,8 +23,6 @@ pub(crate) struct FlatComp {
     pub out_layout: VarLayout,
     /// Global input ids in local order.
     pub inputs: Vec<usize>,
-    /// Global output ids in local order.
-    pub outputs: Vec<usize>,
     /// This component's outputs in the global vector `u`.
     pub u_range: Range<usize>,
     /// Gathered input values.
@@ -55,7 +53,6 @@ pub(crate) struct OutVar {
 pub(crate) struct InVar {
     pub abs: String,
     pub prom: String,
-    pub comp: usize,
     pub local_start: usize,
     pub size: usize,
     pub shape: Shape,
@@ -106,7 +103,13 @@ pub(crate) struct Model {
     /// Promoted and absolute input names (promoted names may map to several inputs).
     pub in_names: HashMap<String, Vec<usize>>,
     /// Per Newton group: its Jacobian assembler and LU, built on first use.
-    pub newton_cache: HashMap<usize, (crate::derivatives::Assembler, crate::solvers::linear::SparseLu)>,
+    pub newton_cache: HashMap<
+        usize,
+        (
+            crate::derivatives::Assembler,
+            crate::solvers::linear::SparseLu,
+        ),
+    >,
 }
 
 impl Model {
@@ -126,12 +129,6 @@ impl Model {
                 comp.in_buf[inv.local_start + k] = (self.u[su] + inv.offset) * inv.scale;
             }
         }
-    }
-
-    /// Read access to a component's gathered inputs.
-    pub fn input_vals(&self, c: usize) -> Vals<'_> {
-        let comp = &self.comps[c];
-        Vals::new(&comp.in_layout, &comp.in_buf)
     }
 
     /// Run component `c` once (gather, then compute or its own solve).

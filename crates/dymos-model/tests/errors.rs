@@ -50,7 +50,10 @@ fn connection_to_a_missing_variable() {
     model.add_ad("a", Square, &[]).add_ad("b", Square, &[]);
     model.connect("a.yy", "b.x");
     let e = setup_err(model);
-    assert!(e.contains("no output named 'a.yy'") && e.contains("did you mean 'a.y'"), "{e}");
+    assert!(
+        e.contains("no output named 'a.yy'") && e.contains("did you mean 'a.y'"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -65,7 +68,10 @@ fn connecting_an_input_as_a_source() {
 #[test]
 fn input_with_two_sources() {
     let mut model = Group::new();
-    model.add_ad("a", Square, &[]).add_ad("b", Square, &[]).add_ad("c", Square, &[]);
+    model
+        .add_ad("a", Square, &[])
+        .add_ad("b", Square, &[])
+        .add_ad("c", Square, &[]);
     model.connect("a.y", "c.x").connect("b.y", "c.x");
     let e = setup_err(model);
     assert!(e.contains("input 'c.x' has two sources"), "{e}");
@@ -77,7 +83,10 @@ fn shape_mismatch_names_both_sides() {
     model.add_ad("a", Vec3, &[]).add_ad("b", Square, &[]);
     model.connect("a.y", "b.x");
     let e = setup_err(model);
-    assert!(e.contains("b.x") && e.contains("a.y") && e.contains("src_indices"), "{e}");
+    assert!(
+        e.contains("b.x") && e.contains("a.y") && e.contains("src_indices"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -96,7 +105,10 @@ fn incompatible_units() {
     model.add_ad("a", Square, &[]).add_ad("b", Time, &[]);
     model.connect("a.y", "b.t");
     let e = setup_err(model);
-    assert!(e.contains("a.y") && e.contains("b.t") && e.contains("cannot convert"), "{e}");
+    assert!(
+        e.contains("a.y") && e.contains("b.t") && e.contains("cannot convert"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -112,7 +124,11 @@ fn units_convert_on_connections() {
         }
     }
     let mut model = Group::new();
-    model.add_ivc("ivc", IndepVarComp::new().with_output("x", &[0.3048], Some("m")), &["*"]);
+    model.add_ivc(
+        "ivc",
+        IndepVarComp::new().with_output("x", &[0.3048], Some("m")),
+        &["*"],
+    );
     model.add_ad("f", Feet, &[]);
     model.connect("x", "f.len");
     let mut p = Problem::new(model);
@@ -151,7 +167,13 @@ fn cycle_without_a_solver() {
     pr.add_design_var("p.u", DesignVar::new());
     pr.add_objective("q.v", Objective::new());
     let e = pr.setup().unwrap_err().to_string();
-    assert!(e.contains("coupled cycle") && e.contains("p") && e.contains("q") && e.contains("nonlinear_solver"), "{e}");
+    assert!(
+        e.contains("coupled cycle")
+            && e.contains("p")
+            && e.contains("q")
+            && e.contains("nonlinear_solver"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -160,7 +182,10 @@ fn empty_problem_and_missing_objective() {
     model.add_ad("sq", Square, &["*"]);
     let mut p = Problem::new(model);
     let e = p.setup().unwrap_err().to_string();
-    assert!(e.contains("no design variables") && e.contains("add_design_var"), "{e}");
+    assert!(
+        e.contains("no design variables") && e.contains("add_design_var"),
+        "{e}"
+    );
     let mut model = Group::new();
     model.add_ad("sq", Square, &["*"]);
     let mut p = Problem::new(model);
@@ -214,13 +239,21 @@ fn failing_component_is_reported_not_panicked() {
     p.add_objective("y", Objective::new());
     p.setup().unwrap();
     let e = p.run_model().unwrap_err().to_string();
-    assert!(e.contains("component 'r'") && e.contains("'y' is not finite"), "{e}");
+    assert!(
+        e.contains("component 'r'") && e.contains("'y' is not finite"),
+        "{e}"
+    );
 }
 
 #[test]
 fn promotion_clash() {
     let mut model = Group::new();
-    model.add_ad("a", Square, &["*"]).add_ad("b", Square, &["y"]);
+    model
+        .add_ad("a", Square, &["*"])
+        .add_ad("b", Square, &["y"]);
     let e = setup_err(model);
-    assert!(e.contains("'a.y' and 'b.y' are both promoted to 'y'"), "{e}");
+    assert!(
+        e.contains("'a.y' and 'b.y' are both promoted to 'y'"),
+        "{e}"
+    );
 }

@@ -34,7 +34,10 @@ fn problem() -> Problem {
     let mut model = Group::new();
     model.add_ivc(
         "ivc",
-        IndepVarComp::new().with_output("a", &[1.0], None).with_output("b", &[-4.0], None).with_output("c", &[3.0], None),
+        IndepVarComp::new()
+            .with_output("a", &[1.0], None)
+            .with_output("b", &[-4.0], None)
+            .with_output("c", &[3.0], None),
         &["*"],
     );
     model.add_group("sub", g, &["*"]);
@@ -67,7 +70,14 @@ fn newton_finds_the_root_and_totals_follow_the_implicit_function_theorem() {
 #[test]
 fn every_mode_gives_the_same_totals_through_newton() {
     let mut reference: Option<Vec<Vec<f64>>> = None;
-    for mode in [DerivMode::Fwd, DerivMode::Rev, DerivMode::FwdUncolored, DerivMode::RevUncolored, DerivMode::Bidirectional, DerivMode::Auto] {
+    for mode in [
+        DerivMode::Fwd,
+        DerivMode::Rev,
+        DerivMode::FwdUncolored,
+        DerivMode::RevUncolored,
+        DerivMode::Bidirectional,
+        DerivMode::Auto,
+    ] {
         let mut p = problem();
         p.set_deriv_mode(mode).unwrap();
         p.setup().unwrap();
@@ -83,7 +93,10 @@ fn every_mode_gives_the_same_totals_through_newton() {
 fn unconverged_newton_is_an_error_not_a_wrong_value() {
     let mut g = Group::new();
     g.add_implicit("quad", Quadratic, &["*"]);
-    g.nonlinear_solver(NonlinearSolver::Newton(NewtonOptions { max_iter: 1, ..Default::default() }));
+    g.nonlinear_solver(NonlinearSolver::Newton(NewtonOptions {
+        max_iter: 1,
+        ..Default::default()
+    }));
     let mut model = Group::new();
     model.add_group("sub", g, &["*"]);
     let mut p = Problem::new(model);
@@ -91,5 +104,8 @@ fn unconverged_newton_is_an_error_not_a_wrong_value() {
     p.add_objective("x", Objective::new());
     p.setup().unwrap();
     let e = p.run_model().unwrap_err().to_string();
-    assert!(e.contains("Newton") && e.contains("sub") && e.contains("did not converge"), "{e}");
+    assert!(
+        e.contains("Newton") && e.contains("sub") && e.contains("did not converge"),
+        "{e}"
+    );
 }

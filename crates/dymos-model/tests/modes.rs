@@ -27,14 +27,23 @@ impl AdFunction for Sum {
         s.add_output("total", 1);
     }
     fn compute<D: Scalar>(&self, i: &AdVals<D>, o: &mut AdValsMut<D>) {
-        o.set("total", i["y"].iter().fold(D::from(0.0), |a, &y| a + y * y * 0.5));
+        o.set(
+            "total",
+            i["y"].iter().fold(D::from(0.0), |a, &y| a + y * y * 0.5),
+        );
     }
 }
 
 fn problem(mode: DerivMode) -> Problem {
     let x0: Vec<f64> = (0..N).map(|k| 0.3 + 0.1 * k as f64).collect();
     let mut model = Group::new();
-    model.add_ivc("ivc", IndepVarComp::new().with_output("x", &x0, None).with_output("s", &[1.5], None), &["*"]);
+    model.add_ivc(
+        "ivc",
+        IndepVarComp::new()
+            .with_output("x", &x0, None)
+            .with_output("s", &[1.5], None),
+        &["*"],
+    );
     // The scalar s is broadcast to every node by repeated source indices.
     model.add_ad("nodes", Nodes, &["x", "y"]);
     model.connect_indices("s", "nodes.s", vec![0; N]);
@@ -68,7 +77,10 @@ fn all_modes_agree_and_match_finite_differences() {
         let t = c.computed;
         if let Some(r) = &reference {
             for (a, b) in t.iter().flatten().zip(r.iter().flatten()) {
-                assert!((a - b).abs() <= 1e-8 * b.abs().max(1.0), "{mode:?}: {a} vs {b}");
+                assert!(
+                    (a - b).abs() <= 1e-8 * b.abs().max(1.0),
+                    "{mode:?}: {a} vs {b}"
+                );
             }
         } else {
             reference = Some(t);

@@ -1,6 +1,5 @@
 //! The Paraboloid: min -27.3333 at x = 6.6667, y = -7.3333 (OpenMDAO's first tutorial).
 
-
 use dymos_model::*;
 use dymos_nlp::{NlpSettings, Status, default_solver};
 
@@ -13,7 +12,9 @@ fn paraboloid_minimum() {
     p.add_design_var("y", DesignVar::new().bounds(-50.0, 50.0));
     p.add_objective("f_xy", Objective::new());
     p.setup().unwrap();
-    let r = p.run_driver(&*default_solver(), &NlpSettings::default()).unwrap();
+    let r = p
+        .run_driver(&*default_solver(), &NlpSettings::default())
+        .unwrap();
     assert_eq!(r.status(), Status::Optimal);
     assert_eq!(r.hessian, HessianSource::Exact);
     // Closed form: grad = 0 gives x = 20/3, y = -22/3, f = -82/3.
@@ -38,14 +39,18 @@ fn paraboloid_constrained_with_scaling() {
         }
     }
     let mut model = Group::new();
-    model.add_ad("parab", dymos_problems::paraboloid::Paraboloid, &["*"]).add_ad("con", Con, &["*"]);
+    model
+        .add_ad("parab", dymos_problems::paraboloid::Paraboloid, &["*"])
+        .add_ad("con", Con, &["*"]);
     let mut p = Problem::new(model);
     p.add_design_var("x", DesignVar::new().bounds(-50.0, 50.0).refs(0.0, 10.0));
     p.add_design_var("y", DesignVar::new().bounds(-50.0, 50.0).refs(-5.0, 5.0));
     p.add_objective("f_xy", Objective::new().scaler(0.1));
     p.add_constraint("c", Constraint::equals(0.0).scaler(2.0, 0.0));
     p.setup().unwrap();
-    let r = p.run_driver(&*default_solver(), &NlpSettings::default()).unwrap();
+    let r = p
+        .run_driver(&*default_solver(), &NlpSettings::default())
+        .unwrap();
     assert_eq!(r.status(), Status::Optimal);
     assert!((r.objective + 27.0).abs() < 1e-6, "{}", r.objective);
     assert!((p.get_val("x").unwrap()[0] - 7.0).abs() < 1e-5);

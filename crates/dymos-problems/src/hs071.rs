@@ -6,7 +6,8 @@
 
 use crate::run::{BuiltinProblem, ProblemError, RunOptions, RunSummary, solve_and_summarize};
 use dymos_model::{
-    AdFunction, AdSetup, AdVals, AdValsMut, Constraint, DesignVar, Group, IndepVarComp, Objective, Problem, Scalar,
+    AdFunction, AdSetup, AdVals, AdValsMut, Constraint, DesignVar, Group, IndepVarComp, Objective,
+    Problem, Scalar,
 };
 
 /// Objective and constraints of HS071 from the vector `x`.
@@ -23,14 +24,21 @@ impl AdFunction for Hs071Funcs {
         let x = &i["x"];
         o.set("f", x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2]);
         o.set("prod", x[0] * x[1] * x[2] * x[3]);
-        o.set("sumsq", x.iter().map(|v| *v * *v).fold(D::from(0.0), |a, b| a + b));
+        o.set(
+            "sumsq",
+            x.iter().map(|v| *v * *v).fold(D::from(0.0), |a, b| a + b),
+        );
     }
 }
 
 /// The HS071 problem.
 pub fn problem() -> Problem {
     let mut model = Group::new();
-    model.add_ivc("ivc", IndepVarComp::new().with_output("x", &[1.0, 5.0, 5.0, 1.0], None), &["*"]);
+    model.add_ivc(
+        "ivc",
+        IndepVarComp::new().with_output("x", &[1.0, 5.0, 5.0, 1.0], None),
+        &["*"],
+    );
     model.add_ad("funcs", Hs071Funcs, &["*"]);
     let mut p = Problem::new(model);
     p.add_design_var("x", DesignVar::new().bounds(1.0, 5.0));

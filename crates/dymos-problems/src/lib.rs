@@ -16,13 +16,24 @@ pub use run::{BuiltinProblem, ProblemError, RunOptions, RunSummary, Timings, sol
 
 /// Every built-in problem, in listing order.
 pub fn all() -> Vec<&'static dyn BuiltinProblem> {
-    vec![&hs071::Hs071Problem, &paraboloid::ParaboloidProblem, &sellar::SellarProblem]
+    vec![
+        &hs071::Hs071Problem,
+        &paraboloid::ParaboloidProblem,
+        &sellar::SellarProblem,
+    ]
 }
 
 /// The built-in problem called `name`.
 pub fn by_name(name: &str) -> Result<&'static dyn BuiltinProblem, ProblemError> {
-    all().into_iter().find(|p| p.name() == name).ok_or_else(|| ProblemError::UnknownProblem {
-        name: name.to_string(),
-        available: all().iter().map(|p| p.name()).collect::<Vec<_>>().join(", "),
-    })
+    all()
+        .into_iter()
+        .find(|p| p.name() == name)
+        .ok_or_else(|| ProblemError::UnknownProblem {
+            name: name.to_string(),
+            available: all()
+                .iter()
+                .map(|p| p.name())
+                .collect::<Vec<_>>()
+                .join(", "),
+        })
 }

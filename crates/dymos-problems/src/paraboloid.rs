@@ -2,7 +2,9 @@
 //! `x = 20/3, y = -22/3` (from grad f = 0).
 
 use crate::run::{BuiltinProblem, ProblemError, RunOptions, RunSummary, solve_and_summarize};
-use dymos_model::{AdFunction, AdSetup, AdVals, AdValsMut, DesignVar, Group, Objective, Problem, Scalar};
+use dymos_model::{
+    AdFunction, AdSetup, AdVals, AdValsMut, DesignVar, Group, Objective, Problem, Scalar,
+};
 
 /// The paraboloid function as a dual-number component.
 pub struct Paraboloid;
@@ -43,7 +45,11 @@ impl BuiltinProblem for ParaboloidProblem {
     fn run(&self, opts: &RunOptions) -> Result<RunSummary, ProblemError> {
         let t0 = std::time::Instant::now();
         solve_and_summarize(self.name(), problem(), opts, t0, |p| {
-            Ok(vec![("x".into(), p.get_val("x")?[0]), ("y".into(), p.get_val("y")?[0]), ("f_xy".into(), p.get_val("f_xy")?[0])])
+            Ok(vec![
+                ("x".into(), p.get_val("x")?[0]),
+                ("y".into(), p.get_val("y")?[0]),
+                ("f_xy".into(), p.get_val("f_xy")?[0]),
+            ])
         })
     }
 }

@@ -144,7 +144,12 @@ pub fn solve_and_summarize(
         n_vars: r.n_vars,
         n_cons: r.n_cons,
         colors: r.colors,
-        time: Timings { setup, coloring: r.coloring_s, solve: r.solve_s, total: t_start.elapsed().as_secs_f64() },
+        time: Timings {
+            setup,
+            coloring: r.coloring_s,
+            solve: r.solve_s,
+            total: t_start.elapsed().as_secs_f64(),
+        },
         solver: solver.name().to_string(),
         deriv_mode: problem.deriv_mode(),
         hessian,

@@ -63,7 +63,10 @@ impl AdFunction for SellarDis1Ad {
     }
     fn compute<D: Scalar>(&self, i: &AdVals<D>, o: &mut AdValsMut<D>) {
         let z = &i["z"];
-        o.set("y1", z[0] * z[0] + z[1] + i.scalar("x") - i.scalar("y2") * 0.2);
+        o.set(
+            "y1",
+            z[0] * z[0] + z[1] + i.scalar("x") - i.scalar("y2") * 0.2,
+        );
     }
 }
 
@@ -106,15 +109,21 @@ impl AdFunction for SellarFuncs {
 pub fn sellar(solver: NonlinearSolver, ad: bool) -> Problem {
     let mut cycle = Group::new();
     if ad {
-        cycle.add_ad("d1", SellarDis1Ad, &["*"]).add_ad("d2", SellarDis2Ad, &["*"]);
+        cycle
+            .add_ad("d1", SellarDis1Ad, &["*"])
+            .add_ad("d2", SellarDis2Ad, &["*"]);
     } else {
-        cycle.add_explicit("d1", SellarDis1, &["*"]).add_explicit("d2", SellarDis2, &["*"]);
+        cycle
+            .add_explicit("d1", SellarDis1, &["*"])
+            .add_explicit("d2", SellarDis2, &["*"]);
     }
     cycle.nonlinear_solver(solver);
     let mut model = Group::new();
     model.add_ivc(
         "dv",
-        IndepVarComp::new().with_output("x", &[1.0], None).with_output("z", &[5.0, 2.0], None),
+        IndepVarComp::new()
+            .with_output("x", &[1.0], None)
+            .with_output("z", &[5.0, 2.0], None),
         &["*"],
     );
     model.add_group("cycle", cycle, &["*"]);
@@ -141,19 +150,32 @@ impl BuiltinProblem for SellarProblem {
         "Sellar MDA, coupled disciplines under Newton or NLBGS; objective 3.18339 at z = (1.9776, 0), x = 0"
     }
     fn options(&self) -> &'static [(&'static str, &'static str)] {
-        &[("mda", "newton|nlbgs (default newton)"), ("partials", "ad|analytic (default ad)")]
+        &[
+            ("mda", "newton|nlbgs (default newton)"),
+            ("partials", "ad|analytic (default ad)"),
+        ]
     }
     fn run(&self, opts: &RunOptions) -> Result<RunSummary, ProblemError> {
         let t0 = std::time::Instant::now();
         let solver = match opts.get("mda", "newton".to_string())?.as_str() {
             "newton" => NonlinearSolver::newton(),
             "nlbgs" => NonlinearSolver::nlbgs(),
-            other => return Err(ProblemError::BadOption { option: "mda".into(), value: other.into() }),
+            other => {
+                return Err(ProblemError::BadOption {
+                    option: "mda".into(),
+                    value: other.into(),
+                });
+            }
         };
         let ad = match opts.get("partials", "ad".to_string())?.as_str() {
             "ad" => true,
             "analytic" => false,
-            other => return Err(ProblemError::BadOption { option: "partials".into(), value: other.into() }),
+            other => {
+                return Err(ProblemError::BadOption {
+                    option: "partials".into(),
+                    value: other.into(),
+                });
+            }
         };
         solve_and_summarize(self.name(), sellar(solver, ad), opts, t0, |p| {
             let z = p.get_val("z")?;

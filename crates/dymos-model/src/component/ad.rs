@@ -27,7 +27,12 @@ pub struct AdSetup {
 
 impl Default for AdSetup {
     fn default() -> Self {
-        AdSetup { n_nodes: 1, inputs: Vec::new(), outputs: Vec::new(), depends: Vec::new() }
+        AdSetup {
+            n_nodes: 1,
+            inputs: Vec::new(),
+            outputs: Vec::new(),
+            depends: Vec::new(),
+        }
     }
 }
 
@@ -54,8 +59,10 @@ impl AdSetup {
     /// Restrict the inputs an output depends on (default: all inputs), which makes the
     /// declared partials sparser.
     pub fn depends(&mut self, output: &str, inputs: &[&str]) -> &mut Self {
-        self.depends
-            .push((output.to_string(), inputs.iter().map(|s| s.to_string()).collect()));
+        self.depends.push((
+            output.to_string(),
+            inputs.iter().map(|s| s.to_string()).collect(),
+        ));
         self
     }
 }
@@ -200,8 +207,14 @@ impl<F: AdFunction> AdComponent<F> {
     }
 
     fn eval_node<D: Scalar>(&self, x: &[D], y: &mut [D]) {
-        let xi = AdVals { layout: &self.in_node, data: x };
-        let mut yo = AdValsMut { layout: &self.out_node, data: y };
+        let xi = AdVals {
+            layout: &self.in_node,
+            data: x,
+        };
+        let mut yo = AdValsMut {
+            layout: &self.out_node,
+            data: y,
+        };
         self.f.compute(&xi, &mut yo);
     }
 }
@@ -319,7 +332,11 @@ impl<F: AdFunction> ExplicitComponent for AdComponent<F> {
         Ok(())
     }
 
-    fn compute_partials(&mut self, inputs: &Vals, partials: &mut Partials) -> Result<(), EvalError> {
+    fn compute_partials(
+        &mut self,
+        inputs: &Vals,
+        partials: &mut Partials,
+    ) -> Result<(), EvalError> {
         let (n_in, n_out) = (self.in_node.size(), self.out_node.size());
         let flat_in = inputs.as_slice();
         let mut x = vec![Dual64::from(0.0); n_in];
@@ -366,7 +383,12 @@ impl<F: AdFunction> ExplicitComponent for AdComponent<F> {
         Ok(())
     }
 
-    fn compute_hessian(&mut self, inputs: &Vals, weights: &Vals, hess: &mut [f64]) -> Result<(), EvalError> {
+    fn compute_hessian(
+        &mut self,
+        inputs: &Vals,
+        weights: &Vals,
+        hess: &mut [f64],
+    ) -> Result<(), EvalError> {
         let (n_in, n_out) = (self.in_node.size(), self.out_node.size());
         let flat_in = inputs.as_slice();
         let w = weights.as_slice();
@@ -384,7 +406,9 @@ impl<F: AdFunction> ExplicitComponent for AdComponent<F> {
                     self.eval_node(&x, &mut y);
                     let h: f64 = y.iter().zip(&wk).map(|(yi, wi)| wi * yi.eps1eps2).sum();
                     if !h.is_finite() {
-                        return Err(EvalError::new(format!("second derivative is not finite at node {k}")));
+                        return Err(EvalError::new(format!(
+                            "second derivative is not finite at node {k}"
+                        )));
                     }
                     hess[p] = h;
                     p += 1;

@@ -29,6 +29,8 @@ pub trait ExplicitComponent: Send {
         _weights: &Vals,
         _hess: &mut [f64],
     ) -> Result<(), EvalError> {
-        Err(EvalError::new("this component does not provide second derivatives"))
+        Err(EvalError::new(
+            "this component does not provide second derivatives",
+        ))
     }
 }

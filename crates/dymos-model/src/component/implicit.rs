@@ -43,6 +43,8 @@ pub trait ImplicitComponent: Send {
         _weights: &Vals,
         _hess: &mut [f64],
     ) -> Result<(), EvalError> {
-        Err(EvalError::new("this component does not provide second derivatives"))
+        Err(EvalError::new(
+            "this component does not provide second derivatives",
+        ))
     }
 }

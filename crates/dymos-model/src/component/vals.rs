@@ -60,7 +60,9 @@ impl<'a> Vals<'a> {
     }
     /// The slice of a variable, or `None` when there is no such variable.
     pub fn get(&self, name: &str) -> Option<&'a [f64]> {
-        self.layout.index_of(name).map(|k| &self.data[self.layout.range(k)])
+        self.layout
+            .index_of(name)
+            .map(|k| &self.data[self.layout.range(k)])
     }
     /// The first (or only) value of a variable; panics with a clear message if unknown.
     pub fn scalar(&self, name: &str) -> f64 {

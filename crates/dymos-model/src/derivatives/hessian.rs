@@ -27,7 +27,6 @@ pub(crate) struct HessianPlan {
     w_vals: Vec<f64>,
     /// `u` index of each support row of `Z`.
     support: Vec<usize>,
-    z_pattern: Pattern,
     z_coloring: Coloring,
     z_vals: Vec<f64>,
     /// T = W Z: (t index, w index, z index).
@@ -52,14 +51,20 @@ impl HessianPlan {
                 if matches!(comp.kind, CompKind::Ivc) || linear {
                     continue;
                 }
-                return Err(format!("component '{}' provides no second derivatives", comp.path));
+                return Err(format!(
+                    "component '{}' provides no second derivatives",
+                    comp.path
+                ));
             };
             let n_in = comp.in_layout.size();
             let local_u = |a: usize| -> (usize, f64) {
                 if a < n_in {
                     let k = comp.in_layout.offsets.partition_point(|&o| o <= a) - 1;
                     let inv = &model.inputs[comp.inputs[k]];
-                    (inv.src_u(&model.outputs, a - comp.in_layout.offsets[k]), inv.scale)
+                    (
+                        inv.src_u(&model.outputs, a - comp.in_layout.offsets[k]),
+                        inv.scale,
+                    )
                 } else {
                     (comp.u_range.start + a - n_in, 1.0)
                 }
@@ -73,7 +78,11 @@ impl HessianPlan {
                 let mult = if a != b && ua == ub { 2.0 } else { 1.0 };
                 map.push((wi, mult * fa * fb));
             }
-            comps.push(CompHess { comp: c, map, buf: vec![0.0; h.len()] });
+            comps.push(CompHess {
+                comp: c,
+                map,
+                buf: vec![0.0; h.len()],
+            });
         }
         let mut w_entries: Vec<((usize, usize), u32)> = w_index.into_iter().collect();
         w_entries.sort_unstable();
@@ -90,7 +99,11 @@ impl HessianPlan {
         let (mut stamp, mut seen, mut z_entries) = (vec![usize::MAX; n], Vec::new(), Vec::new());
         for (j, &w) in tj.wrt_u.iter().enumerate() {
             reach(a, w, &mut stamp, j, &mut seen);
-            z_entries.extend(seen.iter().filter(|&&u| sup_row[u] != usize::MAX).map(|&u| (sup_row[u], j)));
+            z_entries.extend(
+                seen.iter()
+                    .filter(|&&u| sup_row[u] != usize::MAX)
+                    .map(|&u| (sup_row[u], j)),
+            );
         }
         let nx = tj.wrt_u.len();
         let z_pattern = Pattern::new(support.len(), nx, z_entries).map_err(|e| e.to_string())?;
@@ -144,7 +157,6 @@ impl HessianPlan {
             w_vals: vec![0.0; w_entries.len()],
             support,
             z_vals: vec![0.0; z_pattern.nnz()],
-            z_pattern,
             z_coloring,
             t_plan,
             t_len: t_index.len(),
@@ -153,11 +165,6 @@ impl HessianPlan {
             structure,
             psi: vec![0.0; n],
         })
-    }
-
-    /// Number of forward solves for `Z`.
-    pub fn n_z_colors(&self) -> usize {
-        self.z_coloring.n_fwd()
     }
 
     /// Compute `Z = du/dx` (after the totals' linearization at the same point).
@@ -174,10 +181,17 @@ impl HessianPlan {
             }
             tj.lu.solve(&mut rhs, chunk.len())?;
             for c in 0..chunk.len() {
-                fwd.push(self.support.iter().map(|&u| rhs[c * n + u]).collect::<Vec<f64>>());
+                fwd.push(
+                    self.support
+                        .iter()
+                        .map(|&u| rhs[c * n + u])
+                        .collect::<Vec<f64>>(),
+                );
             }
         }
-        self.z_coloring.recover(&fwd, &[], &mut self.z_vals).map_err(|e| e.to_string())
+        self.z_coloring
+            .recover(&fwd, &[], &mut self.z_vals)
+            .map_err(|e| e.to_string())
     }
 
     /// The Hessian values for the Lagrangian weights `c` over `u` (after [`Self::compute_z`]).

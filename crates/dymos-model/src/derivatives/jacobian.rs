@@ -21,7 +21,6 @@ struct Rule {
 pub(crate) struct Assembler {
     /// Rows and columns of this block are `u_range` shifted to 0.
     pub u_range: Range<usize>,
-    pub comps: Range<usize>,
     pub pattern: Pattern,
     pub values: Vec<f64>,
     unit_diag: Vec<usize>,
@@ -53,7 +52,10 @@ impl Assembler {
                 let wrt_in = comp.in_layout.index_of(&d.wrt);
                 let nwrt = match wrt_in {
                     Some(k) => comp.in_layout.range(k).len(),
-                    None => comp.out_layout.range(comp.out_layout.index_of(&d.wrt).expect("validated")).len(),
+                    None => comp
+                        .out_layout
+                        .range(comp.out_layout.index_of(&d.wrt).expect("validated"))
+                        .len(),
                 };
                 for e in 0..b.len {
                     let (r, cc) = block_entry(&d.structure, nwrt, e);
@@ -66,7 +68,10 @@ impl Assembler {
                         }
                         None => {
                             let ov2 = comp.out_layout.index_of(&d.wrt).expect("validated");
-                            (comp.u_range.start + comp.out_layout.range(ov2).start + cc, 1.0)
+                            (
+                                comp.u_range.start + comp.out_layout.range(ov2).start + cc,
+                                1.0,
+                            )
                         }
                     };
                     if inside(row) && inside(col) {
@@ -77,7 +82,10 @@ impl Assembler {
             }
         }
         let pattern = Pattern::new(n, n, entries).expect("entries are in range");
-        let unit_diag = diag.iter().map(|&k| pattern.position(k, k).expect("present")).collect();
+        let unit_diag = diag
+            .iter()
+            .map(|&k| pattern.position(k, k).expect("present"))
+            .collect();
         let rules = raw
             .into_iter()
             .map(|(comp, idx, r, c, factor)| Rule {
@@ -88,7 +96,13 @@ impl Assembler {
             })
             .collect();
         let values = vec![0.0; pattern.nnz()];
-        Assembler { u_range, comps, pattern, values, unit_diag, rules }
+        Assembler {
+            u_range,
+            pattern,
+            values,
+            unit_diag,
+            rules,
+        }
     }
 
     /// Fill the values from the components' current partials.
@@ -98,7 +112,8 @@ impl Assembler {
             self.values[p] += 1.0;
         }
         for r in &self.rules {
-            self.values[r.pos as usize] += r.factor * model.comps[r.comp as usize].partial_vals[r.idx as usize];
+            self.values[r.pos as usize] +=
+                r.factor * model.comps[r.comp as usize].partial_vals[r.idx as usize];
         }
     }
 }

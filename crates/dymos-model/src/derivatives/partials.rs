@@ -4,7 +4,11 @@ use crate::component::{PartialMethod, Partials, Vals, ValsMut};
 use crate::model::{CompKind, Model, catch};
 
 /// The `(row, col)` of entry `e` of a declared block with `nwrt` columns.
-pub(crate) fn block_entry(structure: &Option<(Vec<usize>, Vec<usize>)>, nwrt: usize, e: usize) -> (usize, usize) {
+pub(crate) fn block_entry(
+    structure: &Option<(Vec<usize>, Vec<usize>)>,
+    nwrt: usize,
+    e: usize,
+) -> (usize, usize) {
     match structure {
         None => (e / nwrt, e % nwrt),
         Some((r, c)) => (r[e], c[e]),
@@ -27,13 +31,24 @@ pub(crate) fn linearize_comp(model: &mut Model, c: usize) -> Result<(), String> 
         }
     };
     res.map_err(|m| format!("component '{}' partials: {m}", comp.path))?;
-    if comp.partials.iter().any(|d| !matches!(d.method, PartialMethod::Exact)) {
+    if comp
+        .partials
+        .iter()
+        .any(|d| !matches!(d.method, PartialMethod::Exact))
+    {
         fd_partials(model, c)?;
     }
     let comp = &model.comps[c];
     if let Some(k) = comp.partial_vals.iter().position(|v| !v.is_finite()) {
-        let b = comp.blocks.iter().find(|b| k >= b.offset && k < b.offset + b.len).expect("in a block");
-        return Err(format!("component '{}': partial d {}/d {} is not finite", comp.path, b.of, b.wrt));
+        let b = comp
+            .blocks
+            .iter()
+            .find(|b| k >= b.offset && k < b.offset + b.len)
+            .expect("in a block");
+        return Err(format!(
+            "component '{}': partial d {}/d {} is not finite",
+            comp.path, b.of, b.wrt
+        ));
     }
     Ok(())
 }
@@ -49,7 +64,10 @@ fn fd_partials(model: &mut Model, c: usize) -> Result<(), String> {
         .filter(|&k| !matches!(model.comps[c].partials[k].method, PartialMethod::Exact))
         .collect();
     // Distinct wrt variables.
-    let mut wrts: Vec<String> = fd_blocks.iter().map(|&k| model.comps[c].partials[k].wrt.clone()).collect();
+    let mut wrts: Vec<String> = fd_blocks
+        .iter()
+        .map(|&k| model.comps[c].partials[k].wrt.clone())
+        .collect();
     wrts.dedup();
     wrts.sort();
     wrts.dedup();
@@ -57,10 +75,18 @@ fn fd_partials(model: &mut Model, c: usize) -> Result<(), String> {
         let comp = &model.comps[c];
         let (is_input, range) = match comp.in_layout.index_of(&wrt) {
             Some(k) => (true, comp.in_layout.range(k)),
-            None => (false, comp.out_layout.range(comp.out_layout.index_of(&wrt).expect("validated"))),
+            None => (
+                false,
+                comp.out_layout
+                    .range(comp.out_layout.index_of(&wrt).expect("validated")),
+            ),
         };
         let nwrt = range.len();
-        let blocks: Vec<usize> = fd_blocks.iter().copied().filter(|&k| comp.partials[k].wrt == wrt).collect();
+        let blocks: Vec<usize> = fd_blocks
+            .iter()
+            .copied()
+            .filter(|&k| comp.partials[k].wrt == wrt)
+            .collect();
         let (step, central) = match comp.partials[blocks[0]].method {
             PartialMethod::Fd { step } => (step, false),
             PartialMethod::CentralFd { step } => (step, true),
@@ -82,7 +108,9 @@ fn fd_partials(model: &mut Model, c: usize) -> Result<(), String> {
             let comp = &mut model.comps[c];
             for &k in &blocks {
                 let d = &comp.partials[k];
-                let ofr = comp.out_layout.range(comp.out_layout.index_of(&d.of).expect("validated"));
+                let ofr = comp
+                    .out_layout
+                    .range(comp.out_layout.index_of(&d.of).expect("validated"));
                 let b = &comp.blocks[k];
                 for e in 0..b.len {
                     let (row, col) = block_entry(&d.structure, nwrt, e);
@@ -126,7 +154,11 @@ pub(crate) fn eval(model: &mut Model, c: usize, out: &mut [f64]) -> Result<(), S
 
 fn read(model: &Model, c: usize, is_input: bool, k: usize) -> f64 {
     let comp = &model.comps[c];
-    if is_input { comp.in_buf[k] } else { model.u[comp.u_range.start + k] }
+    if is_input {
+        comp.in_buf[k]
+    } else {
+        model.u[comp.u_range.start + k]
+    }
 }
 
 fn write(model: &mut Model, c: usize, is_input: bool, k: usize, v: f64) {

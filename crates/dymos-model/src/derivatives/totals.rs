@@ -75,7 +75,13 @@ pub(crate) struct TotalJac {
 }
 
 /// The `u` indices reachable from `start` in the graph of `dR/du` (including itself).
-pub(crate) fn reach(p: &Pattern, start: usize, stamp: &mut [usize], tag: usize, out: &mut Vec<usize>) {
+pub(crate) fn reach(
+    p: &Pattern,
+    start: usize,
+    stamp: &mut [usize],
+    tag: usize,
+    out: &mut Vec<usize>,
+) {
     out.clear();
     stamp[start] = tag;
     out.push(start);
@@ -154,7 +160,12 @@ impl TotalJac {
             }
             self.lu.solve(&mut rhs, chunk.len())?;
             for c in 0..chunk.len() {
-                fwd.push(self.of_u.iter().map(|&u| rhs[c * n + u]).collect::<Vec<f64>>());
+                fwd.push(
+                    self.of_u
+                        .iter()
+                        .map(|&u| rhs[c * n + u])
+                        .collect::<Vec<f64>>(),
+                );
             }
         }
         let groups = self.coloring.rev_groups().to_vec();
@@ -168,11 +179,18 @@ impl TotalJac {
             }
             self.lu.solve_transpose(&mut rhs, chunk.len())?;
             for c in 0..chunk.len() {
-                rev.push(self.wrt_u.iter().map(|&u| rhs[c * n + u]).collect::<Vec<f64>>());
+                rev.push(
+                    self.wrt_u
+                        .iter()
+                        .map(|&u| rhs[c * n + u])
+                        .collect::<Vec<f64>>(),
+                );
             }
         }
         self.n_solves = fwd.len() + rev.len();
-        self.coloring.recover(&fwd, &rev, &mut self.values).map_err(|e| e.to_string())
+        self.coloring
+            .recover(&fwd, &rev, &mut self.values)
+            .map_err(|e| e.to_string())
     }
 
     /// Dense copy of the totals, row-major (for checks and small problems).

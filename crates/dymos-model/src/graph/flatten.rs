@@ -46,7 +46,11 @@ struct Collector {
 
 /// Set up a model from its root group.
 pub(crate) fn setup(root: Group) -> Result<Model, ModelError> {
-    let mut col = Collector { comps: Vec::new(), groups: Vec::new(), sources: HashMap::new() };
+    let mut col = Collector {
+        comps: Vec::new(),
+        groups: Vec::new(),
+        sources: HashMap::new(),
+    };
     let (outs, ins) = col.collect(root, String::new(), None)?;
     // Implicit connections through promotion at the root, then automatic IVCs.
     let out_by_name: HashMap<&str, TVar> = outs.iter().map(|(n, v)| (n.as_str(), *v)).collect();
@@ -54,14 +58,14 @@ pub(crate) fn setup(root: Group) -> Result<Model, ModelError> {
     let mut auto_of: HashMap<TVar, usize> = HashMap::new();
     for (name, tv) in &ins {
         if let Some(&o) = out_by_name.get(name.as_str()) {
-            if let Some((prev, _)) = col.sources.get(tv) {
-                if *prev != o {
-                    return Err(ModelError::TwoSources {
-                        input: col.abs_in(*tv),
-                        first: col.abs_out(*prev),
-                        second: col.abs_out(o),
-                    });
-                }
+            if let Some((prev, _)) = col.sources.get(tv)
+                && *prev != o
+            {
+                return Err(ModelError::TwoSources {
+                    input: col.abs_in(*tv),
+                    first: col.abs_out(*prev),
+                    second: col.abs_out(o),
+                });
             }
             col.sources.insert(*tv, (o, None));
         } else if !col.sources.contains_key(tv) {
@@ -86,7 +90,12 @@ pub(crate) fn setup(root: Group) -> Result<Model, ModelError> {
         o.desc = name.clone();
         auto_setup.outputs.push(o);
     }
-    col.comps.push(TComp { path: AUTO_IVC.to_string(), kind: CompKind::Ivc, setup: auto_setup, parent: 0 });
+    col.comps.push(TComp {
+        path: AUTO_IVC.to_string(),
+        kind: CompKind::Ivc,
+        setup: auto_setup,
+        parent: 0,
+    });
     for (tv, k) in &auto_of {
         col.sources.insert(*tv, ((auto_idx, *k), None));
     }
@@ -96,10 +105,16 @@ pub(crate) fn setup(root: Group) -> Result<Model, ModelError> {
 
 impl Collector {
     fn abs_out(&self, v: TVar) -> String {
-        join(&self.comps[v.0].path, &self.comps[v.0].setup.outputs[v.1].name)
+        join(
+            &self.comps[v.0].path,
+            &self.comps[v.0].setup.outputs[v.1].name,
+        )
     }
     fn abs_in(&self, v: TVar) -> String {
-        join(&self.comps[v.0].path, &self.comps[v.0].setup.inputs[v.1].name)
+        join(
+            &self.comps[v.0].path,
+            &self.comps[v.0].setup.inputs[v.1].name,
+        )
     }
 
     /// Collect a group; return its outputs and inputs under their names in its namespace.
@@ -111,7 +126,12 @@ impl Collector {
         parent: Option<usize>,
     ) -> Result<(Vec<(String, TVar)>, Vec<(String, TVar)>), ModelError> {
         let gidx = self.groups.len();
-        self.groups.push(TGroup { path: path.clone(), children: Vec::new(), solver: group.solver, parent });
+        self.groups.push(TGroup {
+            path: path.clone(),
+            children: Vec::new(),
+            solver: group.solver,
+            parent,
+        });
         let mut outs: Vec<(String, TVar)> = Vec::new();
         let mut ins: Vec<(String, TVar)> = Vec::new();
         let mut seen: Vec<String> = Vec::new();
@@ -124,7 +144,10 @@ impl Collector {
                 )));
             }
             if seen.contains(&child.name) {
-                return Err(ModelError::DuplicateSystem { group: display_path(&path), name: child.name });
+                return Err(ModelError::DuplicateSystem {
+                    group: display_path(&path),
+                    name: child.name,
+                });
             }
             seen.push(child.name.clone());
             let cpath = join(&path, &child.name);
@@ -156,7 +179,10 @@ impl Collector {
                             (CompKind::Implicit(im), s)
                         }
                         System::Ivc(ivc) => {
-                            let s = ComponentSetup { outputs: ivc.outputs, ..Default::default() };
+                            let s = ComponentSetup {
+                                outputs: ivc.outputs,
+                                ..Default::default()
+                            };
                             (CompKind::Ivc, s)
                         }
                         System::Group(_) => unreachable!("handled above"),
@@ -170,7 +196,12 @@ impl Collector {
                         ins.push((promote(&i.name), (c, k)));
                     }
                     self.groups[gidx].children.push(ChildRef::Comp(c));
-                    self.comps.push(TComp { path: cpath, kind, setup, parent: gidx });
+                    self.comps.push(TComp {
+                        path: cpath,
+                        kind,
+                        setup,
+                        parent: gidx,
+                    });
                 }
             }
         }
@@ -200,17 +231,29 @@ impl Collector {
                     let reason = if ins.iter().any(|(n, _)| n == &conn.src) {
                         format!("'{}' is an input, not an output", conn.src)
                     } else {
-                        format!("no output named '{}'{}", conn.src, suggest(&conn.src, outs.iter().map(|(n, _)| n.as_str())))
+                        format!(
+                            "no output named '{}'{}",
+                            conn.src,
+                            suggest(&conn.src, outs.iter().map(|(n, _)| n.as_str()))
+                        )
                     };
                     return Err(bad(reason));
                 }
             };
-            let tgts: Vec<TVar> = ins.iter().filter(|(n, _)| n == &conn.tgt).map(|(_, v)| *v).collect();
+            let tgts: Vec<TVar> = ins
+                .iter()
+                .filter(|(n, _)| n == &conn.tgt)
+                .map(|(_, v)| *v)
+                .collect();
             if tgts.is_empty() {
                 let reason = if by_name.contains_key(conn.tgt.as_str()) {
                     format!("'{}' is an output, not an input", conn.tgt)
                 } else {
-                    format!("no input named '{}'{}", conn.tgt, suggest(&conn.tgt, ins.iter().map(|(n, _)| n.as_str())))
+                    format!(
+                        "no input named '{}'{}",
+                        conn.tgt,
+                        suggest(&conn.tgt, ins.iter().map(|(n, _)| n.as_str()))
+                    )
                 };
                 return Err(bad(reason));
             }
@@ -233,13 +276,21 @@ fn check_unique(path: &str, s: &mut ComponentSetup) -> Result<(), ModelError> {
     let mut names: Vec<&str> = Vec::new();
     for v in s.inputs.iter().chain(s.outputs.iter()) {
         if names.contains(&v.name.as_str()) {
-            return Err(ModelError::DuplicateVariable { component: path.to_string(), name: v.name.clone() });
+            return Err(ModelError::DuplicateVariable {
+                component: path.to_string(),
+                name: v.name.clone(),
+            });
         }
         names.push(&v.name);
         if v.expanded_val().is_none() {
             return Err(ModelError::ShapeMismatch {
                 name: join(path, &v.name),
-                reason: format!("default value has {} entries but shape {} has {}", v.val.len(), v.shape, v.size()),
+                reason: format!(
+                    "default value has {} entries but shape {} has {}",
+                    v.val.len(),
+                    v.shape,
+                    v.size()
+                ),
             });
         }
     }
@@ -254,7 +305,11 @@ fn finish(
     ins: &[(String, TVar)],
     auto_prom: &[String],
 ) -> Result<Model, ModelError> {
-    let Collector { comps: tcomps, groups: tgroups, sources } = col;
+    let Collector {
+        comps: tcomps,
+        groups: tgroups,
+        sources,
+    } = col;
     // Data edges between temp components: src comp -> tgt comp.
     let mut edges: Vec<(usize, usize)> = sources.iter().map(|(t, (s, _))| (s.0, t.0)).collect();
     edges.sort_unstable();
@@ -265,7 +320,14 @@ fn finish(
     let comp_paths: Vec<String> = tcomps.iter().map(|c| c.path.clone()).collect();
     let mut sorted_children: Vec<Vec<ChildRef>> = Vec::with_capacity(tgroups.len());
     for (g, tg) in tgroups.iter().enumerate() {
-        let (ch, cycle) = order_children(g, &tg.children, &edges, &comp_parent, &group_parent, auto_idx);
+        let (ch, cycle) = order_children(
+            g,
+            &tg.children,
+            &edges,
+            &comp_parent,
+            &group_parent,
+            auto_idx,
+        );
         if let Some(cycle) = cycle.filter(|_| tg.solver.is_none()) {
             let names: Vec<String> = cycle
                 .iter()
@@ -274,7 +336,10 @@ fn finish(
                     ChildRef::Group(k) => group_paths[*k].clone(),
                 })
                 .collect();
-            return Err(ModelError::CycleWithoutSolver { group: group_paths[g].clone(), cycle: names.join(", ") });
+            return Err(ModelError::CycleWithoutSolver {
+                group: group_paths[g].clone(),
+                cycle: names.join(", "),
+            });
         }
         sorted_children.push(ch);
     }
@@ -282,8 +347,17 @@ fn finish(
     let mut order: Vec<usize> = vec![auto_idx];
     let mut groups: Vec<GroupRt> = Vec::with_capacity(tgroups.len());
     let mut gmap = vec![usize::MAX; tgroups.len()];
-    let mut tg_solvers: Vec<Option<NonlinearSolver>> = tgroups.into_iter().map(|g| g.solver).collect();
-    lay_out(0, &sorted_children, &mut order, &mut groups, &mut gmap, &group_paths, &mut tg_solvers);
+    let mut tg_solvers: Vec<Option<NonlinearSolver>> =
+        tgroups.into_iter().map(|g| g.solver).collect();
+    lay_out(
+        0,
+        &sorted_children,
+        &mut order,
+        &mut groups,
+        &mut gmap,
+        &group_paths,
+        &mut tg_solvers,
+    );
     // Root group's children include the auto IVC first.
     groups[0].children.insert(0, ChildRef::Comp(usize::MAX));
     groups[0].comps.start = 0;
@@ -298,7 +372,9 @@ fn finish(
             }
         }
     }
-    build_model(tcomps, order, &new_index, groups, sources, outs, ins, auto_prom)
+    build_model(
+        tcomps, order, &new_index, groups, sources, outs, ins, auto_prom,
+    )
 }
 
 fn lay_out(
@@ -360,14 +436,15 @@ fn build_model(
     for (ci, &tc) in order.iter().enumerate() {
         let t = slots[tc].take().expect("each component once");
         let ustart = u.len();
-        let mut out_ids = Vec::new();
         for (k, o) in t.setup.outputs.iter().enumerate() {
             let id = outputs.len();
             let abs = join(&t.path, &o.name);
             let prom = if tc == order[0] {
                 auto_prom[k].clone()
             } else {
-                prom_out.get(&(tc, k)).map_or(abs.clone(), |s| s.to_string())
+                prom_out
+                    .get(&(tc, k))
+                    .map_or(abs.clone(), |s| s.to_string())
             };
             outputs.push(OutVar {
                 abs,
@@ -381,11 +458,13 @@ fn build_model(
                 upper: o.upper,
             });
             if let Some(ref un) = o.units {
-                units::parse_unit(un).map_err(|e| ModelError::Units { name: outputs[id].abs.clone(), source: e })?;
+                units::parse_unit(un).map_err(|e| ModelError::Units {
+                    name: outputs[id].abs.clone(),
+                    source: e,
+                })?;
             }
             u.extend(o.expanded_val().expect("checked"));
             out_id.insert((tc, k), id);
-            out_ids.push(id);
         }
         let mut in_ids = Vec::new();
         let mut local = 0;
@@ -396,7 +475,6 @@ fn build_model(
             inputs.push(InVar {
                 prom: prom_in.get(&(tc, k)).map_or(abs.clone(), |s| s.to_string()),
                 abs,
-                comp: ci,
                 local_start: local,
                 size: i.size(),
                 shape: i.shape.clone(),
@@ -415,18 +493,28 @@ fn build_model(
         let in_layout = VarLayout::new(in_names, &in_sizes);
         let out_layout = VarLayout::new(out_names, &out_sizes);
         let mut t = t;
-        let (blocks, partial_vals) =
-            super::partials::layout_partials(&t.path, &t.kind, &mut t.setup, &in_layout, &out_layout)?;
-        let n_local_hess = in_layout.size() + if matches!(t.kind, CompKind::Implicit(_)) { out_layout.size() } else { 0 };
-        if let Some(h) = &t.setup.hessian {
-            if let Some(&(a, b)) = h.iter().find(|&&(a, b)| a < b || a >= n_local_hess) {
-                return Err(ModelError::BadPartials {
-                    component: t.path.clone(),
-                    of: "hessian".into(),
-                    wrt: format!("({a}, {b})"),
-                    reason: format!("entries must satisfy row >= col and row < {n_local_hess}"),
-                });
-            }
+        let (blocks, partial_vals) = super::partials::layout_partials(
+            &t.path,
+            &t.kind,
+            &mut t.setup,
+            &in_layout,
+            &out_layout,
+        )?;
+        let n_local_hess = in_layout.size()
+            + if matches!(t.kind, CompKind::Implicit(_)) {
+                out_layout.size()
+            } else {
+                0
+            };
+        if let Some(h) = &t.setup.hessian
+            && let Some(&(a, b)) = h.iter().find(|&&(a, b)| a < b || a >= n_local_hess)
+        {
+            return Err(ModelError::BadPartials {
+                component: t.path.clone(),
+                of: "hessian".into(),
+                wrt: format!("({a}, {b})"),
+                reason: format!("entries must satisfy row >= col and row < {n_local_hess}"),
+            });
         }
         comps.push(FlatComp {
             path: t.path,
@@ -434,7 +522,6 @@ fn build_model(
             in_layout,
             out_layout,
             inputs: in_ids,
-            outputs: out_ids,
             u_range: ustart..u.len(),
             kind: t.kind,
             partials: t.setup.partials,
@@ -454,13 +541,22 @@ fn build_model(
                 if ix.len() != inp.size {
                     return Err(ModelError::ShapeMismatch {
                         name: inp.abs.clone(),
-                        reason: format!("{} src_indices given for an input of size {} (shape {}) from '{}'", ix.len(), inp.size, inp.shape, s.abs),
+                        reason: format!(
+                            "{} src_indices given for an input of size {} (shape {}) from '{}'",
+                            ix.len(),
+                            inp.size,
+                            inp.shape,
+                            s.abs
+                        ),
                     });
                 }
                 if let Some(bad) = ix.iter().find(|&&k| k >= s.size) {
                     return Err(ModelError::ShapeMismatch {
                         name: inp.abs.clone(),
-                        reason: format!("src index {bad} is out of range for '{}' of size {}", s.abs, s.size),
+                        reason: format!(
+                            "src index {bad} is out of range for '{}' of size {}",
+                            s.abs, s.size
+                        ),
                     });
                 }
             }
@@ -475,8 +571,13 @@ fn build_model(
             }
             None => {}
         }
-        let (scale, offset) = units::conversion(s.units.as_deref(), inp.units.as_deref())
-            .map_err(|e| ModelError::Units { name: format!("connection '{}' -> '{}'", s.abs, inp.abs), source: e })?;
+        let (scale, offset) =
+            units::conversion(s.units.as_deref(), inp.units.as_deref()).map_err(|e| {
+                ModelError::Units {
+                    name: format!("connection '{}' -> '{}'", s.abs, inp.abs),
+                    source: e,
+                }
+            })?;
         inp.src = src;
         inp.src_indices = idx;
         inp.scale = scale;
@@ -485,8 +586,16 @@ fn build_model(
     // Group ranges in u.
     for g in &mut groups {
         let (a, b) = (g.comps.start, g.comps.end);
-        let start = if a < comps.len() { comps[a].u_range.start } else { u.len() };
-        let end = if b > a { comps[b - 1].u_range.end } else { start };
+        let start = if a < comps.len() {
+            comps[a].u_range.start
+        } else {
+            u.len()
+        };
+        let end = if b > a {
+            comps[b - 1].u_range.end
+        } else {
+            start
+        };
         g.u_range = start..end;
     }
     let mut out_names = HashMap::new();
@@ -501,15 +610,32 @@ fn build_model(
             in_names.entry(i.prom.clone()).or_default().push(k);
         }
     }
-    Ok(Model { comps, outputs, inputs, groups, u, out_names, in_names, newton_cache: HashMap::new() })
+    Ok(Model {
+        comps,
+        outputs,
+        inputs,
+        groups,
+        u,
+        out_names,
+        in_names,
+        newton_cache: HashMap::new(),
+    })
 }
 
 pub(crate) fn join(path: &str, name: &str) -> String {
-    if path.is_empty() { name.to_string() } else { format!("{path}.{name}") }
+    if path.is_empty() {
+        name.to_string()
+    } else {
+        format!("{path}.{name}")
+    }
 }
 
 fn display_path(path: &str) -> String {
-    if path.is_empty() { "<root>".to_string() } else { path.to_string() }
+    if path.is_empty() {
+        "<root>".to_string()
+    } else {
+        path.to_string()
+    }
 }
 
 /// ", did you mean 'x'?" for the closest name, or nothing.

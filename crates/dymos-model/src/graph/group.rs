@@ -1,6 +1,8 @@
 //! Groups: the user-facing tree of systems, promotions and connections.
 
-use crate::component::{AdComponent, AdFunction, ExplicitComponent, ImplicitComponent, IndepVarComp};
+use crate::component::{
+    AdComponent, AdFunction, ExplicitComponent, ImplicitComponent, IndepVarComp,
+};
 use crate::solvers::NonlinearSolver;
 
 /// A node of the model tree.
@@ -63,7 +65,12 @@ impl Group {
 
     /// Add a subsystem. `promotes` lists variable names or glob patterns (`*`, `?`) that
     /// keep their name in this group instead of being prefixed with `name.`.
-    pub fn add_subsystem(&mut self, name: &str, system: impl Into<System>, promotes: &[&str]) -> &mut Self {
+    pub fn add_subsystem(
+        &mut self,
+        name: &str,
+        system: impl Into<System>,
+        promotes: &[&str],
+    ) -> &mut Self {
         self.children.push(Child {
             name: name.to_string(),
             system: system.into(),
@@ -109,7 +116,11 @@ impl Group {
 
     /// Connect an output to an input (names as seen from this group).
     pub fn connect(&mut self, src: &str, tgt: &str) -> &mut Self {
-        self.connections.push(Connection { src: src.to_string(), tgt: tgt.to_string(), src_indices: None });
+        self.connections.push(Connection {
+            src: src.to_string(),
+            tgt: tgt.to_string(),
+            src_indices: None,
+        });
         self
     }
 

@@ -3,7 +3,12 @@
 use crate::model::ChildRef;
 
 /// The child of group `g` that contains component `c`, if any.
-fn child_of(g: usize, c: usize, comp_parent: &[usize], group_parent: &[Option<usize>]) -> Option<ChildRef> {
+fn child_of(
+    g: usize,
+    c: usize,
+    comp_parent: &[usize],
+    group_parent: &[Option<usize>],
+) -> Option<ChildRef> {
     let mut cur = comp_parent[c];
     if cur == g {
         return Some(ChildRef::Comp(c));
@@ -42,7 +47,9 @@ pub(crate) fn order_children(
         ) else {
             continue;
         };
-        let (Some(ia), Some(ib)) = (pos(ca), pos(cb)) else { continue };
+        let (Some(ia), Some(ib)) = (pos(ca), pos(cb)) else {
+            continue;
+        };
         if ia == ib {
             if a == b {
                 self_loop[ia] = true;

@@ -1,9 +1,9 @@
 //! Validation and layout of declared partials.
 
+use super::group::glob_match;
 use crate::component::{BlockLayout, ComponentSetup, PartialDecl, VarLayout};
 use crate::error::ModelError;
 use crate::model::CompKind;
-use super::group::glob_match;
 
 /// Expand glob patterns, check every declaration, and lay the blocks out in one flat vector
 /// (constant values filled in).
@@ -23,20 +23,38 @@ pub(crate) fn layout_partials(
             wrt: d.wrt.clone(),
             reason,
         };
-        let ofs: Vec<&String> = outs.names().iter().filter(|n| glob_match(&d.of, n)).collect();
+        let ofs: Vec<&String> = outs
+            .names()
+            .iter()
+            .filter(|n| glob_match(&d.of, n))
+            .collect();
         if ofs.is_empty() {
-            return Err(bad(format!("no output matches '{}' (outputs: {})", d.of, outs.names().join(", "))));
+            return Err(bad(format!(
+                "no output matches '{}' (outputs: {})",
+                d.of,
+                outs.names().join(", ")
+            )));
         }
-        let mut wrts: Vec<&String> = ins.names().iter().filter(|n| glob_match(&d.wrt, n)).collect();
+        let mut wrts: Vec<&String> = ins
+            .names()
+            .iter()
+            .filter(|n| glob_match(&d.wrt, n))
+            .collect();
         if implicit {
             wrts.extend(outs.names().iter().filter(|n| glob_match(&d.wrt, n)));
         }
         if wrts.is_empty() {
             let what = if implicit { "input or output" } else { "input" };
-            return Err(bad(format!("no {what} matches '{}' (inputs: {})", d.wrt, ins.names().join(", "))));
+            return Err(bad(format!(
+                "no {what} matches '{}' (inputs: {})",
+                d.wrt,
+                ins.names().join(", ")
+            )));
         }
         if d.structure.is_some() && (ofs.len() > 1 || wrts.len() > 1) {
-            return Err(bad("a sparse structure needs one 'of' and one 'wrt', not a pattern".into()));
+            return Err(bad(
+                "a sparse structure needs one 'of' and one 'wrt', not a pattern".into(),
+            ));
         }
         for of in &ofs {
             for wrt in &wrts {
@@ -80,12 +98,20 @@ pub(crate) fn layout_partials(
                 r.len()
             }
         };
-        if let Some(c) = &d.constant {
-            if c.len() != len {
-                return Err(bad(format!("{} constant values given for {len} entries", c.len())));
-            }
+        if let Some(c) = &d.constant
+            && c.len() != len
+        {
+            return Err(bad(format!(
+                "{} constant values given for {len} entries",
+                c.len()
+            )));
         }
-        blocks.push(BlockLayout { of: d.of.clone(), wrt: d.wrt.clone(), offset: vals.len(), len });
+        blocks.push(BlockLayout {
+            of: d.of.clone(),
+            wrt: d.wrt.clone(),
+            offset: vals.len(),
+            len,
+        });
         match &d.constant {
             Some(c) => vals.extend_from_slice(c),
             None => vals.extend(std::iter::repeat_n(0.0, len)),

@@ -44,13 +44,26 @@ impl PartialsCheck {
 
 impl fmt::Display for PartialsCheck {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        writeln!(f, "{:<30} {:<14} {:<14} {:>8} {:>12} {:>12}", "component", "of", "wrt", "declared", "max |err|", "rel err")?;
+        writeln!(
+            f,
+            "{:<30} {:<14} {:<14} {:>8} {:>12} {:>12}",
+            "component", "of", "wrt", "declared", "max |err|", "rel err"
+        )?;
         for r in &self.rows {
-            let flag = if r.rel_err > 1e-5 { "  <-- mismatch" } else { "" };
+            let flag = if r.rel_err > 1e-5 {
+                "  <-- mismatch"
+            } else {
+                ""
+            };
             writeln!(
                 f,
                 "{:<30} {:<14} {:<14} {:>8} {:>12.3e} {:>12.3e}{flag}",
-                r.component, r.of, r.wrt, if r.declared { "yes" } else { "NO" }, r.max_abs_err, r.rel_err
+                r.component,
+                r.of,
+                r.wrt,
+                if r.declared { "yes" } else { "NO" },
+                r.max_abs_err,
+                r.rel_err
             )?;
         }
         Ok(())
@@ -91,7 +104,13 @@ impl Problem {
             let (mut plus, mut minus) = (vec![0.0; n_out], vec![0.0; n_out]);
             for (j, col) in fd.iter_mut().enumerate() {
                 let start = model.comps[c].u_range.start;
-                let get = |m: &crate::model::Model| if j < n_in { m.comps[c].in_buf[j] } else { m.u[start + j - n_in] };
+                let get = |m: &crate::model::Model| {
+                    if j < n_in {
+                        m.comps[c].in_buf[j]
+                    } else {
+                        m.u[start + j - n_in]
+                    }
+                };
                 let x0 = get(model);
                 let h = step * x0.abs().max(1.0);
                 set(model, c, j, n_in, x0 + h);
@@ -110,16 +129,26 @@ impl Problem {
                 .iter()
                 .enumerate()
                 .map(|(k, n)| (n.clone(), comp.in_layout.range(k)))
-                .chain(comp.out_layout.names().iter().enumerate().filter(|_| implicit).map(|(k, n)| {
-                    let r = comp.out_layout.range(k);
-                    (n.clone(), r.start + n_in..r.end + n_in)
-                }))
+                .chain(
+                    comp.out_layout
+                        .names()
+                        .iter()
+                        .enumerate()
+                        .filter(|_| implicit)
+                        .map(|(k, n)| {
+                            let r = comp.out_layout.range(k);
+                            (n.clone(), r.start + n_in..r.end + n_in)
+                        }),
+                )
                 .collect();
             for (ok, of) in comp.out_layout.names().iter().enumerate() {
                 let orange = comp.out_layout.range(ok);
                 for (wrt, wrange) in &wrt_names {
                     let mut exact = vec![vec![0.0; wrange.len()]; orange.len()];
-                    let decl = comp.partials.iter().position(|d| &d.of == of && &d.wrt == wrt);
+                    let decl = comp
+                        .partials
+                        .iter()
+                        .position(|d| &d.of == of && &d.wrt == wrt);
                     if let Some(k) = decl {
                         let (d, b) = (&comp.partials[k], &comp.blocks[k]);
                         for e in 0..b.len {
@@ -188,7 +217,12 @@ impl Problem {
                 max_rel = max_rel.max((c - f).abs() / mag);
             }
         }
-        Ok(TotalsCheck { computed, fd, max_abs_err: max_abs, max_rel_err: max_rel })
+        Ok(TotalsCheck {
+            computed,
+            fd,
+            max_abs_err: max_abs,
+            max_rel_err: max_rel,
+        })
     }
 }
 
@@ -218,12 +252,20 @@ impl Problem {
     /// Compare the exact Hessian of the scaled Lagrangian `obj_factor f + lambda^T g` at the
     /// current design point with central differences of its gradient. Errors when the model
     /// cannot give second derivatives.
-    pub fn check_hessian(&mut self, obj_factor: f64, lambda: &[f64], step: f64) -> Result<HessianCheck, ModelError> {
+    pub fn check_hessian(
+        &mut self,
+        obj_factor: f64,
+        lambda: &[f64],
+        step: f64,
+    ) -> Result<HessianCheck, ModelError> {
         use dymos_nlp::Nlp;
         let mut nlp = super::nlp::ProblemNlp::new(self)?;
         let (n, m) = (nlp.n_vars(), nlp.n_cons());
         if lambda.len() != m {
-            return Err(ModelError::BadProblem(format!("{} multipliers given for {m} constraints", lambda.len())));
+            return Err(ModelError::BadProblem(format!(
+                "{} multipliers given for {m} constraints",
+                lambda.len()
+            )));
         }
         let structure = nlp
             .hessian_structure()
@@ -232,7 +274,8 @@ impl Problem {
         nlp.initial_point(&mut x);
         let ev = |e: dymos_nlp::EvalError| ModelError::Evaluation(e.message);
         let mut hv = vec![0.0; structure.len()];
-        nlp.hessian_values(&x, obj_factor, lambda, &mut hv).map_err(ev)?;
+        nlp.hessian_values(&x, obj_factor, lambda, &mut hv)
+            .map_err(ev)?;
         let mut exact = vec![vec![0.0; n]; n];
         for (k, &(r, c)) in structure.iter().enumerate() {
             exact[r][c] += hv[k];
@@ -241,17 +284,18 @@ impl Problem {
             }
         }
         let jac_s = nlp.jacobian_structure();
-        let mut grad_l = |nlp: &mut super::nlp::ProblemNlp, x: &[f64]| -> Result<Vec<f64>, ModelError> {
-            let mut g = vec![0.0; n];
-            nlp.gradient(x, &mut g).map_err(ev)?;
-            let mut jv = vec![0.0; jac_s.len()];
-            nlp.jacobian_values(x, &mut jv).map_err(ev)?;
-            let mut out: Vec<f64> = g.iter().map(|v| obj_factor * v).collect();
-            for (k, &(r, c)) in jac_s.iter().enumerate() {
-                out[c] += lambda[r] * jv[k];
-            }
-            Ok(out)
-        };
+        let grad_l =
+            |nlp: &mut super::nlp::ProblemNlp, x: &[f64]| -> Result<Vec<f64>, ModelError> {
+                let mut g = vec![0.0; n];
+                nlp.gradient(x, &mut g).map_err(ev)?;
+                let mut jv = vec![0.0; jac_s.len()];
+                nlp.jacobian_values(x, &mut jv).map_err(ev)?;
+                let mut out: Vec<f64> = g.iter().map(|v| obj_factor * v).collect();
+                for (k, &(r, c)) in jac_s.iter().enumerate() {
+                    out[c] += lambda[r] * jv[k];
+                }
+                Ok(out)
+            };
         let mut fd = vec![vec![0.0; n]; n];
         for j in 0..n {
             let h = step * x[j].abs().max(1.0);
@@ -267,7 +311,16 @@ impl Problem {
         // Leave the model at the design point.
         let _ = nlp.objective(&x);
         let mag = fd.iter().flatten().fold(1.0f64, |a, v| a.max(v.abs()));
-        let max_abs = exact.iter().flatten().zip(fd.iter().flatten()).fold(0.0f64, |a, (e, f)| a.max((e - f).abs()));
-        Ok(HessianCheck { exact, fd, max_abs_err: max_abs, max_rel_err: max_abs / mag })
+        let max_abs = exact
+            .iter()
+            .flatten()
+            .zip(fd.iter().flatten())
+            .fold(0.0f64, |a, (e, f)| a.max((e - f).abs()));
+        Ok(HessianCheck {
+            exact,
+            fd,
+            max_abs_err: max_abs,
+            max_rel_err: max_abs / mag,
+        })
     }
 }

@@ -56,7 +56,11 @@ impl DriverResult {
 impl Problem {
     /// Solve the optimization problem. The model is left at the final point (the best
     /// point the solver returned), so [`Problem::get_val`] reads the solution.
-    pub fn run_driver(&mut self, solver: &dyn NlpSolver, settings: &NlpSettings) -> Result<DriverResult, ModelError> {
+    pub fn run_driver(
+        &mut self,
+        solver: &dyn NlpSolver,
+        settings: &NlpSettings,
+    ) -> Result<DriverResult, ModelError> {
         self.run_driver_with(solver, settings, None)
     }
 
@@ -71,7 +75,10 @@ impl Problem {
         let (n_vars, n_cons) = self.nlp_size().ok_or(ModelError::NotSetUp)?;
         let colors = self.colors().unwrap_or((0, 0));
         let coloring_s = self.coloring_time_s();
-        let hess_err = self.layout.as_ref().and_then(|l| l.hess.as_ref().err().cloned());
+        let hess_err = self
+            .layout
+            .as_ref()
+            .and_then(|l| l.hess.as_ref().err().cloned());
         let mut settings = settings.clone();
         let hessian = match (&hess_err, settings.hessian) {
             (_, HessianMode::LimitedMemory) => HessianSource::LimitedMemory("requested".into()),

@@ -104,7 +104,10 @@ impl Problem {
     /// and compute the total-derivative sparsity and coloring.
     pub fn setup(&mut self) -> Result<(), ModelError> {
         let t0 = std::time::Instant::now();
-        let root = self.root.take().ok_or_else(|| ModelError::BadProblem("setup was already called".into()))?;
+        let root = self
+            .root
+            .take()
+            .ok_or_else(|| ModelError::BadProblem("setup was already called".into()))?;
         self.model = Some(crate::graph::setup(root)?);
         self.build_layout()?;
         self.setup_time_s = t0.elapsed().as_secs_f64();
@@ -113,7 +116,13 @@ impl Problem {
 
     fn build_layout(&mut self) -> Result<(), ModelError> {
         let model = self.model.as_ref().ok_or(ModelError::NotSetUp)?;
-        self.layout = Some(Layout::new(model, &self.dvs, &self.objective, &self.cons, self.mode)?);
+        self.layout = Some(Layout::new(
+            model,
+            &self.dvs,
+            &self.objective,
+            &self.cons,
+            self.mode,
+        )?);
         Ok(())
     }
 
@@ -162,10 +171,20 @@ impl Problem {
     }
 
     /// Set a value given in `units`, converted to the variable's units.
-    pub fn set_val_units(&mut self, name: &str, val: &[f64], units: &str) -> Result<(), ModelError> {
+    pub fn set_val_units(
+        &mut self,
+        name: &str,
+        val: &[f64],
+        units: &str,
+    ) -> Result<(), ModelError> {
         let target = self.units_of(name)?;
-        let (scale, offset) = crate::units::conversion(Some(units), target.as_deref())
-            .map_err(|e| ModelError::Units { name: name.to_string(), source: e })?;
+        let (scale, offset) =
+            crate::units::conversion(Some(units), target.as_deref()).map_err(|e| {
+                ModelError::Units {
+                    name: name.to_string(),
+                    source: e,
+                }
+            })?;
         let v: Vec<f64> = val.iter().map(|x| (x + offset) * scale).collect();
         self.set_val(name, &v)
     }
@@ -180,7 +199,9 @@ impl Problem {
         match model.in_names.get(name) {
             Some(ids) => {
                 let inv = &model.inputs[ids[0]];
-                Ok((0..inv.size).map(|k| (model.u[inv.src_u(&model.outputs, k)] + inv.offset) * inv.scale).collect())
+                Ok((0..inv.size)
+                    .map(|k| (model.u[inv.src_u(&model.outputs, k)] + inv.offset) * inv.scale)
+                    .collect())
             }
             None => Err(unknown(model, name)),
         }
@@ -212,7 +233,9 @@ impl Problem {
 
     /// Names of all outputs (promoted where promoted), in execution order.
     pub fn output_names(&self) -> Vec<String> {
-        self.model.as_ref().map_or_else(Vec::new, |m| m.outputs.iter().map(|o| o.prom.clone()).collect())
+        self.model.as_ref().map_or_else(Vec::new, |m| {
+            m.outputs.iter().map(|o| o.prom.clone()).collect()
+        })
     }
 
     /// Number of NLP variables and constraints (after setup).
@@ -222,7 +245,9 @@ impl Problem {
 
     /// Forward and reverse colors of the total-derivative coloring (after setup).
     pub fn colors(&self) -> Option<(usize, usize)> {
-        self.layout.as_ref().map(|l| (l.tj.coloring.n_fwd(), l.tj.coloring.n_rev()))
+        self.layout
+            .as_ref()
+            .map(|l| (l.tj.coloring.n_fwd(), l.tj.coloring.n_rev()))
     }
 
     /// Seconds spent in setup (including sparsity and coloring).
@@ -256,11 +281,32 @@ impl Problem {
 
 /// The source output of a (promoted) input name.
 pub(crate) fn input_source(model: &Model, name: &str) -> Result<usize, ModelError> {
-    let ids = model.in_names.get(name).ok_or_else(|| unknown(model, name))?;
+    let ids = model
+        .in_names
+        .get(name)
+        .ok_or_else(|| unknown(model, name))?;
     Ok(model.inputs[ids[0]].src)
 }
 
 pub(crate) fn unknown(model: &Model, name: &str) -> ModelError {
-    let names = model.outputs.iter().map(|o| o.prom.as_str()).chain(model.in_names.keys().map(|s| s.as_str()));
-    ModelError::UnknownVariable { name: name.to_string(), context: crate::graph::suggest(name, names) }
+    let names = model
+        .outputs
+        .iter()
+        .map(|o| o.prom.as_str())
+        .chain(model.in_names.keys().map(|s| s.as_str()));
+    ModelError::UnknownVariable {
+        name: name.to_string(),
+        context: crate::graph::suggest(name, names),
+    }
+}
+
+impl Problem {
+    /// Names of the NLP's variables and constraints as `(variable, flat index)` pairs, in
+    /// NLP order (after setup).
+    #[allow(clippy::type_complexity)]
+    pub fn nlp_names(&self) -> Option<(&[(String, usize)], &[(String, usize)])> {
+        self.layout
+            .as_ref()
+            .map(|l| (l.x_names.as_slice(), l.g_names.as_slice()))
+    }
 }

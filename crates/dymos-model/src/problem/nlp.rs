@@ -1,8 +1,8 @@
 //! The Problem seen as an NLP of the nlp layer (scaled variables and responses).
 
 use super::Problem;
-use crate::model::Model;
 use super::setup::Layout;
+use crate::model::Model;
 use dymos_nlp::{EvalError, IterationStats, Nlp};
 use std::time::Instant;
 
@@ -17,7 +17,12 @@ pub(crate) struct ProblemNlp<'a, 'c> {
 impl<'a, 'c> ProblemNlp<'a, 'c> {
     pub fn new(p: &'a mut Problem) -> Result<Self, crate::ModelError> {
         let (model, layout) = p.parts()?;
-        Ok(ProblemNlp { model, layout, history: Vec::new(), callback: None })
+        Ok(ProblemNlp {
+            model,
+            layout,
+            history: Vec::new(),
+            callback: None,
+        })
     }
 
     /// Set the design variables and run the model, unless already done at `x`.
@@ -92,7 +97,11 @@ impl Nlp for ProblemNlp<'_, '_> {
         Ok(())
     }
     fn jacobian_structure(&self) -> Vec<(usize, usize)> {
-        self.layout.jac_map.iter().map(|&(_, r, c)| (r, c)).collect()
+        self.layout
+            .jac_map
+            .iter()
+            .map(|&(_, r, c)| (r, c))
+            .collect()
     }
     fn jacobian_values(&mut self, x: &[f64], values: &mut [f64]) -> Result<(), EvalError> {
         self.ensure_lin(x)?;
@@ -128,7 +137,8 @@ impl Nlp for ProblemNlp<'_, '_> {
         for (i, &u) in l.g_u.iter().enumerate() {
             c[u] += lambda[i] * l.g_scale[i].scaler;
         }
-        plan.compute(self.model, &l.tj, &c).map_err(EvalError::new)?;
+        plan.compute(self.model, &l.tj, &c)
+            .map_err(EvalError::new)?;
         for (k, &(a, b)) in plan.structure.iter().enumerate() {
             values[k] = plan.values[k] / (l.x_scale[a].scaler * l.x_scale[b].scaler);
         }

@@ -11,14 +11,20 @@ pub struct Scaling {
 
 impl Default for Scaling {
     fn default() -> Self {
-        Scaling { scaler: 1.0, adder: 0.0 }
+        Scaling {
+            scaler: 1.0,
+            adder: 0.0,
+        }
     }
 }
 
 impl Scaling {
     /// From OpenMDAO's `ref0` and `ref`: `ref0` maps to 0 and `ref` to 1.
     pub fn from_refs(ref0: f64, ref_: f64) -> Self {
-        Scaling { scaler: 1.0 / (ref_ - ref0), adder: -ref0 }
+        Scaling {
+            scaler: 1.0 / (ref_ - ref0),
+            adder: -ref0,
+        }
     }
     /// Scale a value.
     pub fn apply(&self, v: f64) -> f64 {
@@ -51,7 +57,12 @@ pub struct DesignVar {
 
 impl Default for DesignVar {
     fn default() -> Self {
-        DesignVar { lower: f64::NEG_INFINITY, upper: f64::INFINITY, scaling: Scaling::default(), indices: None }
+        DesignVar {
+            lower: f64::NEG_INFINITY,
+            upper: f64::INFINITY,
+            scaling: Scaling::default(),
+            indices: None,
+        }
     }
 }
 
@@ -94,18 +105,12 @@ impl DesignVar {
 }
 
 /// The objective: one scalar entry of an output, minimized (a negative scaler maximizes).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Objective {
     /// Scaling.
     pub scaling: Scaling,
     /// Flat index of the entry (default 0).
     pub index: usize,
-}
-
-impl Default for Objective {
-    fn default() -> Self {
-        Objective { scaling: Scaling::default(), index: 0 }
-    }
 }
 
 impl Objective {
@@ -115,7 +120,13 @@ impl Objective {
     }
     /// Maximize (scaler -1).
     pub fn maximize() -> Self {
-        Objective { scaling: Scaling { scaler: -1.0, adder: 0.0 }, index: 0 }
+        Objective {
+            scaling: Scaling {
+                scaler: -1.0,
+                adder: 0.0,
+            },
+            index: 0,
+        }
     }
     /// Set the scaler (negative to maximize).
     pub fn scaler(mut self, scaler: f64) -> Self {
@@ -168,7 +179,11 @@ impl Constraint {
     }
     /// `value == v`.
     pub fn equals(v: f64) -> Self {
-        Constraint { lower: v, upper: v, ..Self::default() }
+        Constraint {
+            lower: v,
+            upper: v,
+            ..Self::default()
+        }
     }
     /// Set the lower bound.
     pub fn lower(mut self, lower: f64) -> Self {

@@ -53,10 +53,11 @@ impl Layout {
                 "no design variables; add one with Problem::add_design_var".into(),
             ));
         }
-        let (obj_name, obj) = objective
-            .as_ref()
-            .ok_or_else(|| ModelError::BadProblem("no objective; set one with Problem::add_objective".into()))?;
-        let (mut x_u, mut x_scale, mut x_lb, mut x_ub, mut x_names) = (vec![], vec![], vec![], vec![], vec![]);
+        let (obj_name, obj) = objective.as_ref().ok_or_else(|| {
+            ModelError::BadProblem("no objective; set one with Problem::add_objective".into())
+        })?;
+        let (mut x_u, mut x_scale, mut x_lb, mut x_ub, mut x_names) =
+            (vec![], vec![], vec![], vec![], vec![]);
         for (name, dv) in dvs {
             let o = match model.out_names.get(name.as_str()) {
                 Some(&o) => o,
@@ -75,7 +76,10 @@ impl Layout {
                     dv.lower, dv.upper
                 )));
             }
-            let idx: Vec<usize> = dv.indices.clone().unwrap_or_else(|| (0..out.size).collect());
+            let idx: Vec<usize> = dv
+                .indices
+                .clone()
+                .unwrap_or_else(|| (0..out.size).collect());
             for &k in &idx {
                 if k >= out.size {
                     return Err(ModelError::BadProblem(format!(
@@ -106,7 +110,8 @@ impl Layout {
             )));
         }
         let obj_u = model.outputs[obj_out].start + obj_map[obj.index];
-        let (mut g_u, mut g_scale, mut g_lb, mut g_ub, mut g_names) = (vec![], vec![], vec![], vec![], vec![]);
+        let (mut g_u, mut g_scale, mut g_lb, mut g_ub, mut g_names) =
+            (vec![], vec![], vec![], vec![], vec![]);
         for (name, c) in cons {
             if c.lower > c.upper {
                 return Err(ModelError::BadProblem(format!(
@@ -120,7 +125,10 @@ impl Layout {
                 )));
             }
             let (o, map) = response(model, name)?;
-            let idx: Vec<usize> = c.indices.clone().unwrap_or_else(|| (0..map.len()).collect());
+            let idx: Vec<usize> = c
+                .indices
+                .clone()
+                .unwrap_or_else(|| (0..map.len()).collect());
             for &k in &idx {
                 if k >= map.len() {
                     return Err(ModelError::BadProblem(format!(
@@ -199,8 +207,13 @@ fn response(model: &Model, name: &str) -> Result<(usize, Vec<usize>), ModelError
     if let Some(&o) = model.out_names.get(name) {
         return Ok((o, (0..model.outputs[o].size).collect()));
     }
-    let ids = model.in_names.get(name).ok_or_else(|| unknown(model, name))?;
+    let ids = model
+        .in_names
+        .get(name)
+        .ok_or_else(|| unknown(model, name))?;
     let inv = &model.inputs[ids[0]];
-    let map = (0..inv.size).map(|k| inv.src_indices.as_ref().map_or(k, |ix| ix[k])).collect();
+    let map = (0..inv.size)
+        .map(|k| inv.src_indices.as_ref().map_or(k, |ix| ix[k]))
+        .collect();
     Ok((inv.src, map))
 }

@@ -17,7 +17,13 @@ pub(crate) struct SparseLu {
 impl SparseLu {
     /// A solver for matrices with this CSC pattern (rows sorted within columns).
     pub fn new(n: usize, col_ptr: Vec<usize>, row_idx: Vec<usize>) -> Self {
-        SparseLu { n, col_ptr, row_idx, symbolic: None, lu: None }
+        SparseLu {
+            n,
+            col_ptr,
+            row_idx,
+            symbolic: None,
+            lu: None,
+        }
     }
 
     /// Factorize the matrix with these values (in the pattern's CSC order).
@@ -25,15 +31,24 @@ impl SparseLu {
         if values.iter().any(|v| !v.is_finite()) {
             return Err("the partial-derivative matrix has non-finite entries".into());
         }
-        let sym = SymbolicSparseColMatRef::new_checked(self.n, self.n, &self.col_ptr, None, &self.row_idx);
+        let sym = SymbolicSparseColMatRef::new_checked(
+            self.n,
+            self.n,
+            &self.col_ptr,
+            None,
+            &self.row_idx,
+        );
         if self.symbolic.is_none() {
-            self.symbolic = Some(SymbolicLu::try_new(sym).map_err(|e| format!("symbolic LU failed: {e:?}"))?);
+            self.symbolic =
+                Some(SymbolicLu::try_new(sym).map_err(|e| format!("symbolic LU failed: {e:?}"))?);
         }
         let mat = SparseColMatRef::new(sym, values);
         let symbolic = self.symbolic.clone().expect("set above");
-        let lu = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| Lu::try_new_with_symbolic(symbolic, mat)))
-            .map_err(|_| "LU factorization panicked".to_string())?
-            .map_err(|e| format!("the partial-derivative matrix is singular ({e:?})"))?;
+        let lu = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            Lu::try_new_with_symbolic(symbolic, mat)
+        }))
+        .map_err(|_| "LU factorization panicked".to_string())?
+        .map_err(|e| format!("the partial-derivative matrix is singular ({e:?})"))?;
         self.lu = Some(lu);
         Ok(())
     }
@@ -60,7 +75,10 @@ impl SparseLu {
             lu.solve_in_place_with_conj(Conj::No, m);
         }
         if rhs.iter().any(|v| !v.is_finite()) {
-            return Err("linear solve produced non-finite values (singular partial-derivative matrix)".into());
+            return Err(
+                "linear solve produced non-finite values (singular partial-derivative matrix)"
+                    .into(),
+            );
         }
         Ok(())
     }

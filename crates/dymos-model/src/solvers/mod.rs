@@ -1,8 +1,8 @@
 //! Nonlinear solvers for coupled groups, and the sparse direct linear solver.
 
 pub(crate) mod linear;
-mod nlbgs;
 mod newton;
+mod nlbgs;
 mod run;
 
 pub(crate) use run::run_group;
@@ -64,7 +64,14 @@ pub struct NlbgsOptions {
 
 impl Default for NlbgsOptions {
     fn default() -> Self {
-        NlbgsOptions { max_iter: 100, atol: 1e-10, rtol: 1e-10, aitken: true, err_on_non_converge: true, iprint: false }
+        NlbgsOptions {
+            max_iter: 100,
+            atol: 1e-10,
+            rtol: 1e-10,
+            aitken: true,
+            err_on_non_converge: true,
+            iprint: false,
+        }
     }
 }
 

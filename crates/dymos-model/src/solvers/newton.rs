@@ -28,7 +28,13 @@ pub(crate) fn solve(model: &mut Model, g: usize, o: &NewtonOptions) -> Result<()
     result
 }
 
-fn iterate(model: &mut Model, g: usize, o: &NewtonOptions, asm: &mut Assembler, lu: &mut SparseLu) -> Result<(), String> {
+fn iterate(
+    model: &mut Model,
+    g: usize,
+    o: &NewtonOptions,
+    asm: &mut Assembler,
+    lu: &mut SparseLu,
+) -> Result<(), String> {
     let range = model.groups[g].u_range.clone();
     let comps = model.groups[g].comps.clone();
     let n = range.len();
@@ -49,9 +55,11 @@ fn iterate(model: &mut Model, g: usize, o: &NewtonOptions, asm: &mut Assembler, 
             linearize_comp(model, c)?;
         }
         asm.assemble(model);
-        lu.factor(&asm.values).map_err(|e| format!("Newton in group '{path}': {e}"))?;
+        lu.factor(&asm.values)
+            .map_err(|e| format!("Newton in group '{path}': {e}"))?;
         let mut du: Vec<f64> = r.iter().map(|v| -v).collect();
-        lu.solve(&mut du, 1).map_err(|e| format!("Newton in group '{path}': {e}"))?;
+        lu.solve(&mut du, 1)
+            .map_err(|e| format!("Newton in group '{path}': {e}"))?;
         let u_old = model.u[range.clone()].to_vec();
         let mut alpha = 1.0;
         let mut accepted = false;
@@ -83,7 +91,9 @@ fn iterate(model: &mut Model, g: usize, o: &NewtonOptions, asm: &mut Assembler, 
                 _ => {
                     model.u[range.clone()].copy_from_slice(&u_old);
                     group_residual(model, g, &mut r)?;
-                    return Err(format!("Newton in group '{path}': line search failed at iteration {it} (|R| = {fnorm:.3e})"));
+                    return Err(format!(
+                        "Newton in group '{path}': line search failed at iteration {it} (|R| = {fnorm:.3e})"
+                    ));
                 }
             }
         }
@@ -101,9 +111,13 @@ fn iterate(model: &mut Model, g: usize, o: &NewtonOptions, asm: &mut Assembler, 
 fn bounds_of(model: &Model, range: &std::ops::Range<usize>) -> Vec<(f64, f64)> {
     let mut b = vec![(f64::NEG_INFINITY, f64::INFINITY); range.len()];
     for o in &model.outputs {
-        if o.start >= range.start && o.start < range.end && (o.lower.is_some() || o.upper.is_some()) {
+        if o.start >= range.start && o.start < range.end && (o.lower.is_some() || o.upper.is_some())
+        {
             for k in 0..o.size {
-                b[o.start - range.start + k] = (o.lower.unwrap_or(f64::NEG_INFINITY), o.upper.unwrap_or(f64::INFINITY));
+                b[o.start - range.start + k] = (
+                    o.lower.unwrap_or(f64::NEG_INFINITY),
+                    o.upper.unwrap_or(f64::INFINITY),
+                );
             }
         }
     }

@@ -13,19 +13,23 @@ pub(crate) fn solve(model: &mut Model, g: usize, o: &NlbgsOptions) -> Result<(),
     for it in 0..o.max_iter {
         let prev = model.u[range.clone()].to_vec();
         run_children(model, g)?;
-        let mut delta: Vec<f64> = model.u[range.clone()].iter().zip(&prev).map(|(a, b)| a - b).collect();
-        if o.aitken {
-            if let Some(dp) = &delta_prev {
-                let diff: Vec<f64> = delta.iter().zip(dp).map(|(a, b)| a - b).collect();
-                let dd: f64 = diff.iter().map(|x| x * x).sum();
-                if dd > 0.0 {
-                    let dot: f64 = diff.iter().zip(&delta).map(|(a, b)| a * b).sum();
-                    theta = (theta * (1.0 - dot / dd)).clamp(0.1, 2.0);
-                }
-                for (k, d) in delta.iter_mut().enumerate() {
-                    *d *= theta;
-                    model.u[range.start + k] = prev[k] + *d;
-                }
+        let mut delta: Vec<f64> = model.u[range.clone()]
+            .iter()
+            .zip(&prev)
+            .map(|(a, b)| a - b)
+            .collect();
+        if o.aitken
+            && let Some(dp) = &delta_prev
+        {
+            let diff: Vec<f64> = delta.iter().zip(dp).map(|(a, b)| a - b).collect();
+            let dd: f64 = diff.iter().map(|x| x * x).sum();
+            if dd > 0.0 {
+                let dot: f64 = diff.iter().zip(&delta).map(|(a, b)| a * b).sum();
+                theta = (theta * (1.0 - dot / dd)).clamp(0.1, 2.0);
+            }
+            for (k, d) in delta.iter_mut().enumerate() {
+                *d *= theta;
+                model.u[range.start + k] = prev[k] + *d;
             }
         }
         let n = norm(&delta);
@@ -35,7 +39,10 @@ pub(crate) fn solve(model: &mut Model, g: usize, o: &NlbgsOptions) -> Result<(),
             eprintln!("NLBGS '{}' iter {it}: |du| = {n:.3e}", model.groups[g].path);
         }
         if !n.is_finite() {
-            return Err(format!("NLBGS in group '{}' diverged (non-finite outputs)", model.groups[g].path));
+            return Err(format!(
+                "NLBGS in group '{}' diverged (non-finite outputs)",
+                model.groups[g].path
+            ));
         }
         if n < o.atol || (it > 0 && n / n0 < o.rtol) {
             return Ok(());
