@@ -44,7 +44,7 @@ pub use error::ModelError;
 pub use graph::{Group, System};
 pub use problem::{
     Constraint, DesignVar, DriverResult, HessianCheck, HessianSource, Objective, PartialsCheck,
-    PartialsRow, Problem, Scaling, TotalsCheck,
+    PartialsRow, Problem, Scaling, SparseTotals, TotalsCheck,
 };
 pub use solvers::{NewtonOptions, NlbgsOptions, NonlinearSolver};
 pub use vars::{Shape, VarSpec};

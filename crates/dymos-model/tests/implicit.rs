@@ -109,3 +109,59 @@ fn unconverged_newton_is_an_error_not_a_wrong_value() {
         "{e}"
     );
 }
+
+/// A discrete Poisson problem `2 x_i - x_{i-1} - x_{i+1} = b_i` with `x_0 = x_{n+1} = 0`:
+/// one strongly coupled block of size `n`, larger than the dense-block limit, so the totals
+/// go through the global sparse LU.
+struct Poisson(usize);
+impl ImplicitComponent for Poisson {
+    fn setup(&mut self, s: &mut ComponentSetup) {
+        let n = self.0;
+        s.add_input("b", n);
+        s.add_output("x", n);
+        let (mut r, mut c) = (Vec::new(), Vec::new());
+        for i in 0..n {
+            for j in i.saturating_sub(1)..(i + 2).min(n) {
+                r.push(i);
+                c.push(j);
+            }
+        }
+        let vals: Vec<f64> = r.iter().zip(&c).map(|(i, j)| if i == j { 2.0 } else { -1.0 }).collect();
+        s.declare_partials_sparse("x", "x", r, c).val(&vals);
+        s.declare_partials_sparse("x", "b", (0..n).collect(), (0..n).collect()).val(&vec![-1.0; n]);
+    }
+    fn apply_nonlinear(&mut self, i: &Vals, o: &Vals, r: &mut ValsMut) -> Result<(), EvalError> {
+        let (x, b, n) = (&o["x"], &i["b"], self.0);
+        for k in 0..n {
+            let l = if k > 0 { x[k - 1] } else { 0.0 };
+            let h = if k + 1 < n { x[k + 1] } else { 0.0 };
+            r["x"][k] = 2.0 * x[k] - l - h - b[k];
+        }
+        Ok(())
+    }
+}
+
+#[test]
+fn large_coupled_block_uses_the_sparse_lu_and_matches_the_closed_form() {
+    let n = 450;
+    let mut g = Group::new();
+    g.add_implicit("poisson", Poisson(n), &["*"]);
+    g.nonlinear_solver(NonlinearSolver::newton());
+    let mut model = Group::new();
+    model.add_ivc("ivc", IndepVarComp::new().with_output("b", &vec![1.0; n], None), &["*"]);
+    model.add_group("sub", g, &["*"]);
+    let mut p = Problem::new(model);
+    p.add_design_var("b", DesignVar::new().indices(vec![0, n / 2]));
+    p.add_objective("x", Objective::new().index(n / 2));
+    p.setup().unwrap();
+    p.run_model().unwrap();
+    // With b = 1 the solution is x_k = k (n + 1 - k) / 2 for k = 1..n.
+    let x = p.get_val("x").unwrap();
+    let m = n / 2 + 1;
+    assert!((x[n / 2] - (m * (n + 1 - m)) as f64 / 2.0).abs() < 1e-8, "{}", x[n / 2]);
+    // dx_m / db_j is the Green's function G(m, j) = min(m, j) (n + 1 - max(m, j)) / (n + 1).
+    let t = p.compute_totals().unwrap();
+    let green = |a: usize, b: usize| (a.min(b) * (n + 1 - a.max(b))) as f64 / (n + 1) as f64;
+    assert!((t[0][0] - green(m, 1)).abs() < 1e-10, "{}", t[0][0]);
+    assert!((t[0][1] - green(m, m)).abs() < 1e-10, "{}", t[0][1]);
+}

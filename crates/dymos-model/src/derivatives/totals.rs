@@ -8,7 +8,7 @@
 use super::jacobian::Assembler;
 use super::partials::linearize_comp;
 use crate::model::Model;
-use crate::solvers::linear::SparseLu;
+use crate::solvers::linear::LinearSolver;
 use dymos_sparse::{Coloring, ColoringMode, Pattern};
 use std::time::Instant;
 
@@ -67,7 +67,7 @@ pub(crate) struct TotalJac {
     pub coloring: Coloring,
     pub values: Vec<f64>,
     pub asm: Assembler,
-    pub lu: SparseLu,
+    pub lu: LinearSolver,
     /// Seconds spent on structure and coloring.
     pub coloring_time_s: f64,
     /// Linear solves in the last evaluation.
@@ -121,8 +121,11 @@ impl TotalJac {
             }
         }
         let pattern = Pattern::new(of_u.len(), wrt_u.len(), entries).expect("in range");
-        let coloring = Coloring::compute(&pattern, coloring_mode(mode, &pattern));
-        let lu = SparseLu::new(n, a.col_ptr().to_vec(), a.row_idx().to_vec());
+        let coloring = match coloring_mode(mode) {
+            Some(m) => Coloring::compute(&pattern, m),
+            None => Coloring::best(&pattern),
+        };
+        let lu = LinearSolver::new(a);
         let values = vec![0.0; pattern.nnz()];
         TotalJac {
             wrt_u,
@@ -192,24 +195,16 @@ impl TotalJac {
             .recover(&fwd, &rev, &mut self.values)
             .map_err(|e| e.to_string())
     }
-
-    /// Dense copy of the totals, row-major (for checks and small problems).
-    pub fn dense(&self) -> Vec<Vec<f64>> {
-        let mut d = vec![vec![0.0; self.pattern.ncols()]; self.pattern.nrows()];
-        for (k, (i, j)) in self.pattern.entries().enumerate() {
-            d[i][j] = self.values[k];
-        }
-        d
-    }
 }
 
-fn coloring_mode(mode: DerivMode, p: &Pattern) -> ColoringMode {
-    match mode {
+/// The coloring for a mode; `None` for automatic (the fewest solves).
+fn coloring_mode(mode: DerivMode) -> Option<ColoringMode> {
+    Some(match mode {
         DerivMode::Fwd => ColoringMode::Forward,
         DerivMode::Rev => ColoringMode::Reverse,
         DerivMode::FwdUncolored => ColoringMode::ForwardUncolored,
         DerivMode::RevUncolored => ColoringMode::ReverseUncolored,
         DerivMode::Bidirectional => ColoringMode::Bidirectional,
-        DerivMode::Auto => Coloring::best(p).mode(),
-    }
+        DerivMode::Auto => return None,
+    })
 }

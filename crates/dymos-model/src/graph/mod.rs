@@ -2,7 +2,7 @@
 
 mod flatten;
 mod group;
-mod order;
+pub(crate) mod order;
 mod partials;
 
 pub(crate) use flatten::{setup, suggest};

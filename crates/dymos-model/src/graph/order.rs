@@ -103,7 +103,7 @@ pub(crate) fn order_children(
 }
 
 /// Tarjan's strongly connected components (iterative); returns the component of each node.
-fn tarjan(adj: &[Vec<usize>]) -> Vec<usize> {
+pub(crate) fn tarjan(adj: &[Vec<usize>]) -> Vec<usize> {
     let n = adj.len();
     let (mut index, mut low, mut comp) = (vec![usize::MAX; n], vec![0; n], vec![usize::MAX; n]);
     let (mut on_stack, mut stack) = (vec![false; n], Vec::new());

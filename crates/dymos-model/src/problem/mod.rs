@@ -263,12 +263,38 @@ impl Problem {
     /// The total Jacobian (rows: objective then constraint entries; columns: design
     /// variable entries), unscaled and dense, at the current point (runs the model).
     pub fn compute_totals(&mut self) -> Result<Vec<Vec<f64>>, ModelError> {
+        let t = self.compute_totals_sparse()?;
+        let mut d = vec![vec![0.0; t.ncols]; t.nrows];
+        for (k, (&r, &c)) in t.rows.iter().zip(&t.cols).enumerate() {
+            d[r][c] = t.values[k];
+        }
+        Ok(d)
+    }
+
+    /// The total Jacobian as sparse triplets (same rows and columns as
+    /// [`Problem::compute_totals`]), at the current point (runs the model).
+    pub fn compute_totals_sparse(&mut self) -> Result<SparseTotals, ModelError> {
         let (model, layout) = self.parts()?;
         crate::solvers::run_group(model, 0).map_err(ModelError::Evaluation)?;
         layout.invalidate();
         layout.tj.linearize(model).map_err(ModelError::Evaluation)?;
         layout.tj.compute().map_err(ModelError::Evaluation)?;
-        Ok(layout.tj.dense())
+        let p = &layout.tj.pattern;
+        let (rows, cols): (Vec<usize>, Vec<usize>) = p.entries().unzip();
+        Ok(SparseTotals {
+            nrows: p.nrows(),
+            ncols: p.ncols(),
+            rows,
+            cols,
+            values: layout.tj.values.clone(),
+            n_solves: layout.tj.n_solves,
+        })
+    }
+
+    /// The problem as a (scaled) NLP of the nlp layer, for use with any [`dymos_nlp::NlpSolver`]
+    /// or for inspecting its functions and derivatives directly.
+    pub fn nlp(&mut self) -> Result<impl dymos_nlp::Nlp + '_, ModelError> {
+        nlp::ProblemNlp::new(self)
     }
 
     pub(crate) fn parts(&mut self) -> Result<(&mut Model, &mut Layout), ModelError> {
@@ -277,6 +303,23 @@ impl Problem {
             _ => Err(ModelError::NotSetUp),
         }
     }
+}
+
+/// A sparse total Jacobian in triplet form.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SparseTotals {
+    /// Number of rows (objective plus constraint entries).
+    pub nrows: usize,
+    /// Number of columns (design-variable entries).
+    pub ncols: usize,
+    /// Row of each nonzero.
+    pub rows: Vec<usize>,
+    /// Column of each nonzero.
+    pub cols: Vec<usize>,
+    /// Values (unscaled).
+    pub values: Vec<f64>,
+    /// Linear solves used.
+    pub n_solves: usize,
 }
 
 /// The source output of a (promoted) input name.

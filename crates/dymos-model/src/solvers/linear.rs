@@ -83,3 +83,47 @@ impl SparseLu {
         Ok(())
     }
 }
+
+/// The solver of `dR/du` used for total derivatives: block substitution when the matrix is
+/// block lower triangular in execution order (the usual case), else a global sparse LU.
+pub(crate) enum LinearSolver {
+    /// Block forward and back substitution.
+    Block(super::block::BlockTriangular),
+    /// Global sparse LU.
+    Lu(SparseLu),
+}
+
+impl LinearSolver {
+    /// Choose the solver for this pattern.
+    pub fn new(p: &dymos_sparse::Pattern) -> Self {
+        match super::block::BlockTriangular::new(p) {
+            Some(b) => LinearSolver::Block(b),
+            None => LinearSolver::Lu(SparseLu::new(
+                p.ncols(),
+                p.col_ptr().to_vec(),
+                p.row_idx().to_vec(),
+            )),
+        }
+    }
+    /// Factorize with these values.
+    pub fn factor(&mut self, values: &[f64]) -> Result<(), String> {
+        match self {
+            LinearSolver::Block(b) => b.factor(values),
+            LinearSolver::Lu(l) => l.factor(values),
+        }
+    }
+    /// Solve `A X = B`.
+    pub fn solve(&self, rhs: &mut [f64], k: usize) -> Result<(), String> {
+        match self {
+            LinearSolver::Block(b) => b.solve(rhs, k),
+            LinearSolver::Lu(l) => l.solve(rhs, k),
+        }
+    }
+    /// Solve `A^T X = B`.
+    pub fn solve_transpose(&self, rhs: &mut [f64], k: usize) -> Result<(), String> {
+        match self {
+            LinearSolver::Block(b) => b.solve_transpose(rhs, k),
+            LinearSolver::Lu(l) => l.solve_transpose(rhs, k),
+        }
+    }
+}

@@ -1,5 +1,6 @@
 //! Nonlinear solvers for coupled groups, and the sparse direct linear solver.
 
+mod block;
 pub(crate) mod linear;
 mod newton;
 mod nlbgs;

@@ -1,0 +1,349 @@
+//! Block-triangular solves of `dR/du`.
+//!
+//! Outputs are laid out in execution order, so for a model without coupling `dR/du` is
+//! lower triangular with a unit diagonal, and with coupled groups or implicit components it
+//! is block lower triangular with their strongly connected blocks on the diagonal. Forward
+//! and transposed substitution then cost one pass over the nonzeros, with a small dense LU
+//! per coupled block; no global factorization is needed.
+
+use crate::graph::order::tarjan;
+use dymos_sparse::Pattern;
+
+/// A diagonal block that is not the identity: its range and dense LU.
+struct DiagBlock {
+    start: usize,
+    len: usize,
+    /// Positions of the block's entries in the matrix values: (local row, local col, pos).
+    entries: Vec<(usize, usize, usize)>,
+    lu: Vec<f64>,
+    piv: Vec<usize>,
+}
+
+/// Block forward/back substitution for a block lower-triangular matrix.
+pub(crate) struct BlockTriangular {
+    n: usize,
+    col_ptr: Vec<usize>,
+    row_idx: Vec<usize>,
+    /// Block id of each row/column.
+    block_of: Vec<usize>,
+    /// Per block: `Some(k)` indexes `diag`; `None` is a unit diagonal singleton.
+    kind: Vec<Option<usize>>,
+    starts: Vec<usize>,
+    diag: Vec<DiagBlock>,
+    values: Vec<f64>,
+    /// Unit-diagonal singletons must really have a 1 on the diagonal: their positions.
+    unit_pos: Vec<Option<usize>>,
+}
+
+/// Blocks larger than this use the global sparse LU instead.
+const MAX_DENSE_BLOCK: usize = 400;
+
+impl BlockTriangular {
+    /// The block structure of `p`, or `None` if the matrix is not block lower triangular in
+    /// its given order (or a block is too large for a dense factorization).
+    pub fn new(p: &Pattern) -> Option<Self> {
+        let n = p.ncols();
+        let mut adj: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for j in 0..n {
+            for &i in p.col(j) {
+                if i != j {
+                    adj[j].push(i);
+                }
+            }
+        }
+        let scc = tarjan(&adj);
+        // Blocks must be contiguous and appear in increasing order.
+        let mut block_of = vec![0usize; n];
+        let mut starts = Vec::new();
+        let mut scc_block = std::collections::HashMap::new();
+        for k in 0..n {
+            if k == 0 || scc[k] != scc[k - 1] {
+                if scc_block.insert(scc[k], starts.len()).is_some() {
+                    return None;
+                }
+                starts.push(k);
+            }
+            block_of[k] = starts.len() - 1;
+        }
+        starts.push(n);
+        // Every off-diagonal-block entry must be below the diagonal.
+        for j in 0..n {
+            for &i in p.col(j) {
+                if block_of[i] < block_of[j] {
+                    return None;
+                }
+            }
+        }
+        let mut kind = vec![None; starts.len() - 1];
+        let mut diag = Vec::new();
+        let mut unit_pos = vec![None; starts.len() - 1];
+        for b in 0..starts.len() - 1 {
+            let (s, e) = (starts[b], starts[b + 1]);
+            let len = e - s;
+            if len > MAX_DENSE_BLOCK {
+                return None;
+            }
+            let mut entries = Vec::new();
+            for j in s..e {
+                for (k, &i) in p.col(j).iter().enumerate() {
+                    if (s..e).contains(&i) {
+                        entries.push((i - s, j - s, p.col_ptr()[j] + k));
+                    }
+                }
+            }
+            if len == 1 {
+                unit_pos[b] = entries.first().map(|e| e.2);
+            }
+            kind[b] = Some(diag.len());
+            diag.push(DiagBlock {
+                start: s,
+                len,
+                entries,
+                lu: vec![0.0; len * len],
+                piv: vec![0; len],
+            });
+        }
+        Some(BlockTriangular {
+            n,
+            col_ptr: p.col_ptr().to_vec(),
+            row_idx: p.row_idx().to_vec(),
+            block_of,
+            kind,
+            starts,
+            diag,
+            values: vec![0.0; p.nnz()],
+            unit_pos,
+        })
+    }
+
+    /// Take the values and factorize the diagonal blocks that are not the identity.
+    pub fn factor(&mut self, values: &[f64]) -> Result<(), String> {
+        if values.iter().any(|v| !v.is_finite()) {
+            return Err("the partial-derivative matrix has non-finite entries".into());
+        }
+        self.values.copy_from_slice(values);
+        for b in 0..self.kind.len() {
+            let Some(k) = self.kind[b] else { continue };
+            let blk = &mut self.diag[k];
+            if blk.len == 1 {
+                let d = self.unit_pos[b].map_or(0.0, |p| values[p]);
+                if d == 1.0 {
+                    self.kind[b] = None;
+                    continue;
+                }
+            }
+            let m = blk.len;
+            blk.lu.iter_mut().for_each(|v| *v = 0.0);
+            for &(r, c, pos) in &blk.entries {
+                blk.lu[r * m + c] += values[pos];
+            }
+            dense_lu(&mut blk.lu, &mut blk.piv, m).map_err(|_| {
+                format!(
+                    "the partial-derivative matrix is singular in the block of outputs {}..{}",
+                    blk.start,
+                    blk.start + m
+                )
+            })?;
+        }
+        Ok(())
+    }
+
+    /// Solve `A X = B` in place for `k` right-hand sides (column-major).
+    pub fn solve(&self, rhs: &mut [f64], k: usize) -> Result<(), String> {
+        for c in 0..k {
+            self.solve_one(&mut rhs[c * self.n..(c + 1) * self.n]);
+        }
+        finite(rhs)
+    }
+
+    /// Solve `A^T X = B` in place.
+    pub fn solve_transpose(&self, rhs: &mut [f64], k: usize) -> Result<(), String> {
+        for c in 0..k {
+            self.solve_one_t(&mut rhs[c * self.n..(c + 1) * self.n]);
+        }
+        finite(rhs)
+    }
+
+    fn solve_one(&self, x: &mut [f64]) {
+        for b in 0..self.kind.len() {
+            let (s, e) = (self.starts[b], self.starts[b + 1]);
+            if let Some(k) = self.kind[b] {
+                let blk = &self.diag[k];
+                dense_solve(&blk.lu, &blk.piv, blk.len, &mut x[s..e], false);
+            }
+            for j in s..e {
+                let xj = x[j];
+                if xj == 0.0 {
+                    continue;
+                }
+                for p in self.col_ptr[j]..self.col_ptr[j + 1] {
+                    let i = self.row_idx[p];
+                    if self.block_of[i] != b {
+                        x[i] -= self.values[p] * xj;
+                    }
+                }
+            }
+        }
+    }
+
+    fn solve_one_t(&self, y: &mut [f64]) {
+        for b in (0..self.kind.len()).rev() {
+            let (s, e) = (self.starts[b], self.starts[b + 1]);
+            for j in s..e {
+                let mut acc = y[j];
+                for p in self.col_ptr[j]..self.col_ptr[j + 1] {
+                    let i = self.row_idx[p];
+                    if self.block_of[i] != b {
+                        acc -= self.values[p] * y[i];
+                    }
+                }
+                y[j] = acc;
+            }
+            if let Some(k) = self.kind[b] {
+                let blk = &self.diag[k];
+                dense_solve(&blk.lu, &blk.piv, blk.len, &mut y[s..e], true);
+            }
+        }
+    }
+}
+
+fn finite(v: &[f64]) -> Result<(), String> {
+    if v.iter().all(|x| x.is_finite()) {
+        Ok(())
+    } else {
+        Err("linear solve produced non-finite values (singular partial-derivative matrix)".into())
+    }
+}
+
+/// In-place LU with partial pivoting of a row-major `m x m` matrix.
+fn dense_lu(a: &mut [f64], piv: &mut [usize], m: usize) -> Result<(), ()> {
+    for k in 0..m {
+        let (mut p, mut best) = (k, a[k * m + k].abs());
+        for i in k + 1..m {
+            if a[i * m + k].abs() > best {
+                best = a[i * m + k].abs();
+                p = i;
+            }
+        }
+        if best == 0.0 || !best.is_finite() {
+            return Err(());
+        }
+        piv[k] = p;
+        if p != k {
+            for c in 0..m {
+                a.swap(k * m + c, p * m + c);
+            }
+        }
+        let d = a[k * m + k];
+        for i in k + 1..m {
+            let l = a[i * m + k] / d;
+            a[i * m + k] = l;
+            if l != 0.0 {
+                for c in k + 1..m {
+                    a[i * m + c] -= l * a[k * m + c];
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Solve with the factors of [`dense_lu`]: `A x = b`, or `A^T x = b` when `transpose`.
+fn dense_solve(lu: &[f64], piv: &[usize], m: usize, x: &mut [f64], transpose: bool) {
+    if !transpose {
+        for k in 0..m {
+            x.swap(k, piv[k]);
+        }
+        for i in 0..m {
+            let mut s = x[i];
+            for c in 0..i {
+                s -= lu[i * m + c] * x[c];
+            }
+            x[i] = s;
+        }
+        for i in (0..m).rev() {
+            let mut s = x[i];
+            for c in i + 1..m {
+                s -= lu[i * m + c] * x[c];
+            }
+            x[i] = s / lu[i * m + i];
+        }
+    } else {
+        // (P^T L U)^T = U^T L^T P: solve U^T z = b, L^T w = z, x = P^T w.
+        for i in 0..m {
+            let mut s = x[i];
+            for r in 0..i {
+                s -= lu[r * m + i] * x[r];
+            }
+            x[i] = s / lu[i * m + i];
+        }
+        for i in (0..m).rev() {
+            let mut s = x[i];
+            for r in i + 1..m {
+                s -= lu[r * m + i] * x[r];
+            }
+            x[i] = s;
+        }
+        for k in (0..m).rev() {
+            x.swap(k, piv[k]);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn coupled_block_and_transpose() {
+        // [1 0 0 0; 2 3 1 0; 0 1 4 0; 5 0 6 1]: a 2x2 coupled block in the middle.
+        let entries = [
+            (0, 0, 1.0),
+            (1, 0, 2.0),
+            (1, 1, 3.0),
+            (1, 2, 1.0),
+            (2, 1, 1.0),
+            (2, 2, 4.0),
+            (3, 0, 5.0),
+            (3, 2, 6.0),
+            (3, 3, 1.0),
+        ];
+        let p = Pattern::new(4, 4, entries.iter().map(|e| (e.0, e.1))).unwrap();
+        let mut vals = vec![0.0; p.nnz()];
+        for e in &entries {
+            vals[p.position(e.0, e.1).unwrap()] = e.2;
+        }
+        let mut bt = BlockTriangular::new(&p).unwrap();
+        bt.factor(&vals).unwrap();
+        let dense = |x: &[f64], t: bool| -> Vec<f64> {
+            let mut y = vec![0.0; 4];
+            for e in &entries {
+                if t {
+                    y[e.1] += e.2 * x[e.0]
+                } else {
+                    y[e.0] += e.2 * x[e.1]
+                }
+            }
+            y
+        };
+        let x_true = [1.0, -2.0, 0.5, 3.0];
+        for t in [false, true] {
+            let mut b = dense(&x_true, t);
+            if t {
+                bt.solve_transpose(&mut b, 1).unwrap()
+            } else {
+                bt.solve(&mut b, 1).unwrap()
+            }
+            for k in 0..4 {
+                assert!((b[k] - x_true[k]).abs() < 1e-14, "{t}: {b:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn upper_entries_outside_blocks_are_rejected() {
+        let p = Pattern::new(2, 2, [(0, 0), (0, 1), (1, 1)]).unwrap();
+        // 0 -> 1 only from above: not lower triangular and not one block.
+        assert!(BlockTriangular::new(&p).is_none());
+    }
+}
