@@ -21,7 +21,12 @@ impl VarLayout {
     }
     /// Index of a variable by name.
     pub fn index_of(&self, name: &str) -> Option<usize> {
-        self.names.iter().position(|n| n == name)
+        // Hot in per-node functions: reject on length and first byte before comparing.
+        let b = name.as_bytes();
+        self.names.iter().position(|n| {
+            let a = n.as_bytes();
+            a.len() == b.len() && a.first() == b.first() && a == b
+        })
     }
     /// Range of a variable in the flat vector.
     pub fn range(&self, k: usize) -> std::ops::Range<usize> {
