@@ -105,12 +105,29 @@
 //! # Benchmark
 //!
 //! `cargo bench -p dymos-nlp --bench backends` (add `--features ipopt` for IPOPT), release
-//! build, 2-core machine; median wall time of the whole `solve` call, iterations, and the
-//! ratio to the fastest backend in the same row. The banded problem is
+//! build; median wall time of the whole `solve` call, iterations, and the ratio to the
+//! fastest backend in the same row. The banded problem is
 //! [`test_problems::Brachistochrone`] (trapezoidal collocation), all runs with `tol = 1e-8`
 //! and the exact Hessian.
 //!
-//! BENCH_TABLE_PLACEHOLDER
+//! | problem | n | pounce | ripopt | ipopt |
+//! |---|---:|---|---|---|
+//! | HS071 | 4 | 8 it, 2.2 ms (18.0) | 8 it, 0.12 ms (**1.00**) | 8 it, 7.5 ms (62.3) |
+//! | brachistochrone N=249 | 1001 | 15 it, 0.031 s (**1.00**) | 15 it, 0.063 s (2.06) | 15 it, 0.059 s (1.93) |
+//! | brachistochrone N=2499 | 10001 | 20 it, 0.59 s (**1.00**) | 20 it, 1.38 s (2.35) | 20 it, 0.61 s (1.04) |
+//! | brachistochrone N=24999 | 100001 | 104 it, 72.5 s (3.06) | 32 it, 23.7 s (**1.00**) | 102 it, 38.9 s (1.64) |
+//! | same, `mu_strategy = adaptive`, N=249 | 1001 | 10 it, 0.025 s (**1.00**) | 10 it, 0.064 s (2.56) | 10 it, 0.028 s (1.11) |
+//! | same, adaptive, N=2499 | 10001 | 10 it, 0.30 s (1.38) | 10 it, 1.45 s (6.76) | 10 it, 0.21 s (**1.00**) |
+//! | same, adaptive, N=24999 | 100001 | 10 it, 6.5 s (1.42) | 10 it, 24.1 s (5.23) | 10 it, 4.6 s (**1.00**) |
+//!
+//! (ratio to the fastest in the row in parentheses; 2-core machine shared with other
+//! builds, so read ratios rather than seconds; full tables and discussion in
+//! `BENCH_NOTES.md`.) pounce is the default: it is the faster pure-Rust backend at 1e3-1e4
+//! variables with the default settings and at every size with `mu_strategy = adaptive`, it
+//! takes the same iterates as IPOPT, and it reports infeasibility where ripopt does not. With
+//! IPOPT's default monotone barrier update it needs ~100 iterations at 1e5 variables, where
+//! ripopt is 3x faster; `mu_strategy = adaptive` (10 iterations for every backend, 11x faster
+//! for pounce at 1e5) is the better fix.
 //!
 //! The [`test_problems`] module holds the reference problems used by the tests and the
 //! benchmark (Hock–Schittkowski 35, 40, 65, 71, 76, an infeasible problem, a problem with

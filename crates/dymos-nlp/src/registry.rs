@@ -4,12 +4,12 @@ use crate::{Nlp, NlpError, NlpSettings, NlpSolution, NlpSolver};
 
 /// The name of the default backend (used when nothing else is asked for), chosen from
 /// the benchmark in `BENCH_NOTES.md` (also in the crate docs): pounce-rs. On the banded
-/// collocation problem it is 1.7-2.5x faster than ripopt at 1e3-1e4 variables with the
-/// default settings and 1.7-3x faster at every size with `mu_strategy = adaptive`; it
+/// collocation problem it is 2.1-2.4x faster than ripopt at 1e3-1e4 variables with the
+/// default settings and 2.6-4.9x faster at every size with `mu_strategy = adaptive`; it
 /// takes IPOPT's iterates (same iteration counts as system IPOPT), and it reports
 /// infeasibility where ripopt 0.8.2 runs to the iteration limit. Its weak spot is IPOPT's
 /// own: with the default monotone barrier update it needs ~100 iterations at 1e5
-/// variables (ripopt: 32), so ripopt is 3.3x faster there unless `mu_strategy = adaptive`
+/// variables (ripopt: 32), so ripopt is 3.1x faster there unless `mu_strategy = adaptive`
 /// is set.
 ///
 /// When the default backend's feature is off, [`default_solver`] falls back to the

@@ -4,7 +4,7 @@
 //! |---|---|---|
 //! | [`PounceSolver`] (`"pounce"`) | `pounce` (default) | pounce-rs 0.14, a pure-Rust port of IPOPT (EPL-2.0) |
 //! | [`RipoptSolver`] (`"ripopt"`) | `ripopt` (default) | ripopt 0.8.2, a pure-Rust IPOPT-like interior-point solver (EPL-2.0) |
-//! | [`IpoptSolver`] (`"ipopt"`) | `ipopt` | system IPOPT (3.11+) through its C interface |
+//! | `IpoptSolver` (`"ipopt"`) | `ipopt` | system IPOPT (3.11+) through its C interface |
 //!
 //! Every backend runs the same checks first (see [`crate::NlpSolver::solve`]), turns
 //! [`crate::EvalError`]s and non-finite values into failed evaluations, catches panics,

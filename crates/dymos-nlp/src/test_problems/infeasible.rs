@@ -13,8 +13,13 @@ use crate::{EvalError, Nlp};
 ///
 /// The closest the disk comes to the line is `x + y = sqrt(2)`, so no point is feasible.
 /// An interior-point solver ends in its restoration phase at a minimizer of the
-/// infeasibility and reports [`crate::Status::Infeasible`] (or another non-success
-/// status: every backend must end with `!status.is_success()`).
+/// infeasibility, here (1/sqrt 2, 1/sqrt 2), and reports [`crate::Status::Infeasible`]
+/// (or another non-success status: every backend must end with `!status.is_success()`).
+///
+/// Observed: pounce and system IPOPT report `Infeasible` at that point after about 11
+/// iterations. ripopt 0.8.2's restoration phase returns "success" without reducing the
+/// violation (1.59), so it runs to the iteration limit ([`crate::Status::IterationLimit`],
+/// 500 iterations, still at that point).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct InfeasibleDisk;
 
