@@ -1,0 +1,223 @@
+//! What `dymos run` prints: the iteration log, the summary table, the JSON summary.
+
+use dymos_nlp::IterationStats;
+use dymos_problems::RunSummary;
+use serde_json::{Map, Value, json};
+use std::io::Write;
+
+/// Where human-readable output goes: stdout, or stderr when stdout carries JSON.
+#[derive(Debug, Clone, Copy)]
+pub struct Out {
+    to_stderr: bool,
+}
+
+impl Out {
+    /// Human output on stderr when `json_stdout`, else on stdout.
+    pub fn new(json_stdout: bool) -> Self {
+        Out {
+            to_stderr: json_stdout,
+        }
+    }
+
+    /// Write `text` (lines end with `\n`). Output errors (a closed pipe) are ignored.
+    pub fn write(&self, text: &str) {
+        let _ = if self.to_stderr {
+            std::io::stderr().lock().write_all(text.as_bytes())
+        } else {
+            std::io::stdout().lock().write_all(text.as_bytes())
+        };
+    }
+}
+
+/// `v` in IPOPT's scientific style with `prec` digits after the point: `1.7014017e+01`.
+pub fn sci(v: f64, prec: usize) -> String {
+    if !v.is_finite() {
+        return format!("{v}");
+    }
+    let s = format!("{v:.prec$e}");
+    match s.split_once('e') {
+        Some((mantissa, exp)) => {
+            let e: i32 = exp.parse().unwrap_or(0);
+            let sign = if e < 0 { '-' } else { '+' };
+            format!("{mantissa}e{sign}{:02}", e.abs())
+        }
+        None => s,
+    }
+}
+
+/// A value for the summary: fixed point when of moderate size, else scientific.
+pub fn num(v: f64) -> String {
+    let a = v.abs();
+    if a == 0.0 || (1e-4..1e7).contains(&a) {
+        format!("{v:.10}")
+    } else {
+        sci(v, 10)
+    }
+}
+
+/// The header of the iteration log.
+pub fn history_header() -> String {
+    format!(
+        "{:>5} {:>15} {:>10} {:>10} {:>6} {:>10} {:>10}\n",
+        "iter", "objective", "inf_pr", "inf_du", "lg(mu)", "alpha_pr", "elapsed_s"
+    )
+}
+
+/// One line of the iteration log.
+pub fn history_line(s: &IterationStats) -> String {
+    let lg_mu = if s.mu > 0.0 {
+        format!("{:.1}", s.mu.log10())
+    } else {
+        "-".to_string()
+    };
+    format!(
+        "{:>5} {:>15} {:>10} {:>10} {:>6} {:>10} {:>10.4}\n",
+        s.iter,
+        sci(s.objective, 8),
+        sci(s.inf_pr, 2),
+        sci(s.inf_du, 2),
+        lg_mu,
+        sci(s.alpha_pr, 2),
+        s.elapsed_s
+    )
+}
+
+/// The whole iteration log (nothing when the backend reported no iterations).
+pub fn print_history(out: &Out, history: &[IterationStats]) {
+    if history.is_empty() {
+        return;
+    }
+    let mut text = history_header();
+    for s in history {
+        text += &history_line(s);
+    }
+    text.push('\n');
+    out.write(&text);
+}
+
+/// The summary table; `verbose` adds the total-derivative statistics.
+pub fn print_table(out: &Out, s: &RunSummary, verbose: bool) {
+    let t = &s.time;
+    let mut rows: Vec<(String, String)> = vec![
+        ("problem".into(), s.problem.clone()),
+        ("status".into(), s.status.as_str().into()),
+        ("objective".into(), num(s.objective)),
+        ("iterations".into(), s.iterations.to_string()),
+        ("variables".into(), s.n_vars.to_string()),
+        ("constraints".into(), s.n_cons.to_string()),
+        (
+            "colors".into(),
+            format!("{} fwd, {} rev", s.colors.0, s.colors.1),
+        ),
+        ("derivatives".into(), s.deriv_mode.as_str().into()),
+        ("hessian".into(), s.hessian.clone()),
+        ("solver".into(), s.solver.clone()),
+        (
+            "time (s)".into(),
+            format!(
+                "setup {:.4}, coloring {:.4}, solve {:.4}, total {:.4}",
+                t.setup, t.coloring, t.solve, t.total
+            ),
+        ),
+    ];
+    if verbose {
+        rows.push((
+            "totals".into(),
+            format!("{} evaluations, {:.4} s", s.n_totals, s.totals_s),
+        ));
+    }
+    let mut text = String::new();
+    for (k, v) in &rows {
+        text += &format!("{k:<13} {v}\n");
+    }
+    if !s.values.is_empty() {
+        text += "values\n";
+        let w = s
+            .values
+            .iter()
+            .map(|(n, _)| n.len())
+            .max()
+            .unwrap_or(0)
+            .max(11);
+        for (name, v) in &s.values {
+            text += &format!("  {name:<w$} {:>18}\n", num(*v));
+        }
+    }
+    out.write(&text);
+}
+
+/// The one-line result of `--quiet`.
+pub fn print_one_line(out: &Out, s: &RunSummary) {
+    out.write(&format!(
+        "{}: {}, objective {}, {} iterations, {:.3} s\n",
+        s.problem,
+        s.status.as_str(),
+        num(s.objective),
+        s.iterations,
+        s.time.total
+    ));
+}
+
+/// The JSON summary. Keys: `problem`, `status`, `objective`, `iterations`, `n_vars`,
+/// `n_cons`, `colors {fwd, rev}`, `time_s {setup, coloring, solve, total}`, `solver`,
+/// `derivatives`, `hessian`, `values {name: number}`, `totals {evaluations, time_s}`.
+/// Non-finite numbers become `null`.
+pub fn to_json(s: &RunSummary) -> Value {
+    let values: Map<String, Value> = s
+        .values
+        .iter()
+        .map(|(n, v)| (n.clone(), json!(v)))
+        .collect();
+    json!({
+        "problem": s.problem,
+        "status": s.status.as_str(),
+        "objective": s.objective,
+        "iterations": s.iterations,
+        "n_vars": s.n_vars,
+        "n_cons": s.n_cons,
+        "colors": { "fwd": s.colors.0, "rev": s.colors.1 },
+        "time_s": {
+            "setup": s.time.setup,
+            "coloring": s.time.coloring,
+            "solve": s.time.solve,
+            "total": s.time.total,
+        },
+        "solver": s.solver,
+        "derivatives": s.deriv_mode.as_str(),
+        "hessian": s.hessian,
+        "values": values,
+        "totals": { "evaluations": s.n_totals, "time_s": s.totals_s },
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn log_line_has_seven_columns() {
+        let s = IterationStats {
+            iter: 3,
+            objective: 17.0,
+            inf_pr: 1e-3,
+            inf_du: 2e-4,
+            mu: 1e-2,
+            alpha_pr: 1.0,
+            elapsed_s: 0.5,
+        };
+        let line = history_line(&s);
+        assert_eq!(line.split_whitespace().count(), 7);
+        assert!(line.contains("-2.0"));
+        assert!(line.contains("1.70000000e+01") && line.contains("2.00e-04"));
+    }
+
+    #[test]
+    fn numbers_format() {
+        assert_eq!(sci(17.0140173, 7), "1.7014017e+01");
+        assert_eq!(sci(0.0, 2), "0.00e+00");
+        assert_eq!(sci(-1.5e-12, 2), "-1.50e-12");
+        assert_eq!(num(3.5), "3.5000000000");
+        assert_eq!(num(2.5e-9), "2.5000000000e-09");
+        assert_eq!(history_header().split_whitespace().count(), 7);
+    }
+}

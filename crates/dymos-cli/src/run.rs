@@ -1,0 +1,145 @@
+//! The commands: `list`, `run` and `solvers`.
+
+use crate::cli::{Hessian, RunArgs};
+use crate::output::{self, Out};
+use anyhow::{Context, Result, bail};
+use dymos_nlp::{HessianMode, NlpSettings};
+use dymos_problems::{BuiltinProblem, ProblemError, RunOptions};
+use std::io::Write;
+
+/// How a command ended, as the process exit code.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Outcome {
+    /// Done (for `run`: the solve converged).
+    Success,
+    /// `run` solved without converging (iteration limit, infeasible, ...).
+    NotConverged,
+}
+
+/// `dymos list`: every built-in problem with its description and options.
+pub fn list() -> Result<Outcome> {
+    let mut out = std::io::stdout().lock();
+    for p in dymos_problems::all() {
+        writeln!(out, "{}\n    {}", p.name(), p.description())?;
+        for (name, help) in p.options() {
+            writeln!(out, "    --{:<20} {help}", format!("{name} <VALUE>"))?;
+        }
+    }
+    Ok(Outcome::Success)
+}
+
+/// `dymos solvers`: the compiled-in backends, the default marked.
+pub fn solvers() -> Result<Outcome> {
+    let mut out = std::io::stdout().lock();
+    let default = dymos_nlp::default_solver();
+    let names = dymos_nlp::available_solvers();
+    if names.is_empty() {
+        writeln!(
+            out,
+            "no solver backend compiled in (enable the ripopt, pounce or ipopt feature)"
+        )?;
+        return Ok(Outcome::Success);
+    }
+    for n in names {
+        let mark = if n == default.name() {
+            "  (default)"
+        } else {
+            ""
+        };
+        writeln!(out, "{n}{mark}")?;
+    }
+    Ok(Outcome::Success)
+}
+
+/// `dymos run`: validate the arguments, solve, print the log and summary, write JSON.
+pub fn run(args: RunArgs) -> Result<Outcome> {
+    let problem = dymos_problems::by_name(&args.problem)?;
+    check_options(problem, &args)?;
+    // Resolve the solver up front, so a bad name is reported before any work.
+    dymos_nlp::solver_by_name(&args.solver)?;
+    if !(args.tol.is_finite() && args.tol > 0.0) {
+        bail!("--tol must be a positive number, got {}", args.tol);
+    }
+    let json_stdout = args.json.as_deref().is_some_and(|p| p.as_os_str() == "-");
+    let out = Out::new(json_stdout);
+    let opts = RunOptions {
+        solver: args.solver.clone(),
+        deriv_mode: args.derivatives.mode(),
+        settings: NlpSettings {
+            tol: args.tol,
+            max_iter: args.max_iter,
+            print_level: if args.verbose { 5 } else { 0 },
+            hessian: match args.hessian {
+                Hessian::Exact => HessianMode::Exact,
+                Hessian::Lbfgs => HessianMode::LimitedMemory,
+            },
+            ..NlpSettings::default()
+        },
+        extra: args.extra.clone(),
+    };
+    let summary = {
+        // Whatever a backend prints itself (IPOPT's banner, a verbose log) must not reach a
+        // JSON stdout.
+        let _guard = json_stdout.then(crate::redirect::StdoutToStderr::new);
+        problem.run(&opts).map_err(|e| explain(problem, e))?
+    };
+    if args.quiet {
+        output::print_one_line(&out, &summary);
+    } else {
+        // With --verbose the backend has already printed its own log, live.
+        if !args.verbose {
+            output::print_history(&out, &summary.history);
+        }
+        output::print_table(&out, &summary, args.verbose);
+    }
+    let json = output::to_json(&summary);
+    match args.json.as_deref() {
+        None => {}
+        Some(p) if p.as_os_str() == "-" => {
+            let mut stdout = std::io::stdout().lock();
+            serde_json::to_writer_pretty(&mut stdout, &json)?;
+            writeln!(stdout)?;
+        }
+        Some(p) => {
+            let text = serde_json::to_string_pretty(&json)? + "\n";
+            std::fs::write(p, text).with_context(|| format!("writing {}", p.display()))?;
+        }
+    }
+    Ok(if summary.status.is_success() {
+        Outcome::Success
+    } else {
+        Outcome::NotConverged
+    })
+}
+
+/// Reject problem options the problem does not declare, naming the ones it does.
+fn check_options(problem: &dyn BuiltinProblem, args: &RunArgs) -> Result<()> {
+    let known = problem.options();
+    for key in args.extra.keys() {
+        if known.iter().any(|(n, _)| n == key) {
+            continue;
+        }
+        let valid = if known.is_empty() {
+            format!("problem '{}' has no options", problem.name())
+        } else {
+            let list: Vec<String> = known.iter().map(|(n, h)| format!("--{n} ({h})")).collect();
+            format!("valid options of '{}': {}", problem.name(), list.join(", "))
+        };
+        let general = crate::cli::run_flags().join(", ");
+        bail!(
+            "unknown option '--{key}' for problem '{}'; {valid} (general options: {general})",
+            problem.name()
+        );
+    }
+    Ok(())
+}
+
+/// A problem error, with the option's help added when a value was rejected.
+fn explain(problem: &dyn BuiltinProblem, e: ProblemError) -> anyhow::Error {
+    if let ProblemError::BadOption { option, .. } = &e
+        && let Some((_, help)) = problem.options().iter().find(|(n, _)| n == option)
+    {
+        return anyhow::anyhow!("{e} (--{option}: {help})");
+    }
+    e.into()
+}
