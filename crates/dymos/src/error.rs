@@ -1,0 +1,114 @@
+//! Errors raised while building collocation grids.
+
+use thiserror::Error;
+
+/// Everything that can go wrong when building nodes, interpolation matrices or segment grids.
+///
+/// Every message names the offending input and says how to fix it.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum GridError {
+    /// A phase needs at least one segment.
+    #[error("num_segments is 0: a grid needs at least one segment; pass num_segments >= 1")]
+    ZeroSegments,
+
+    /// A Gauss-Lobatto segment order must be odd (so discretization and collocation nodes alternate).
+    #[error(
+        "segment {segment} has Gauss-Lobatto order {order}, which is even: Gauss-Lobatto orders must be odd and >= 3 (e.g. 3, 5, 7); use {suggestion}"
+    )]
+    EvenGaussLobattoOrder {
+        /// Index of the offending segment.
+        segment: usize,
+        /// The order that was given.
+        order: usize,
+        /// The nearest valid odd order (`order + 1`).
+        suggestion: usize,
+    },
+
+    /// A segment order is below the minimum of its transcription (3 for Gauss-Lobatto, 1 for Radau).
+    #[error(
+        "segment {segment} has {transcription} order {order}, below the minimum {min}; use an order >= {min}"
+    )]
+    OrderTooLow {
+        /// Index of the offending segment.
+        segment: usize,
+        /// The order that was given.
+        order: usize,
+        /// The smallest allowed order.
+        min: usize,
+        /// Name of the transcription (`"Gauss-Lobatto"` or `"Radau"`).
+        transcription: &'static str,
+    },
+
+    /// One order per segment was requested but the vector length does not match.
+    #[error(
+        "{found} segment orders were given for {expected} segments; give one order for all segments or exactly one per segment"
+    )]
+    OrdersLength {
+        /// The number of segments.
+        expected: usize,
+        /// The number of orders given.
+        found: usize,
+    },
+
+    /// The segment ends vector must hold `num_segments + 1` values.
+    #[error(
+        "{found} segment ends were given for {segments} segments; give num_segments + 1 = {expected} ends from -1 to 1"
+    )]
+    SegmentEndsLength {
+        /// The number of segments.
+        segments: usize,
+        /// `segments + 1`.
+        expected: usize,
+        /// The number of ends given.
+        found: usize,
+    },
+
+    /// The segment ends must start at -1 and finish at +1 exactly.
+    #[error(
+        "segment ends run from {first} to {last}: they must span the phase exactly, starting at -1 and ending at 1"
+    )]
+    SegmentEndsNotSpanning {
+        /// The first end given.
+        first: f64,
+        /// The last end given.
+        last: f64,
+    },
+
+    /// The segment ends must be finite and strictly increasing.
+    #[error(
+        "segment ends are not strictly increasing at index {index} ({previous} then {next}): every segment must have positive length"
+    )]
+    SegmentEndsNotIncreasing {
+        /// Index of the second of the two offending ends.
+        index: usize,
+        /// The end at `index - 1`.
+        previous: f64,
+        /// The end at `index`.
+        next: f64,
+    },
+
+    /// A node family was asked for fewer nodes than it supports.
+    #[error("{family} needs at least {min} nodes but {n} were requested; request n >= {min}")]
+    TooFewNodes {
+        /// `"Legendre-Gauss-Lobatto"`, `"Legendre-Gauss-Radau"`, `"Lagrange"` or `"Hermite"`.
+        family: &'static str,
+        /// The number requested.
+        n: usize,
+        /// The smallest supported number.
+        min: usize,
+    },
+
+    /// Interpolation nodes must be distinct and finite.
+    #[error(
+        "interpolation nodes {i} and {j} coincide ({value}) or are not finite: Lagrange and Hermite interpolation need distinct, finite nodes"
+    )]
+    DuplicateNodes {
+        /// Index of the first node.
+        i: usize,
+        /// Index of the second node.
+        j: usize,
+        /// The offending value.
+        value: f64,
+    },
+}

@@ -1,0 +1,28 @@
+//! Collocation grids: node families, interpolation matrices and segment layouts.
+//!
+//! | file | concept |
+//! |---|---|
+//! | `legendre` | Legendre polynomials and derivatives |
+//! | `lgl`, `lgr` | Legendre-Gauss-Lobatto and Legendre-Gauss-Radau nodes and weights |
+//! | `lagrange` | Lagrange interpolation and differentiation matrices |
+//! | `hermite` | Hermite matrices of the Gauss-Lobatto transcription |
+//! | `segments` | the segment layout of a phase and its input maps |
+
+mod hermite;
+mod lagrange;
+mod legendre;
+mod lgl;
+mod lgr;
+mod matrix;
+mod newton;
+mod quadrature;
+mod segments;
+
+pub use hermite::HermiteMatrices;
+pub use lagrange::{barycentric_weights, differentiation_matrix, interpolation_matrix};
+pub use legendre::{LegendreEval, legendre, legendre_eval};
+pub use lgl::lgl;
+pub use lgr::lgr;
+pub use matrix::Matrix;
+pub use quadrature::Quadrature;
+pub use segments::{GridData, GridSpec, SegmentOrders, Transcription};
