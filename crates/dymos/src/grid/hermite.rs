@@ -1,22 +1,7 @@
 //! Hermite interpolation and differentiation matrices of the Gauss-Lobatto transcription
 //! (eqs. 2-3 of the Dymos paper).
 //!
-//! Given $m$ distinct discretization nodes $\tau_j$ in segment tau space, the Hermite
-//! interpolant of degree $2m-1$ matches values $x_j$ and $\tau$-derivatives $x'_j$ at every node:
-//! $p(\tau) = \sum_j h_j(\tau)\,x_j + g_j(\tau)\,x'_j$ with
-//! $h_j = [1 - 2\ell_j'(\tau_j)(\tau - \tau_j)]\,\ell_j^2$ and $g_j = (\tau - \tau_j)\,\ell_j^2$.
-//! Evaluating $p$ and $p'$ at the collocation points gives four matrices:
-//! $$x_c = A_i\,x_d + B_i\,x'_d, \qquad x'_c = A_d\,x_d + B_d\,x'_d,$$
-//! exact for polynomials of degree $\le 2m-1$.
-//!
-//! # Scaling to time
-//! All derivatives here are with respect to the segment's $\tau \in [-1, 1]$. A segment of
-//! duration $\Delta t_{seg}$ has $dt/d\tau = \Delta t_{seg}/2$, so with the ODE rates
-//! $f = dx/dt$, $x' = (\Delta t_{seg}/2) f$ and the paper's equations read
-//! $$x_c = A_i\,x_d + \frac{\Delta t_{seg}}{2} B_i f_d, \qquad
-//!   \frac{dx}{dt}\Big|_c = \frac{2}{\Delta t_{seg}} A_d\,x_d + B_d f_d,$$
-//! and the defect (eq. 5) in segment tau space is
-//! $\Delta = A_d\,x_d + \frac{\Delta t_{seg}}{2} B_d f_d - \frac{\Delta t_{seg}}{2} f_c$.
+//! See [`HermiteMatrices`] for the construction and the scaling convention.
 
 use super::lagrange::{differentiation_matrix, interpolation_matrix};
 use super::lgl::lgl;
@@ -26,7 +11,22 @@ use crate::error::GridError;
 /// The Hermite matrices $A_i, B_i, A_d, B_d$ from discretization nodes to evaluation points,
 /// each with one row per point and one column per discretization node.
 ///
-/// See the [module docs](self) for the exact convention and the scaling by $\Delta t_{seg}/2$.
+/// Given $m$ distinct discretization nodes $\tau_j$ in segment tau space, the Hermite
+/// interpolant of degree $2m-1$ matches values $x_j$ and $\tau$-derivatives $x'_j$ at every node:
+/// $p(\tau) = \sum_j h_j(\tau)\,x_j + g_j(\tau)\,x'_j$ with
+/// $h_j = [1 - 2\ell_j'(\tau_j)(\tau - \tau_j)]\,\ell_j^2$ and $g_j = (\tau - \tau_j)\,\ell_j^2$.
+/// Evaluating $p$ and $p'$ at the collocation points gives four matrices:
+/// $$x_c = A_i\,x_d + B_i\,x'_d, \qquad x'_c = A_d\,x_d + B_d\,x'_d,$$
+/// exact for polynomials of degree $\le 2m-1$.
+///
+/// # Scaling to time
+/// All derivatives here are with respect to the segment's $\tau \in [-1, 1]$. A segment of
+/// duration $\Delta t_{seg}$ has $dt/d\tau = \Delta t_{seg}/2$, so with the ODE rates
+/// $f = dx/dt$, $x' = (\Delta t_{seg}/2) f$ and the paper's equations read
+/// $$x_c = A_i\,x_d + \frac{\Delta t_{seg}}{2} B_i f_d, \qquad
+///   \frac{dx}{dt}\Big|_c = \frac{2}{\Delta t_{seg}} A_d\,x_d + B_d f_d,$$
+/// and the defect (eq. 5) in segment tau space is
+/// $\Delta = A_d\,x_d + \frac{\Delta t_{seg}}{2} B_d f_d - \frac{\Delta t_{seg}}{2} f_c$.
 #[derive(Debug, Clone, PartialEq)]
 pub struct HermiteMatrices {
     /// Values at the points from values at the nodes.
@@ -100,7 +100,7 @@ impl HermiteMatrices {
     /// assert_eq!((h.a_i.nrows(), h.a_i.ncols()), (2, 3)); // 2 collocation, 3 discretization
     /// ```
     pub fn gauss_lobatto(order: usize) -> Result<Self, GridError> {
-        super::segments::validate_order(super::segments::Transcription::GaussLobatto, 0, order)?;
+        super::spec::validate_order(super::spec::Transcription::GaussLobatto, 0, order)?;
         let nodes = lgl(order)?.nodes;
         let disc: Vec<f64> = nodes.iter().copied().step_by(2).collect();
         let col: Vec<f64> = nodes.iter().copied().skip(1).step_by(2).collect();

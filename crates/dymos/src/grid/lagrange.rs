@@ -40,7 +40,11 @@ pub fn barycentric_weights(x: &[f64]) -> Result<Vec<f64>, GridError> {
 }
 
 /// The interpolation matrix $L_{ij} = \ell_j(y_i)$ from nodes `x` to points `y`
-/// (`y.len()` rows, `x.len()` columns).
+/// (`y.len()` rows, `x.len()` columns), with $\ell_j(t) = \prod_{k \ne j} \frac{t - x_k}{x_j - x_k}$.
+///
+/// For any polynomial $p$ of degree $\le n - 1$ ($n$ = `x.len()`), $p(y) = L\,p(x)$. Rows use
+/// the barycentric form $\ell_j(t) = \dfrac{w_j/(t - x_j)}{\sum_k w_k/(t - x_k)}$; a point that
+/// coincides with a node (to a few ulps) gets the unit row.
 ///
 /// # Errors
 /// As [`barycentric_weights`].
@@ -73,6 +77,11 @@ pub fn interpolation_matrix(x: &[f64], y: &[f64]) -> Result<Matrix, GridError> {
 
 /// The differentiation matrix $D_{ij} = \ell_j'(y_i)$ from nodes `x` to points `y`
 /// (`y.len()` rows, `x.len()` columns); pass `y = x` for the square nodal matrix.
+///
+/// For any polynomial $p$ of degree $\le n - 1$, $p'(y) = D\,p(x)$. At a node $x_k$:
+/// $D_{kj} = \dfrac{w_j/w_k}{x_k - x_j}$ ($j \ne k$), $D_{kk} = -\sum_{j \ne k} D_{kj}$;
+/// elsewhere $\ell_j'(t) = \ell_j(t) \sum_{k \ne j} 1/(t - x_k)$. The Radau transcription uses
+/// it as $x'_a = \frac{2}{\Delta t_{seg}} D\,x_a$ (paper eq. 7) with `x` the LGR nodes plus 1.
 ///
 /// # Errors
 /// As [`barycentric_weights`].

@@ -11,6 +11,10 @@ use crate::error::GridError;
 
 /// The `n` Legendre-Gauss-Lobatto nodes and weights on $[-1, 1]$, for `n >= 2`.
 ///
+/// Nodes: $\pm 1$ and the roots of $P'_{n-1}$; weights $w_i = 2/(n(n-1)P_{n-1}(\tau_i)^2)$;
+/// exact for polynomials of degree $\le 2n - 3$. A Gauss-Lobatto segment of order $k$ uses
+/// `lgl(k)`.
+///
 /// The interior nodes are found by Newton's method on $P'_{n-1}$ from the
 /// Chebyshev-Gauss-Lobatto points $-\cos(\pi i/(n-1))$; the left half is computed and mirrored,
 /// so the set is exactly symmetric (and contains exactly 0 for odd `n`).

@@ -11,6 +11,11 @@ use crate::error::GridError;
 
 /// The `n` Legendre-Gauss-Radau nodes and weights on $[-1, 1)$, for `n >= 1`; the first node is -1.
 ///
+/// Nodes: the roots of $P_{n-1} + P_n$ ($-1$ included, $+1$ excluded: the "flipped" LGR set
+/// of Dymos and GPOPS-II); weights $w_0 = 2/n^2$, $w_i = (1 - \tau_i)/(n^2 P_{n-1}(\tau_i)^2)$;
+/// exact for polynomials of degree $\le 2n - 2$. A Radau segment of order $k$ collocates at
+/// `lgr(k)` and adds $\tau = 1$ as a state node.
+///
 /// The nodes after the first are found by Newton's method on $P_{n-1} + P_n$ from the
 /// Chebyshev-Gauss-Radau points $-\cos(2\pi i/(2n-1))$.
 ///

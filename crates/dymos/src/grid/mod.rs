@@ -6,6 +6,7 @@
 //! | `lgl`, `lgr` | Legendre-Gauss-Lobatto and Legendre-Gauss-Radau nodes and weights |
 //! | `lagrange` | Lagrange interpolation and differentiation matrices |
 //! | `hermite` | Hermite matrices of the Gauss-Lobatto transcription |
+//! | `spec` | the options that define a grid, and their validation |
 //! | `segments` | the segment layout of a phase and its input maps |
 
 mod hermite;
@@ -17,6 +18,7 @@ mod matrix;
 mod newton;
 mod quadrature;
 mod segments;
+mod spec;
 
 pub use hermite::HermiteMatrices;
 pub use lagrange::{barycentric_weights, differentiation_matrix, interpolation_matrix};
@@ -25,4 +27,5 @@ pub use lgl::lgl;
 pub use lgr::lgr;
 pub use matrix::Matrix;
 pub use quadrature::Quadrature;
-pub use segments::{GridData, GridSpec, SegmentOrders, Transcription};
+pub use segments::GridData;
+pub use spec::{GridSpec, SegmentOrders, Transcription};

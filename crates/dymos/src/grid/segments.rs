@@ -1,202 +1,30 @@
-//! The segment layout of a phase: where the nodes are and what role each one plays.
-//!
-//! A phase spans $\tau \in [-1, 1]$ ("phase tau", `ptau`), split by segment ends
-//! $-1 = e_0 < e_1 < \dots < e_S = 1$. Inside segment $s$ each node has a segment tau
-//! $\sigma \in [-1, 1]$ (`stau`) with $\tau = e_s + (\sigma + 1)\,(e_{s+1} - e_s)/2$, so
-//! $d\tau/d\sigma = (e_{s+1} - e_s)/2$.
-//!
-//! | transcription | nodes per segment of order $k$ | state discretization | collocation | controls |
-//! |---|---|---|---|---|
-//! | Gauss-Lobatto ($k$ odd, $\ge 3$) | the $k$ LGL nodes | even indices $0, 2, \dots, k-1$ | odd indices | all $k$ nodes |
-//! | Radau ($k \ge 1$) | the $k$ LGR nodes and $\sigma = 1$ | all $k + 1$ nodes | the $k$ LGR nodes | the $k$ LGR nodes |
-//!
-//! Nodes on a segment boundary appear once per segment in the node list. With
-//! `compressed = true` the state values at a boundary are one design value shared by both
-//! segments (the *input map* sends both nodes to the same input index); so are Gauss-Lobatto
-//! control values. Radau controls live only at LGR nodes, which never sit on the segment end,
-//! so they are never shared and need explicit value-continuity constraints.
+//! The segment layout of a phase ([`GridData`]): where the nodes are and what role each one plays.
 
 use std::ops::Range;
 
 use super::lgl::lgl;
 use super::lgr::lgr;
+use super::spec::{GridSpec, Transcription, segment_ends, segment_orders};
 use crate::error::GridError;
-
-/// The collocation scheme of a phase.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Transcription {
-    /// High-order Legendre-Gauss-Lobatto collocation with Hermite interpolation (paper II.B.1).
-    GaussLobatto,
-    /// The Radau pseudospectral method on flipped LGR nodes (paper II.B.2).
-    Radau,
-}
-
-impl Transcription {
-    /// The human-readable name used in error messages.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::GaussLobatto => "Gauss-Lobatto",
-            Self::Radau => "Radau",
-        }
-    }
-
-    /// The smallest allowed segment order (3 for Gauss-Lobatto, 1 for Radau).
-    pub fn min_order(self) -> usize {
-        match self {
-            Self::GaussLobatto => 3,
-            Self::Radau => 1,
-        }
-    }
-}
-
-/// The segment orders: one value for every segment, or one per segment.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum SegmentOrders {
-    /// The same order in every segment.
-    Uniform(usize),
-    /// One order per segment.
-    PerSegment(Vec<usize>),
-}
-
-impl From<usize> for SegmentOrders {
-    fn from(order: usize) -> Self {
-        Self::Uniform(order)
-    }
-}
-
-impl From<Vec<usize>> for SegmentOrders {
-    fn from(orders: Vec<usize>) -> Self {
-        Self::PerSegment(orders)
-    }
-}
-
-/// The options that define a grid; [`GridSpec::build`] checks them and lays out the nodes.
-#[derive(Debug, Clone, PartialEq)]
-pub struct GridSpec {
-    /// The collocation scheme.
-    pub transcription: Transcription,
-    /// The number of segments, at least 1.
-    pub num_segments: usize,
-    /// The order of each segment (number of LGL nodes, or number of LGR collocation nodes).
-    pub orders: SegmentOrders,
-    /// `num_segments + 1` strictly increasing ends from -1 to 1 exactly; `None` for uniform.
-    pub segment_ends: Option<Vec<f64>>,
-    /// Whether boundary state (and Gauss-Lobatto control) values are shared between segments.
-    pub compressed: bool,
-}
-
-impl GridSpec {
-    /// A uniform, compressed grid (Dymos' defaults) of `num_segments` segments of one order.
-    pub fn new(transcription: Transcription, num_segments: usize, order: usize) -> Self {
-        Self {
-            transcription,
-            num_segments,
-            orders: SegmentOrders::Uniform(order),
-            segment_ends: None,
-            compressed: true,
-        }
-    }
-
-    /// Sets the orders (one value, or one per segment).
-    pub fn with_orders(mut self, orders: impl Into<SegmentOrders>) -> Self {
-        self.orders = orders.into();
-        self
-    }
-
-    /// Sets the segment ends in phase tau.
-    pub fn with_segment_ends(mut self, ends: Vec<f64>) -> Self {
-        self.segment_ends = Some(ends);
-        self
-    }
-
-    /// Sets whether the grid is compressed.
-    pub fn with_compressed(mut self, compressed: bool) -> Self {
-        self.compressed = compressed;
-        self
-    }
-
-    /// Checks the options and lays out the grid.
-    ///
-    /// # Errors
-    /// [`GridError::ZeroSegments`], [`GridError::OrdersLength`], [`GridError::OrderTooLow`],
-    /// [`GridError::EvenGaussLobattoOrder`], [`GridError::SegmentEndsLength`],
-    /// [`GridError::SegmentEndsNotIncreasing`] or [`GridError::SegmentEndsNotSpanning`].
-    ///
-    /// # Example
-    /// ```
-    /// use dymos::grid::{GridSpec, Transcription};
-    /// let g = GridSpec::new(Transcription::Radau, 10, 3).build().unwrap();
-    /// assert_eq!(g.num_nodes(), 40); // 10 segments x (3 LGR nodes + segment end)
-    /// assert_eq!(g.num_col_nodes(), 30);
-    /// assert_eq!(g.num_state_inputs(), 31); // boundaries shared
-    /// assert_eq!(g.num_control_inputs(), 30);
-    /// ```
-    pub fn build(&self) -> Result<GridData, GridError> {
-        GridData::new(self)
-    }
-}
-
-/// Checks one segment order against its transcription.
-pub(crate) fn validate_order(
-    transcription: Transcription,
-    segment: usize,
-    order: usize,
-) -> Result<(), GridError> {
-    let min = transcription.min_order();
-    if order < min {
-        return Err(GridError::OrderTooLow {
-            segment,
-            order,
-            min,
-            transcription: transcription.name(),
-        });
-    }
-    if transcription == Transcription::GaussLobatto && order.is_multiple_of(2) {
-        return Err(GridError::EvenGaussLobattoOrder {
-            segment,
-            order,
-            suggestion: order + 1,
-        });
-    }
-    Ok(())
-}
-
-/// Checks the segment ends, or makes uniform ones.
-fn segment_ends(spec: &GridSpec) -> Result<Vec<f64>, GridError> {
-    let n = spec.num_segments;
-    let Some(ends) = &spec.segment_ends else {
-        let mut ends: Vec<f64> = (0..=n).map(|i| -1.0 + 2.0 * i as f64 / n as f64).collect();
-        ends[n] = 1.0;
-        return Ok(ends);
-    };
-    if ends.len() != n + 1 {
-        return Err(GridError::SegmentEndsLength {
-            segments: n,
-            expected: n + 1,
-            found: ends.len(),
-        });
-    }
-    for i in 1..ends.len() {
-        let ok = ends[i].is_finite() && ends[i - 1].is_finite() && ends[i] > ends[i - 1];
-        if !ok {
-            return Err(GridError::SegmentEndsNotIncreasing {
-                index: i,
-                previous: ends[i - 1],
-                next: ends[i],
-            });
-        }
-    }
-    if ends[0] != -1.0 || ends[n] != 1.0 {
-        return Err(GridError::SegmentEndsNotSpanning {
-            first: ends[0],
-            last: ends[n],
-        });
-    }
-    Ok(ends.clone())
-}
 
 /// A checked segment layout: every node's location and role, and the maps from nodes to
 /// design-variable inputs.
+///
+/// A phase spans $\tau \in [-1, 1]$ ("phase tau", `ptau`), split by segment ends
+/// $-1 = e_0 < e_1 < \dots < e_S = 1$. Inside segment $s$ each node has a segment tau
+/// $\sigma \in [-1, 1]$ (`stau`) with $\tau = e_s + (\sigma + 1)\,(e_{s+1} - e_s)/2$, so
+/// $d\tau/d\sigma = (e_{s+1} - e_s)/2$.
+///
+/// | transcription | nodes per segment of order $k$ | state discretization | collocation | controls |
+/// |---|---|---|---|---|
+/// | Gauss-Lobatto ($k$ odd, $\ge 3$) | the $k$ LGL nodes | even indices $0, 2, \dots, k-1$ | odd indices | all $k$ nodes |
+/// | Radau ($k \ge 1$) | the $k$ LGR nodes and $\sigma = 1$ | all $k + 1$ nodes | the $k$ LGR nodes | the $k$ LGR nodes |
+///
+/// Nodes on a segment boundary appear once per segment in the node list. With
+/// `compressed = true` the state values at a boundary are one design value shared by both
+/// segments (the *input map* sends both nodes to the same input index); so are Gauss-Lobatto
+/// control values. Radau controls live only at LGR nodes, which never sit on the segment end,
+/// so they are never shared and need explicit value-continuity constraints.
 ///
 /// Node indices run over all nodes of all segments in order (boundary nodes appear once per
 /// segment). Build one with [`GridSpec::build`].
@@ -225,23 +53,8 @@ impl GridData {
     /// # Errors
     /// As [`GridSpec::build`].
     pub fn new(spec: &GridSpec) -> Result<Self, GridError> {
-        let n = spec.num_segments;
-        if n == 0 {
-            return Err(GridError::ZeroSegments);
-        }
-        let orders = match &spec.orders {
-            SegmentOrders::Uniform(k) => vec![*k; n],
-            SegmentOrders::PerSegment(v) if v.len() == n => v.clone(),
-            SegmentOrders::PerSegment(v) => {
-                return Err(GridError::OrdersLength {
-                    expected: n,
-                    found: v.len(),
-                });
-            }
-        };
-        for (s, &k) in orders.iter().enumerate() {
-            validate_order(spec.transcription, s, k)?;
-        }
+        let orders = segment_orders(spec)?;
+        let n = orders.len();
         let ends = segment_ends(spec)?;
         let mut g = Self {
             transcription: spec.transcription,
