@@ -214,6 +214,12 @@ impl GridData {
             .collect()
     }
 
+    /// $d\tau/d\sigma$ at every node (the value of the node's segment).
+    pub fn node_dptau_dstau(&self) -> Vec<f64> {
+        let per_segment = self.dptau_dstau();
+        self.node_segment.iter().map(|&s| per_segment[s]).collect()
+    }
+
     /// The node indices of the state discretization nodes (where state values are inputs).
     pub fn state_disc_indices(&self) -> &[usize] {
         &self.state_disc
