@@ -2,7 +2,9 @@
 //!
 //! `cargo run -p dymos-model --example paraboloid`
 
-use dymos_model::{AdFunction, AdSetup, AdVals, AdValsMut, DesignVar, Group, Objective, Problem, Scalar};
+use dymos_model::{
+    AdFunction, AdSetup, AdVals, AdValsMut, DesignVar, Group, Objective, Problem, Scalar,
+};
 use dymos_nlp::{NlpSettings, default_solver};
 
 struct Paraboloid;
@@ -28,7 +30,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     p.add_objective("f_xy", Objective::new());
     p.setup()?;
     let r = p.run_driver(&*default_solver(), &NlpSettings::default())?;
-    println!("status {} after {} iterations", r.status(), r.solution.iterations);
-    println!("f = {:.6} at x = {:.6}, y = {:.6}", r.objective, p.get_val("x")?[0], p.get_val("y")?[0]);
+    println!(
+        "status {} after {} iterations",
+        r.status(),
+        r.solution.iterations
+    );
+    println!(
+        "f = {:.6} at x = {:.6}, y = {:.6}",
+        r.objective,
+        p.get_val("x")?[0],
+        p.get_val("y")?[0]
+    );
     Ok(())
 }

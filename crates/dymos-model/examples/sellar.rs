@@ -13,7 +13,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("{}", p.check_partials(1e-6)?);
     let r = p.run_driver(&*default_solver(), &NlpSettings::default())?;
     let exact = matches!(r.hessian, HessianSource::Exact);
-    println!("status {}, objective {:.5} (known 3.18339), exact Hessian: {exact}", r.status(), r.objective);
+    println!(
+        "status {}, objective {:.5} (known 3.18339), exact Hessian: {exact}",
+        r.status(),
+        r.objective
+    );
     println!("z = {:?}, x = {:?}", p.get_val("z")?, p.get_val("x")?);
     Ok(())
 }

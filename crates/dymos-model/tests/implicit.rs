@@ -126,9 +126,14 @@ impl ImplicitComponent for Poisson {
                 c.push(j);
             }
         }
-        let vals: Vec<f64> = r.iter().zip(&c).map(|(i, j)| if i == j { 2.0 } else { -1.0 }).collect();
+        let vals: Vec<f64> = r
+            .iter()
+            .zip(&c)
+            .map(|(i, j)| if i == j { 2.0 } else { -1.0 })
+            .collect();
         s.declare_partials_sparse("x", "x", r, c).val(&vals);
-        s.declare_partials_sparse("x", "b", (0..n).collect(), (0..n).collect()).val(&vec![-1.0; n]);
+        s.declare_partials_sparse("x", "b", (0..n).collect(), (0..n).collect())
+            .val(&vec![-1.0; n]);
     }
     fn apply_nonlinear(&mut self, i: &Vals, o: &Vals, r: &mut ValsMut) -> Result<(), EvalError> {
         let (x, b, n) = (&o["x"], &i["b"], self.0);
@@ -148,7 +153,11 @@ fn large_coupled_block_uses_the_sparse_lu_and_matches_the_closed_form() {
     g.add_implicit("poisson", Poisson(n), &["*"]);
     g.nonlinear_solver(NonlinearSolver::newton());
     let mut model = Group::new();
-    model.add_ivc("ivc", IndepVarComp::new().with_output("b", &vec![1.0; n], None), &["*"]);
+    model.add_ivc(
+        "ivc",
+        IndepVarComp::new().with_output("b", &vec![1.0; n], None),
+        &["*"],
+    );
     model.add_group("sub", g, &["*"]);
     let mut p = Problem::new(model);
     p.add_design_var("b", DesignVar::new().indices(vec![0, n / 2]));
@@ -158,7 +167,11 @@ fn large_coupled_block_uses_the_sparse_lu_and_matches_the_closed_form() {
     // With b = 1 the solution is x_k = k (n + 1 - k) / 2 for k = 1..n.
     let x = p.get_val("x").unwrap();
     let m = n / 2 + 1;
-    assert!((x[n / 2] - (m * (n + 1 - m)) as f64 / 2.0).abs() < 1e-8, "{}", x[n / 2]);
+    assert!(
+        (x[n / 2] - (m * (n + 1 - m)) as f64 / 2.0).abs() < 1e-8,
+        "{}",
+        x[n / 2]
+    );
     // dx_m / db_j is the Green's function G(m, j) = min(m, j) (n + 1 - max(m, j)) / (n + 1).
     let t = p.compute_totals().unwrap();
     let green = |a: usize, b: usize| (a.min(b) * (n + 1 - a.max(b))) as f64 / (n + 1) as f64;

@@ -3,22 +3,27 @@
 //!
 //! | name | known answer | source |
 //! |---|---|---|
+//! | `brachistochrone` | t_f = 1.8016 s (Radau) | known-answers.md |
 //! | `hs071` | f = 17.0140173 | Hock and Schittkowski 1981 |
 //! | `paraboloid` | f = -27.3333 at (6.6667, -7.3333) | closed form |
 //! | `sellar` | f = 3.18339 at z = (1.9776, 0), x = 0 | Sellar et al. 1996 |
 //! | `brachistochrone-trapezoid` | t_f = 1.8016 s | known-answers.md |
 
+pub mod brachistochrone;
 pub mod hs071;
 pub mod paraboloid;
 mod run;
 pub mod sellar;
 pub mod trapezoid;
 
-pub use run::{BuiltinProblem, ProblemError, RunOptions, RunSummary, Timings, solve_and_summarize};
+pub use run::{
+    BuiltinProblem, ProblemError, RunOptions, RunSummary, Timings, solve_and_summarize, solve_oc,
+};
 
 /// Every built-in problem, in listing order.
 pub fn all() -> Vec<&'static dyn BuiltinProblem> {
     vec![
+        &brachistochrone::BrachistochroneProblem,
         &hs071::Hs071Problem,
         &paraboloid::ParaboloidProblem,
         &sellar::SellarProblem,

@@ -116,6 +116,9 @@ pub enum ProblemError {
     /// The model rejected something.
     #[error(transparent)]
     Model(#[from] ModelError),
+    /// The optimal-control layer rejected something.
+    #[error("{0}")]
+    Dymos(String),
 }
 
 /// Set up `problem`, solve it with `opts`, and summarize; `values` reads the named results
@@ -129,6 +132,31 @@ pub fn solve_and_summarize(
 ) -> Result<RunSummary, ProblemError> {
     problem.set_deriv_mode(opts.deriv_mode)?;
     problem.setup()?;
+    let mut s = drive(name, &mut problem, opts, t_start)?;
+    s.values = values(&problem)?;
+    Ok(s)
+}
+
+/// Solve a set-up optimal-control problem and summarize, like [`solve_and_summarize`].
+pub fn solve_oc(
+    name: &str,
+    mut oc: dymos::OptimalControlProblem,
+    opts: &RunOptions,
+    t_start: Instant,
+    values: impl Fn(&dymos::OptimalControlProblem) -> Result<Vec<(String, f64)>, dymos::DymosError>,
+) -> Result<RunSummary, ProblemError> {
+    let mut s = drive(name, oc.problem_mut(), opts, t_start)?;
+    s.values = values(&oc).map_err(|e| ProblemError::Dymos(e.to_string()))?;
+    Ok(s)
+}
+
+/// Run the driver on a set-up problem and fill the summary (without values).
+fn drive(
+    name: &str,
+    problem: &mut Problem,
+    opts: &RunOptions,
+    t_start: Instant,
+) -> Result<RunSummary, ProblemError> {
     let setup = t_start.elapsed().as_secs_f64();
     let solver = dymos_nlp::solver_by_name(&opts.solver)?;
     let r: DriverResult = problem.run_driver(&*solver, &opts.settings)?;
@@ -153,7 +181,7 @@ pub fn solve_and_summarize(
         solver: solver.name().to_string(),
         deriv_mode: problem.deriv_mode(),
         hessian,
-        values: values(&problem)?,
+        values: Vec::new(),
         history: r.solution.history.clone(),
         n_totals: r.n_totals,
         totals_s: r.totals_s,

@@ -65,3 +65,44 @@ fn bad_option_is_an_error() {
     assert!(e.contains("nodes") && e.contains("many"), "{e}");
     assert!(by_name("nosuch").is_err());
 }
+
+#[test]
+fn brachistochrone_radau() {
+    for (segments, order) in [("10", "3"), ("50", "3"), ("5", "5")] {
+        let s = run(
+            "brachistochrone",
+            &[
+                ("transcription", "radau"),
+                ("segments", segments),
+                ("order", order),
+            ],
+        );
+        assert!(
+            (value(&s, "t_f") - 1.8016).abs() < 1e-3,
+            "{segments}x{order}: t_f = {}",
+            value(&s, "t_f")
+        );
+        assert!((value(&s, "x_f") - 10.0).abs() < 1e-9 && (value(&s, "y_f") - 5.0).abs() < 1e-9);
+        assert!(
+            (value(&s, "v_f") - 9.902).abs() < 1e-3 * 9.902,
+            "v_f = {}",
+            value(&s, "v_f")
+        );
+        assert!(s.iterations <= 20, "{} iterations", s.iterations);
+        assert_eq!(s.hessian, "exact");
+    }
+}
+
+#[test]
+fn brachistochrone_radau_counts_match_dymos() {
+    // Dymos (known-answers.md): Radau 10x3 has 119 design variables and 108 constraints.
+    let s = run(
+        "brachistochrone",
+        &[
+            ("transcription", "radau"),
+            ("segments", "10"),
+            ("order", "3"),
+        ],
+    );
+    assert_eq!((s.n_vars, s.n_cons), (119, 108));
+}

@@ -112,3 +112,33 @@ pub enum GridError {
         value: f64,
     },
 }
+
+/// Misuse of the optimal-control layer; every message names the phase, the variable and the fix.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum DymosError {
+    /// A phase declaration is invalid.
+    #[error("phase '{phase}', variable '{variable}': {reason}")]
+    Phase {
+        /// The phase.
+        phase: String,
+        /// The variable (state, control, parameter, constraint, ...).
+        variable: String,
+        /// What is wrong and the fix.
+        reason: String,
+    },
+    /// The phase's grid is invalid.
+    #[error("phase '{phase}': {source}")]
+    Grid {
+        /// The phase.
+        phase: String,
+        /// The grid error.
+        source: GridError,
+    },
+    /// The model layer rejected the transcribed problem.
+    #[error(transparent)]
+    Model(#[from] dymos_model::ModelError),
+    /// No phase of that name.
+    #[error("no phase named '{0}' in the trajectory")]
+    UnknownPhase(String),
+}

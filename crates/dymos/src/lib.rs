@@ -29,5 +29,14 @@
 
 pub mod error;
 pub mod grid;
+mod ode;
+mod phase;
+mod problem;
+mod transcription;
 
-pub use error::GridError;
+pub use error::{DymosError, GridError};
+pub use ode::Ode;
+pub use phase::{
+    Bound, ControlOptions, Loc, ParameterOptions, Phase, PhaseLayout, StateOptions, TimeOptions,
+};
+pub use problem::{AnyPhase, OptimalControlProblem, Trajectory, TranscribedPhase};

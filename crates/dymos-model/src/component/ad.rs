@@ -56,6 +56,14 @@ impl AdSetup {
         self.outputs.push(VarSpec::new(name, shape.into()));
         self.outputs.last_mut().expect("just pushed")
     }
+    /// The declared per-node inputs.
+    pub fn inputs(&self) -> &[VarSpec] {
+        &self.inputs
+    }
+    /// The declared per-node outputs.
+    pub fn outputs(&self) -> &[VarSpec] {
+        &self.outputs
+    }
     /// Restrict the inputs an output depends on (default: all inputs), which makes the
     /// declared partials sparser.
     pub fn depends(&mut self, output: &str, inputs: &[&str]) -> &mut Self {

@@ -1,0 +1,141 @@
+//! The brachistochrone (Dymos' first example): a bead slides without friction from
+//! `(0, 10)` to `(10, 5)` under gravity; find the wire shape (the angle `theta`) that
+//! minimizes the time. Known answer `t_f = 1.8016 s`, `v_f = 9.902 m/s`,
+//! `theta_f = 100.12 deg` (known-answers.md).
+
+use crate::run::{BuiltinProblem, ProblemError, RunOptions, RunSummary, solve_and_summarize};
+use dymos::grid::{GridSpec, Transcription};
+use dymos::{
+    ControlOptions, DymosError, Loc, Ode, OptimalControlProblem, ParameterOptions, Phase,
+    StateOptions, TimeOptions, Trajectory,
+};
+use dymos_model::{AdSetup, AdVals, AdValsMut, DerivMode, Scalar};
+
+/// The brachistochrone ODE.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct BrachistochroneOde;
+
+impl Ode for BrachistochroneOde {
+    fn setup(&self, s: &mut AdSetup) {
+        s.add_input("v", 1).units("m/s");
+        s.add_input("theta", 1).units("rad");
+        s.add_input("g", 1).units("m/s**2").val(&[9.80665]);
+        s.add_output("xdot", 1).units("m/s");
+        s.add_output("ydot", 1).units("m/s");
+        s.add_output("vdot", 1).units("m/s**2");
+        s.depends("xdot", &["v", "theta"])
+            .depends("ydot", &["v", "theta"])
+            .depends("vdot", &["theta", "g"]);
+    }
+    fn compute<D: Scalar>(&self, i: &AdVals<D>, o: &mut AdValsMut<D>) {
+        let (v, th, g) = (i.scalar("v"), i.scalar("theta"), i.scalar("g"));
+        o.set("xdot", v * th.sin());
+        o.set("ydot", -v * th.cos());
+        o.set("vdot", g * th.cos());
+    }
+}
+
+/// The brachistochrone phase on this grid, with Dymos' options.
+pub fn phase(grid: GridSpec) -> Phase<BrachistochroneOde> {
+    let mut p = Phase::new("phase0", BrachistochroneOde, grid);
+    p.set_time_options(TimeOptions {
+        fix_initial: true,
+        duration_bounds: (0.5, 10.0),
+        duration: 2.0,
+        ..Default::default()
+    });
+    p.add_state(
+        "x",
+        StateOptions::new("xdot")
+            .units("m")
+            .fix_initial(true)
+            .fix_final(true),
+    );
+    p.add_state(
+        "y",
+        StateOptions::new("ydot")
+            .units("m")
+            .fix_initial(true)
+            .fix_final(true),
+    );
+    p.add_state(
+        "v",
+        StateOptions::new("vdot").units("m/s").fix_initial(true),
+    );
+    p.add_control(
+        "theta",
+        ControlOptions::new()
+            .units("deg")
+            .bounds(0.01, 179.9)
+            .continuity(true, true),
+    );
+    p.add_parameter("g", ParameterOptions::new(&[9.80665]).units("m/s**2"));
+    p.add_objective("time", Loc::Final, 1.0);
+    p
+}
+
+/// The problem set up with Dymos' initial guesses.
+pub fn problem(grid: GridSpec, mode: DerivMode) -> Result<OptimalControlProblem, DymosError> {
+    let mut traj = Trajectory::new();
+    traj.add_phase(phase(grid));
+    let mut p = OptimalControlProblem::new(traj, mode)?;
+    p.set_time("phase0", 0.0, 2.0)?;
+    p.set_linear_guess("phase0", "x", &[0.0], &[10.0])?;
+    p.set_linear_guess("phase0", "y", &[10.0], &[5.0])?;
+    p.set_linear_guess("phase0", "v", &[0.0], &[9.9])?;
+    p.set_linear_guess("phase0", "theta", &[5.0], &[100.5])?;
+    Ok(p)
+}
+
+/// The grid from CLI options: `transcription` (radau), `segments` (10), `order` (3), `compressed` (true).
+pub fn grid_from(opts: &RunOptions) -> Result<GridSpec, ProblemError> {
+    let t = match opts.get("transcription", "radau".to_string())?.as_str() {
+        "radau" => Transcription::Radau,
+        "gauss-lobatto" => Transcription::GaussLobatto,
+        other => {
+            return Err(ProblemError::BadOption {
+                option: "transcription".into(),
+                value: other.into(),
+            });
+        }
+    };
+    let segments: usize = opts.get("segments", 10)?;
+    let order: usize = opts.get("order", 3)?;
+    let compressed: bool = opts.get("compressed", true)?;
+    Ok(GridSpec::new(t, segments, order).with_compressed(compressed))
+}
+
+/// The built-in `brachistochrone`.
+pub struct BrachistochroneProblem;
+
+impl BuiltinProblem for BrachistochroneProblem {
+    fn name(&self) -> &'static str {
+        "brachistochrone"
+    }
+    fn description(&self) -> &'static str {
+        "minimum-time bead on a wire (Dymos' first example); t_f = 1.8016 s"
+    }
+    fn options(&self) -> &'static [(&'static str, &'static str)] {
+        &[
+            ("transcription", "radau|gauss-lobatto (default radau)"),
+            ("segments", "number of segments (default 10)"),
+            ("order", "order of each segment (default 3)"),
+            ("compressed", "true|false (default true)"),
+        ]
+    }
+    fn run(&self, opts: &RunOptions) -> Result<RunSummary, ProblemError> {
+        let t0 = std::time::Instant::now();
+        let oc = problem(grid_from(opts)?, opts.deriv_mode)
+            .map_err(|e| ProblemError::Dymos(e.to_string()))?;
+        crate::run::solve_oc(self.name(), oc, opts, t0, |p| {
+            let f = |n: &str| p.final_value("phase0", n).map(|v| v[0]);
+            Ok(vec![
+                ("t_f".into(), f("time")?),
+                ("x_f".into(), f("x")?),
+                ("y_f".into(), f("y")?),
+                ("v_f".into(), f("v")?),
+                ("theta_f_deg".into(), f("theta")?),
+            ])
+        })
+    }
+}

@@ -1,0 +1,31 @@
+//! Where a transcribed phase keeps its values: for initial guesses and the timeseries.
+
+/// How a phase's variables map onto nodes (names relative to the problem's root).
+#[derive(Debug, Clone)]
+pub struct PhaseLayout {
+    /// The phase's name (and group path).
+    pub name: String,
+    /// Phase tau of every node.
+    pub ptau: Vec<f64>,
+    /// For every node, the index of its state design value.
+    pub state_input_of_node: Vec<usize>,
+    /// Number of state design values per state.
+    pub n_state_inputs: usize,
+    /// For every control design value, a node where it sits.
+    pub control_input_node: Vec<usize>,
+    /// States: (name, size, units).
+    pub states: Vec<(String, usize, Option<String>)>,
+    /// Controls: (name, size, units).
+    pub controls: Vec<(String, usize, Option<String>)>,
+    /// ODE outputs: (name, size, units), available at every node.
+    pub outputs: Vec<(String, usize, Option<String>)>,
+    /// Parameters: (name, size).
+    pub params: Vec<(String, usize)>,
+}
+
+impl PhaseLayout {
+    /// The model path of a variable of this phase.
+    pub(crate) fn path(&self, local: &str) -> String {
+        format!("{}.{}", self.name, local)
+    }
+}

@@ -1,0 +1,247 @@
+//! A phase: time, states, controls and parameters of one continuous arc, its ODE, its grid
+//! and transcription, and its constraints and objective.
+
+mod layout;
+mod options;
+mod radau;
+
+pub use layout::PhaseLayout;
+pub use options::{Bound, ControlOptions, Loc, ParameterOptions, StateOptions, TimeOptions};
+
+use crate::error::DymosError;
+use crate::grid::{GridSpec, Transcription};
+use crate::ode::{Ode, OdeSignature, signature};
+use dymos_model::{Constraint, DesignVar, Group, Objective};
+
+/// A boundary constraint.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct BoundaryCon {
+    pub name: String,
+    pub loc: Loc,
+    pub bound: Bound,
+    pub index: Option<usize>,
+}
+
+/// One phase of a trajectory, with its ODE type.
+///
+/// ```
+/// # use dymos::{Ode, Phase, StateOptions, ControlOptions, Bound, Loc};
+/// # use dymos::grid::{GridSpec, Transcription};
+/// # use dymos_model::{AdSetup, AdVals, AdValsMut, Scalar};
+/// # #[derive(Clone)] struct Rhs;
+/// # impl Ode for Rhs {
+/// #     fn setup(&self, s: &mut AdSetup) { s.add_input("u", 1); s.add_output("xdot", 1); }
+/// #     fn compute<D: Scalar>(&self, i: &AdVals<D>, o: &mut AdValsMut<D>) { o.set("xdot", i.scalar("u")); }
+/// # }
+/// let mut p = Phase::new("phase0", Rhs, GridSpec::new(Transcription::Radau, 5, 3));
+/// p.add_state("x", StateOptions::new("xdot").fix_initial(true));
+/// p.add_control("u", ControlOptions::new().bounds(-1.0, 1.0));
+/// p.add_objective("x", Loc::Final, -1.0);
+/// ```
+pub struct Phase<O: Ode> {
+    pub(crate) name: String,
+    pub(crate) ode: O,
+    pub(crate) grid: GridSpec,
+    pub(crate) time: TimeOptions,
+    pub(crate) states: Vec<(String, StateOptions)>,
+    pub(crate) controls: Vec<(String, ControlOptions)>,
+    pub(crate) params: Vec<(String, ParameterOptions)>,
+    pub(crate) boundary: Vec<BoundaryCon>,
+    pub(crate) path: Vec<(String, Bound)>,
+    pub(crate) objective: Option<(String, Loc, f64)>,
+}
+
+/// What a transcribed phase contributes to the problem (names relative to the phase group).
+pub(crate) struct Transcribed {
+    pub group: Group,
+    pub dvs: Vec<(String, DesignVar)>,
+    pub cons: Vec<(String, Constraint)>,
+    pub objective: Option<(String, Objective)>,
+    pub layout: PhaseLayout,
+}
+
+impl<O: Ode> Phase<O> {
+    /// A phase named `name` with this ODE and grid.
+    pub fn new(name: &str, ode: O, grid: GridSpec) -> Self {
+        Phase {
+            name: name.into(),
+            ode,
+            grid,
+            time: TimeOptions::default(),
+            states: Vec::new(),
+            controls: Vec::new(),
+            params: Vec::new(),
+            boundary: Vec::new(),
+            path: Vec::new(),
+            objective: None,
+        }
+    }
+    /// Set the time options.
+    pub fn set_time_options(&mut self, t: TimeOptions) -> &mut Self {
+        self.time = t;
+        self
+    }
+    /// Add a state.
+    pub fn add_state(&mut self, name: &str, o: StateOptions) -> &mut Self {
+        self.states.push((name.into(), o));
+        self
+    }
+    /// Add a control.
+    pub fn add_control(&mut self, name: &str, o: ControlOptions) -> &mut Self {
+        self.controls.push((name.into(), o));
+        self
+    }
+    /// Add a parameter.
+    pub fn add_parameter(&mut self, name: &str, o: ParameterOptions) -> &mut Self {
+        self.params.push((name.into(), o));
+        self
+    }
+    /// Constrain a state, control, ODE output or `time` at the initial or final node
+    /// (`index` picks an entry of a vector variable).
+    pub fn add_boundary_constraint(
+        &mut self,
+        name: &str,
+        loc: Loc,
+        bound: Bound,
+        index: Option<usize>,
+    ) -> &mut Self {
+        self.boundary.push(BoundaryCon {
+            name: name.into(),
+            loc,
+            bound,
+            index,
+        });
+        self
+    }
+    /// Constrain a state, control or ODE output at every node.
+    pub fn add_path_constraint(&mut self, name: &str, bound: Bound) -> &mut Self {
+        self.path.push((name.into(), bound));
+        self
+    }
+    /// Minimize `scaler * value` of a state, control, ODE output or `time` at `loc`
+    /// (a negative scaler maximizes).
+    pub fn add_objective(&mut self, name: &str, loc: Loc, scaler: f64) -> &mut Self {
+        self.objective = Some((name.into(), loc, scaler));
+        self
+    }
+    /// The phase's name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Check the phase's declarations against its ODE.
+    fn validate(&self, sig: &OdeSignature) -> Result<(), DymosError> {
+        let err = |variable: &str, reason: String| DymosError::Phase {
+            phase: self.name.clone(),
+            variable: variable.to_string(),
+            reason,
+        };
+        let mut names: Vec<&str> = vec!["time"];
+        for n in self
+            .states
+            .iter()
+            .map(|s| &s.0)
+            .chain(self.controls.iter().map(|c| &c.0))
+            .chain(self.params.iter().map(|p| &p.0))
+        {
+            if names.contains(&n.as_str()) {
+                return Err(err(
+                    n,
+                    "is declared twice (as state, control, parameter or 'time'); rename one".into(),
+                ));
+            }
+            names.push(n);
+        }
+        for (n, s) in &self.states {
+            if s.size == 0 {
+                return Err(err(n, "has size 0; give a size of at least 1".into()));
+            }
+            if s.lower > s.upper {
+                return Err(err(
+                    n,
+                    format!(
+                        "has lower bound {} > upper bound {}; swap them",
+                        s.lower, s.upper
+                    ),
+                ));
+            }
+            let rs = &s.rate_source;
+            let ok = sig.outputs.iter().any(|o| &o.0 == rs && o.1 == s.size)
+                || self.states.iter().any(|(m, o)| m == rs && o.size == s.size)
+                || self
+                    .controls
+                    .iter()
+                    .any(|(m, o)| m == rs && o.size == s.size)
+                || (rs == "time" && s.size == 1);
+            if !ok {
+                let outs: Vec<&str> = sig.outputs.iter().map(|o| o.0.as_str()).collect();
+                return Err(err(
+                    n,
+                    format!(
+                        "rate source '{rs}' is not an ODE output, state, control or 'time' of size {} (ODE outputs: {})",
+                        s.size,
+                        outs.join(", ")
+                    ),
+                ));
+            }
+        }
+        for (n, c) in &self.controls {
+            if c.lower > c.upper {
+                return Err(err(
+                    n,
+                    format!(
+                        "has lower bound {} > upper bound {}; swap them",
+                        c.lower, c.upper
+                    ),
+                ));
+            }
+        }
+        for (inp, size, _) in &sig.inputs {
+            let known = names.contains(&inp.as_str())
+                || self
+                    .controls
+                    .iter()
+                    .any(|(c, _)| inp == &format!("{c}_rate"))
+                || inp == &self.time.target;
+            if !known {
+                return Err(err(inp, "is an ODE input that is not a state, control, control rate, parameter or time; add a parameter of that name".into()));
+            }
+            for (n, s) in &self.states {
+                if n == inp && s.size != *size {
+                    return Err(err(
+                        n,
+                        format!("has size {} but the ODE input has size {size}", s.size),
+                    ));
+                }
+            }
+        }
+        let (lo, hi) = self.time.duration_bounds;
+        if lo > hi {
+            return Err(err(
+                "time",
+                format!("duration bounds ({lo}, {hi}) have lower > upper; swap them"),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Turn the phase into model systems, design variables and constraints.
+    pub(crate) fn transcribe(&self) -> Result<Transcribed, DymosError> {
+        let sig = signature(&self.ode);
+        self.validate(&sig)?;
+        let grid = self.grid.build().map_err(|e| DymosError::Grid {
+            phase: self.name.clone(),
+            source: e,
+        })?;
+        match grid.transcription() {
+            Transcription::Radau => radau::transcribe(self, &sig, grid),
+            Transcription::GaussLobatto => Err(DymosError::Phase {
+                phase: self.name.clone(),
+                variable: "transcription".into(),
+                reason:
+                    "Gauss-Lobatto is not available yet in this version; use Transcription::Radau"
+                        .into(),
+            }),
+        }
+    }
+}

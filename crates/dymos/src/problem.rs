@@ -1,0 +1,252 @@
+//! A trajectory of phases as an optimization problem: guesses in, timeseries out.
+
+use crate::error::DymosError;
+use crate::ode::Ode;
+use crate::phase::{Phase, PhaseLayout, Transcribed};
+use dymos_model::{DerivMode, DriverResult, Group, Problem};
+use dymos_nlp::{NlpSettings, NlpSolver};
+
+/// A phase whose ODE type is erased, as a trajectory holds it.
+pub trait AnyPhase {
+    /// The phase's name.
+    fn phase_name(&self) -> &str;
+    #[doc(hidden)]
+    fn transcribe_any(&self) -> Result<TranscribedPhase, DymosError>;
+}
+
+/// A transcribed phase (opaque).
+pub struct TranscribedPhase(pub(crate) Transcribed);
+
+impl<O: Ode> AnyPhase for Phase<O> {
+    fn phase_name(&self) -> &str {
+        &self.name
+    }
+    fn transcribe_any(&self) -> Result<TranscribedPhase, DymosError> {
+        self.transcribe().map(TranscribedPhase)
+    }
+}
+
+/// One or more phases (linkages come later).
+#[derive(Default)]
+pub struct Trajectory {
+    phases: Vec<Box<dyn AnyPhase>>,
+}
+
+impl Trajectory {
+    /// An empty trajectory.
+    pub fn new() -> Self {
+        Self::default()
+    }
+    /// Add a phase.
+    pub fn add_phase(&mut self, phase: impl AnyPhase + 'static) -> &mut Self {
+        self.phases.push(Box::new(phase));
+        self
+    }
+}
+
+/// An optimal-control problem: the trajectory transcribed into a [`Problem`].
+pub struct OptimalControlProblem {
+    problem: Problem,
+    layouts: Vec<PhaseLayout>,
+}
+
+impl OptimalControlProblem {
+    /// Transcribe and set up, with the given total-derivative mode.
+    pub fn new(traj: Trajectory, mode: DerivMode) -> Result<Self, DymosError> {
+        if traj.phases.is_empty() {
+            return Err(DymosError::UnknownPhase(
+                "(the trajectory has no phases; add one with Trajectory::add_phase)".into(),
+            ));
+        }
+        let mut root = Group::new();
+        let mut parts = Vec::new();
+        let mut names: Vec<String> = Vec::new();
+        for ph in &traj.phases {
+            let name = ph.phase_name().to_string();
+            if names.contains(&name) {
+                return Err(DymosError::Phase {
+                    phase: name,
+                    variable: "name".into(),
+                    reason: "two phases share this name; rename one".into(),
+                });
+            }
+            names.push(name.clone());
+            let TranscribedPhase(t) = ph.transcribe_any()?;
+            parts.push((name, t.dvs, t.cons, t.objective, t.layout));
+            root.add_group(
+                parts.last().map(|p| p.0.as_str()).unwrap_or_default(),
+                t.group,
+                &[],
+            );
+        }
+        let mut problem = Problem::new(root);
+        let mut layouts = Vec::new();
+        let mut have_obj = false;
+        for (name, dvs, cons, obj, layout) in parts {
+            for (v, dv) in dvs {
+                problem.add_design_var(&format!("{name}.{v}"), dv);
+            }
+            for (v, c) in cons {
+                problem.add_constraint(&format!("{name}.{v}"), c);
+            }
+            if let Some((v, o)) = obj {
+                if have_obj {
+                    return Err(DymosError::Phase {
+                        phase: name,
+                        variable: v,
+                        reason: "a second objective; a trajectory has one".into(),
+                    });
+                }
+                have_obj = true;
+                problem.add_objective(&format!("{name}.{v}"), o);
+            }
+            layouts.push(layout);
+        }
+        if !have_obj {
+            return Err(DymosError::Phase {
+                phase: names[0].clone(),
+                variable: "objective".into(),
+                reason: "no objective; add one with Phase::add_objective".into(),
+            });
+        }
+        problem.set_deriv_mode(mode)?;
+        problem.setup()?;
+        Ok(OptimalControlProblem { problem, layouts })
+    }
+
+    fn layout(&self, phase: &str) -> Result<&PhaseLayout, DymosError> {
+        self.layouts
+            .iter()
+            .find(|l| l.name == phase)
+            .ok_or_else(|| DymosError::UnknownPhase(phase.into()))
+    }
+
+    /// The underlying model problem.
+    pub fn problem(&self) -> &Problem {
+        &self.problem
+    }
+
+    /// The underlying model problem, mutable.
+    pub fn problem_mut(&mut self) -> &mut Problem {
+        &mut self.problem
+    }
+
+    /// Set a phase's initial time and duration (guesses, or the fixed values).
+    pub fn set_time(
+        &mut self,
+        phase: &str,
+        t_initial: f64,
+        t_duration: f64,
+    ) -> Result<(), DymosError> {
+        let l = self.layout(phase)?.clone();
+        self.problem.set_val(&l.path("t_initial"), &[t_initial])?;
+        self.problem.set_val(&l.path("t_duration"), &[t_duration])?;
+        Ok(())
+    }
+
+    /// Guess a state (or control) as a straight line from `start` to `end` over the phase
+    /// (each of the variable's per-node size).
+    pub fn set_linear_guess(
+        &mut self,
+        phase: &str,
+        name: &str,
+        start: &[f64],
+        end: &[f64],
+    ) -> Result<(), DymosError> {
+        let l = self.layout(phase)?.clone();
+        let bad = |reason: String| DymosError::Phase {
+            phase: phase.into(),
+            variable: name.into(),
+            reason,
+        };
+        let (path, nodes, size) = if let Some((_, sz, _)) = l.states.iter().find(|s| s.0 == name) {
+            let mut nodes = vec![0usize; l.n_state_inputs];
+            for (node, &k) in l.state_input_of_node.iter().enumerate().rev() {
+                nodes[k] = node;
+            }
+            (l.path(&format!("states:{name}")), nodes, *sz)
+        } else if let Some((_, sz, _)) = l.controls.iter().find(|c| c.0 == name) {
+            (
+                l.path(&format!("controls:{name}")),
+                l.control_input_node.clone(),
+                *sz,
+            )
+        } else {
+            return Err(bad("is not a state or control of this phase".into()));
+        };
+        if start.len() != size || end.len() != size {
+            return Err(bad(format!("the guess needs {size} values at each end")));
+        }
+        let mut v = Vec::with_capacity(nodes.len() * size);
+        for &node in &nodes {
+            let s = 0.5 * (l.ptau[node] + 1.0);
+            v.extend((0..size).map(|e| start[e] + s * (end[e] - start[e])));
+        }
+        self.problem.set_val(&path, &v)?;
+        Ok(())
+    }
+
+    /// Set a parameter's value.
+    pub fn set_parameter(
+        &mut self,
+        phase: &str,
+        name: &str,
+        val: &[f64],
+    ) -> Result<(), DymosError> {
+        let l = self.layout(phase)?.clone();
+        self.problem
+            .set_val(&l.path(&format!("parameters:{name}")), val)?;
+        Ok(())
+    }
+
+    /// Solve.
+    pub fn run_driver(
+        &mut self,
+        solver: &dyn NlpSolver,
+        settings: &NlpSettings,
+    ) -> Result<DriverResult, DymosError> {
+        Ok(self.problem.run_driver(solver, settings)?)
+    }
+
+    /// The values of `name` (`time`, a state, control, `<control>_rate`, or an ODE output) at
+    /// every node of the phase, node-major (`size` entries per node).
+    pub fn timeseries(&self, phase: &str, name: &str) -> Result<Vec<f64>, DymosError> {
+        let l = self.layout(phase)?;
+        if name == "time" {
+            return Ok(self.problem.get_val(&l.path("t"))?);
+        }
+        if let Some((_, sz, _)) = l.states.iter().find(|s| s.0 == name) {
+            let v = self.problem.get_val(&l.path(&format!("states:{name}")))?;
+            return Ok(l
+                .state_input_of_node
+                .iter()
+                .flat_map(|&k| v[k * sz..(k + 1) * sz].to_vec())
+                .collect());
+        }
+        if l.controls.iter().any(|c| c.0 == name) {
+            return Ok(self.problem.get_val(&l.path(&format!("ci_{name}.u")))?);
+        }
+        if let Some(c) = l.controls.iter().find(|c| name == format!("{}_rate", c.0)) {
+            return Ok(self
+                .problem
+                .get_val(&l.path(&format!("ci_{}.u_rate", c.0)))?);
+        }
+        if l.outputs.iter().any(|o| o.0 == name) {
+            return Ok(self.problem.get_val(&l.path(&format!("rhs.{name}")))?);
+        }
+        Err(DymosError::Phase {
+            phase: phase.into(),
+            variable: name.into(),
+            reason: "is not in the timeseries (time, states, controls, control rates, ODE outputs)"
+                .into(),
+        })
+    }
+
+    /// The value of `name` at the phase's last node.
+    pub fn final_value(&self, phase: &str, name: &str) -> Result<Vec<f64>, DymosError> {
+        let v = self.timeseries(phase, name)?;
+        let n = self.layout(phase)?.ptau.len();
+        let sz = v.len() / n;
+        Ok(v[v.len() - sz..].to_vec())
+    }
+}

@@ -1,0 +1,13 @@
+//! The model components that transcriptions are assembled from.
+
+mod continuity;
+mod control_interp;
+mod interp;
+mod radau_collocation;
+mod time_comp;
+
+pub(crate) use continuity::Difference;
+pub(crate) use control_interp::ControlInterp;
+pub(crate) use interp::SegmentMaps;
+pub(crate) use radau_collocation::RadauDefects;
+pub(crate) use time_comp::TimeComp;
