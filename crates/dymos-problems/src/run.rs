@@ -84,6 +84,9 @@ pub struct RunSummary {
     pub values: Vec<(String, f64)>,
     /// Per-iteration statistics.
     pub history: Vec<IterationStats>,
+    /// Timeseries of optimal-control problems: `(column name, values at every node)`, the
+    /// time column first; empty for plain NLPs.
+    pub timeseries: Vec<(String, Vec<f64>)>,
     /// Total-Jacobian evaluations and their time.
     pub n_totals: usize,
     /// Seconds in total derivatives.
@@ -147,6 +150,9 @@ pub fn solve_oc(
 ) -> Result<RunSummary, ProblemError> {
     let mut s = drive(name, oc.problem_mut(), opts, t_start)?;
     s.values = values(&oc).map_err(|e| ProblemError::Dymos(e.to_string()))?;
+    s.timeseries = oc
+        .timeseries_table()
+        .map_err(|e| ProblemError::Dymos(e.to_string()))?;
     Ok(s)
 }
 
@@ -182,6 +188,7 @@ fn drive(
         deriv_mode: problem.deriv_mode(),
         hessian,
         values: Vec::new(),
+        timeseries: Vec::new(),
         history: r.solution.history.clone(),
         n_totals: r.n_totals,
         totals_s: r.totals_s,

@@ -249,4 +249,30 @@ impl OptimalControlProblem {
         let sz = v.len() / n;
         Ok(v[v.len() - sz..].to_vec())
     }
+
+    /// Every phase's timeseries as named columns: `<phase>.time`, then each state, control,
+    /// control rate and ODE output (vector entries as `name[k]`), one value per node.
+    pub fn timeseries_table(&self) -> Result<Vec<(String, Vec<f64>)>, DymosError> {
+        let mut cols = Vec::new();
+        for l in &self.layouts {
+            let mut vars: Vec<(String, usize)> = vec![("time".into(), 1)];
+            vars.extend(l.states.iter().map(|(n, s, _)| (n.clone(), *s)));
+            vars.extend(l.controls.iter().map(|(n, s, _)| (n.clone(), *s)));
+            vars.extend(l.controls.iter().map(|(n, s, _)| (format!("{n}_rate"), *s)));
+            vars.extend(l.outputs.iter().map(|(n, s, _)| (n.clone(), *s)));
+            for (name, size) in vars {
+                let v = self.timeseries(&l.name, &name)?;
+                for e in 0..size {
+                    let col: Vec<f64> = v.iter().skip(e).step_by(size).copied().collect();
+                    let label = if size == 1 {
+                        format!("{}.{name}", l.name)
+                    } else {
+                        format!("{}.{name}[{e}]", l.name)
+                    };
+                    cols.push((label, col));
+                }
+            }
+        }
+        Ok(cols)
+    }
 }
