@@ -8,7 +8,12 @@ use dymos_problems::brachistochrone::problem;
 #[test]
 fn radau_totals_match_finite_differences_in_every_mode() {
     let mut reference: Option<Vec<Vec<f64>>> = None;
-    for mode in [DerivMode::Fwd, DerivMode::Rev, DerivMode::Bidirectional, DerivMode::Auto] {
+    for mode in [
+        DerivMode::Fwd,
+        DerivMode::Rev,
+        DerivMode::Bidirectional,
+        DerivMode::Auto,
+    ] {
         let mut oc = problem(GridSpec::new(Transcription::Radau, 4, 3), mode).unwrap();
         let p = oc.problem_mut();
         p.run_model().unwrap();
@@ -16,7 +21,10 @@ fn radau_totals_match_finite_differences_in_every_mode() {
         assert!(c.max_rel_err < 1e-5, "{mode:?}: {}", c.max_rel_err);
         if let Some(r) = &reference {
             for (a, b) in c.computed.iter().flatten().zip(r.iter().flatten()) {
-                assert!((a - b).abs() <= 1e-8 * b.abs().max(1.0), "{mode:?}: {a} vs {b}");
+                assert!(
+                    (a - b).abs() <= 1e-8 * b.abs().max(1.0),
+                    "{mode:?}: {a} vs {b}"
+                );
             }
         } else {
             reference = Some(c.computed);
