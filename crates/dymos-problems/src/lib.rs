@@ -8,8 +8,12 @@
 //! | `paraboloid` | f = -27.3333 at (6.6667, -7.3333) | closed form |
 //! | `sellar` | f = 3.18339 at z = (1.9776, 0), x = 0 | Sellar et al. 1996 |
 //! | `brachistochrone-trapezoid` | t_f = 1.8016 s | known-answers.md |
+//! | `double-integrator` | x_f = 0.25 (bang-bang) | known-answers.md |
+//! | `brachistochrone-vector` | t_f = 1.8016 s, pos_f = (10, 5) | known-answers.md |
 
 pub mod brachistochrone;
+pub mod brachistochrone_vector;
+pub mod double_integrator;
 pub mod hs071;
 pub mod paraboloid;
 mod run;
@@ -28,6 +32,8 @@ pub fn all() -> Vec<&'static dyn BuiltinProblem> {
         &paraboloid::ParaboloidProblem,
         &sellar::SellarProblem,
         &trapezoid::TrapezoidProblem,
+        &double_integrator::DoubleIntegratorProblem,
+        &brachistochrone_vector::BrachistochroneVectorProblem,
     ]
 }
 
