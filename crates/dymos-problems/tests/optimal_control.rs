@@ -28,6 +28,10 @@ fn double_integrator_is_bang_bang() {
     let s = run("double-integrator", &[("transcription", "radau")]);
     assert_eq!(s.status, Status::Optimal, "{}", s.status);
     let (x_f, v_f, t_f) = (value(&s, "x_f"), value(&s, "v_f"), value(&s, "t_f"));
+    eprintln!(
+        "double-integrator: x_f = {x_f}, {} iterations",
+        s.iterations
+    );
     assert!((x_f - 0.25).abs() < 1e-4, "x_f = {x_f}");
     assert!(v_f.abs() < 1e-9, "v_f = {v_f}");
     assert!((t_f - 1.0).abs() < 1e-12, "t_f = {t_f}");
@@ -38,6 +42,10 @@ fn brachistochrone_vector_state() {
     let s = run("brachistochrone-vector", &[("transcription", "radau")]);
     assert!(s.status.is_success(), "{}", s.status);
     let t_f = value(&s, "t_f");
+    eprintln!(
+        "brachistochrone-vector: t_f = {t_f}, {} iterations",
+        s.iterations
+    );
     assert!((t_f - 1.8016).abs() < 1e-3, "t_f = {t_f}");
     assert!(
         (value(&s, "x_f") - 10.0).abs() < 1e-6,
