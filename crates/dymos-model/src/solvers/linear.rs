@@ -90,7 +90,7 @@ pub(crate) enum LinearSolver {
     /// Block forward and back substitution.
     Block(super::block::BlockTriangular),
     /// Global sparse LU.
-    Lu(SparseLu),
+    Lu(Box<SparseLu>),
 }
 
 impl LinearSolver {
@@ -98,11 +98,11 @@ impl LinearSolver {
     pub fn new(p: &dymos_sparse::Pattern) -> Self {
         match super::block::BlockTriangular::new(p) {
             Some(b) => LinearSolver::Block(b),
-            None => LinearSolver::Lu(SparseLu::new(
+            None => LinearSolver::Lu(Box::new(SparseLu::new(
                 p.ncols(),
                 p.col_ptr().to_vec(),
                 p.row_idx().to_vec(),
-            )),
+            ))),
         }
     }
     /// Factorize with these values.

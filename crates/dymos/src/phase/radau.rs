@@ -17,9 +17,9 @@ use dymos_model::{Constraint, DesignVar, Group, IndepVarComp, Objective};
 fn rate_units(units: &Option<String>, time: &Option<String>) -> Option<String> {
     match (units, time) {
         (Some(u), Some(t)) => Some(format!("({u})/({t})")),
-        (None, Some(t)) => Some(format!("1/({t})")),
+        // A unitless state takes its rate from any source without conversion.
+        (None, _) => None,
         (Some(u), None) => Some(u.clone()),
-        (None, None) => None,
     }
 }
 
@@ -284,7 +284,7 @@ pub(super) fn transcribe<O: Ode>(
         }
         let last = input_of_node[n - 1];
         let idx: Vec<usize> = (0..n_si)
-            .filter(|&k| !(o.fix_initial && k == 0) && !(o.fix_final && k == last))
+            .filter(|&k| !((o.fix_initial && k == 0) || (o.fix_final && k == last)))
             .flat_map(|k| (0..o.size).map(move |e| k * o.size + e))
             .collect();
         if !idx.is_empty() {
