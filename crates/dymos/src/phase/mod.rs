@@ -1,6 +1,7 @@
 //! A phase: time, states, controls and parameters of one continuous arc, its ODE, its grid
 //! and transcription, and its constraints and objective.
 
+mod gauss_lobatto;
 mod layout;
 mod options;
 mod radau;
@@ -235,13 +236,7 @@ impl<O: Ode> Phase<O> {
         })?;
         match grid.transcription() {
             Transcription::Radau => radau::transcribe(self, &sig, grid),
-            Transcription::GaussLobatto => Err(DymosError::Phase {
-                phase: self.name.clone(),
-                variable: "transcription".into(),
-                reason:
-                    "Gauss-Lobatto is not available yet in this version; use Transcription::Radau"
-                        .into(),
-            }),
+            Transcription::GaussLobatto => gauss_lobatto::transcribe(self, &sig, grid),
         }
     }
 }

@@ -2,12 +2,16 @@
 
 mod continuity;
 mod control_interp;
+mod gl_defects;
+mod gl_interp;
 mod interp;
 mod radau_collocation;
 mod time_comp;
 
 pub(crate) use continuity::Difference;
 pub(crate) use control_interp::ControlInterp;
+pub(crate) use gl_defects::GlDefects;
+pub(crate) use gl_interp::{GlStateInterp, Interleave, gl_segments};
 pub(crate) use interp::SegmentMaps;
 pub(crate) use radau_collocation::RadauDefects;
 pub(crate) use time_comp::TimeComp;
