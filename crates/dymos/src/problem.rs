@@ -216,6 +216,10 @@ impl OptimalControlProblem {
             return Ok(self.problem.get_val(&l.path("t"))?);
         }
         if let Some((_, sz, _)) = l.states.iter().find(|s| s.0 == name) {
+            // Gauss-Lobatto phases interleave every node's state in `state_all`.
+            if let Ok(v) = self.problem.get_val(&l.path(&format!("state_all.{name}"))) {
+                return Ok(v);
+            }
             let v = self.problem.get_val(&l.path(&format!("states:{name}")))?;
             return Ok(l
                 .state_input_of_node

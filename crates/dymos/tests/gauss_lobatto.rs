@@ -168,4 +168,10 @@ fn timeseries_has_every_node() {
     // x is increasing along the optimal path, collocation nodes included.
     let x = oc.timeseries("phase0", "x").unwrap();
     assert!(x.windows(2).all(|w| w[1] >= w[0] - 1e-9), "{x:?}");
+    // The collocation nodes (the middle of each 3-node segment) carry interpolated values
+    // strictly between their segment's ends.
+    for s in 0..10 {
+        let k = 3 * s + 1;
+        assert!(x[k] > x[k - 1] + 1e-6 && x[k] < x[k + 1] - 1e-6, "{x:?}");
+    }
 }
