@@ -334,7 +334,7 @@ pub(super) fn transcribe<O: Ode>(
         }
         let last = input_of_node[n - 1];
         let idx: Vec<usize> = (0..n_si)
-            .filter(|&k| !(o.fix_initial && k == 0) && !(o.fix_final && k == last))
+            .filter(|&k| !((o.fix_initial && k == 0) || (o.fix_final && k == last)))
             .flat_map(|k| (0..o.size).map(move |e| k * o.size + e))
             .collect();
         if !idx.is_empty() {
