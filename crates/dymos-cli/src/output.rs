@@ -120,6 +120,11 @@ pub fn print_table(out: &Out, s: &RunSummary, verbose: bool) {
             ),
         ),
     ];
+    if let Some((_, first)) = s.timeseries.first() {
+        let names: Vec<&str> = s.timeseries.iter().map(|(n, _)| n.as_str()).collect();
+        let text = format!("{} nodes: {}", first.len(), names.join(", "));
+        rows.push(("timeseries".into(), text));
+    }
     if verbose {
         rows.push((
             "totals".into(),
@@ -160,15 +165,16 @@ pub fn print_one_line(out: &Out, s: &RunSummary) {
 
 /// The JSON summary. Keys: `problem`, `status`, `objective`, `iterations`, `n_vars`,
 /// `n_cons`, `colors {fwd, rev}`, `time_s {setup, coloring, solve, total}`, `solver`,
-/// `derivatives`, `hessian`, `values {name: number}`, `totals {evaluations, time_s}`.
-/// Non-finite numbers become `null`.
+/// `derivatives`, `hessian`, `values {name: number}`, `totals {evaluations, time_s}`, and
+/// for optimal-control problems `timeseries {column: [value at each node]}`. Non-finite
+/// numbers become `null`.
 pub fn to_json(s: &RunSummary) -> Value {
     let values: Map<String, Value> = s
         .values
         .iter()
         .map(|(n, v)| (n.clone(), json!(v)))
         .collect();
-    json!({
+    let mut j = json!({
         "problem": s.problem,
         "status": s.status.as_str(),
         "objective": s.objective,
@@ -187,7 +193,16 @@ pub fn to_json(s: &RunSummary) -> Value {
         "hessian": s.hessian,
         "values": values,
         "totals": { "evaluations": s.n_totals, "time_s": s.totals_s },
-    })
+    });
+    if !s.timeseries.is_empty() {
+        let ts: Map<String, Value> = s
+            .timeseries
+            .iter()
+            .map(|(n, v)| (n.clone(), json!(v)))
+            .collect();
+        j["timeseries"] = Value::Object(ts);
+    }
+    j
 }
 
 #[cfg(test)]

@@ -22,7 +22,7 @@ pub fn list() -> Result<Outcome> {
     for p in dymos_problems::all() {
         writeln!(out, "{}\n    {}", p.name(), p.description())?;
         for (name, help) in p.options() {
-            writeln!(out, "    --{:<20} {help}", format!("{name} <VALUE>"))?;
+            writeln!(out, "    --{:<24} {help}", format!("{name} <VALUE>"))?;
         }
     }
     Ok(Outcome::Success)

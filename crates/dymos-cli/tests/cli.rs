@@ -259,3 +259,30 @@ fn help_exits_0() {
     assert_eq!(o.status.code(), Some(0));
     assert!(String::from_utf8_lossy(&o.stdout).contains("--derivatives"));
 }
+
+#[test]
+fn brachistochrone_takes_generic_problem_options() {
+    for transcription in ["radau", "gauss-lobatto"] {
+        let v = run_json(&[
+            "brachistochrone",
+            "--transcription",
+            transcription,
+            "--segments",
+            "8",
+        ]);
+        assert_eq!(v["status"], "optimal", "{transcription}: {v}");
+        let t_f = v["values"]["t_f"].as_f64().expect("t_f is reported");
+        assert!((t_f - 1.8016).abs() < 1e-3, "{transcription}: t_f = {t_f}");
+        let ts = v["timeseries"]
+            .as_object()
+            .expect("an optimal-control run has a timeseries");
+        assert!(
+            ts.values()
+                .all(|c| c.as_array().is_some_and(|a| !a.is_empty())),
+            "{v}"
+        );
+    }
+    let o = dymos(&["run", "brachistochrone", "--segments", "many"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("segments"), "{}", stderr(&o));
+}
