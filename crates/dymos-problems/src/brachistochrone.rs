@@ -3,7 +3,7 @@
 //! minimizes the time. Known answer `t_f = 1.8016 s`, `v_f = 9.902 m/s`,
 //! `theta_f = 100.12 deg` (known-answers.md).
 
-use crate::run::{BuiltinProblem, ProblemError, RunOptions, RunSummary, solve_and_summarize};
+use crate::run::{BuiltinProblem, ProblemError, RunOptions, RunSummary};
 use dymos::grid::{GridSpec, Transcription};
 use dymos::{
     ControlOptions, DymosError, Loc, Ode, OptimalControlProblem, ParameterOptions, Phase,
