@@ -30,12 +30,14 @@
 pub mod error;
 pub mod grid;
 mod ode;
+mod ode_system;
 mod phase;
 mod problem;
 mod transcription;
 
 pub use error::{DymosError, GridError};
 pub use ode::Ode;
+pub use ode_system::{OdeModel, OdeSignature, OdeSystem, OdeVar};
 pub use phase::{
     Bound, ControlOptions, Loc, ParameterOptions, Phase, PhaseLayout, StateOptions, TimeOptions,
 };

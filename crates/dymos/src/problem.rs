@@ -1,7 +1,7 @@
 //! A trajectory of phases as an optimization problem: guesses in, timeseries out.
 
 use crate::error::DymosError;
-use crate::ode::Ode;
+use crate::ode_system::OdeSystem;
 use crate::phase::{Phase, PhaseLayout, Transcribed};
 use dymos_model::{DerivMode, DriverResult, Group, Problem};
 use dymos_nlp::{NlpSettings, NlpSolver};
@@ -17,7 +17,7 @@ pub trait AnyPhase {
 /// A transcribed phase (opaque).
 pub struct TranscribedPhase(pub(crate) Transcribed);
 
-impl<O: Ode> AnyPhase for Phase<O> {
+impl<O: OdeSystem> AnyPhase for Phase<O> {
     fn phase_name(&self) -> &str {
         &self.name
     }

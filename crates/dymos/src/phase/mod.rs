@@ -1,6 +1,7 @@
 //! A phase: time, states, controls and parameters of one continuous arc, its ODE, its grid
 //! and transcription, and its constraints and objective.
 
+mod common;
 mod gauss_lobatto;
 mod layout;
 mod options;
@@ -11,7 +12,7 @@ pub use options::{Bound, ControlOptions, Loc, ParameterOptions, StateOptions, Ti
 
 use crate::error::DymosError;
 use crate::grid::{GridSpec, Transcription};
-use crate::ode::{Ode, OdeSignature, signature};
+use crate::ode_system::{OdeSignature, OdeSystem};
 use dymos_model::{Constraint, DesignVar, Group, Objective};
 
 /// A boundary constraint.
@@ -23,7 +24,8 @@ pub(crate) struct BoundaryCon {
     pub index: Option<usize>,
 }
 
-/// One phase of a trajectory, with its ODE type.
+/// One phase of a trajectory, with its ODE (an [`Ode`](crate::Ode) or an
+/// [`OdeModel`](crate::OdeModel)).
 ///
 /// ```
 /// # use dymos::{Ode, Phase, StateOptions, ControlOptions, Bound, Loc};
@@ -39,7 +41,7 @@ pub(crate) struct BoundaryCon {
 /// p.add_control("u", ControlOptions::new().bounds(-1.0, 1.0));
 /// p.add_objective("x", Loc::Final, -1.0);
 /// ```
-pub struct Phase<O: Ode> {
+pub struct Phase<O: OdeSystem> {
     pub(crate) name: String,
     pub(crate) ode: O,
     pub(crate) grid: GridSpec,
@@ -61,7 +63,7 @@ pub(crate) struct Transcribed {
     pub layout: PhaseLayout,
 }
 
-impl<O: Ode> Phase<O> {
+impl<O: OdeSystem> Phase<O> {
     /// A phase named `name` with this ODE and grid.
     pub fn new(name: &str, ode: O, grid: GridSpec) -> Self {
         Phase {
@@ -130,6 +132,13 @@ impl<O: Ode> Phase<O> {
         &self.name
     }
 
+    /// Whether a constraint or the objective refers to `name`.
+    pub(crate) fn refers_to(&self, name: &str) -> bool {
+        self.boundary.iter().any(|b| b.name == name)
+            || self.path.iter().any(|(p, _)| p == name)
+            || self.objective.as_ref().is_some_and(|(o, _, _)| o == name)
+    }
+
     /// Check the phase's declarations against its ODE.
     fn validate(&self, sig: &OdeSignature) -> Result<(), DymosError> {
         let err = |variable: &str, reason: String| DymosError::Phase {
@@ -167,7 +176,10 @@ impl<O: Ode> Phase<O> {
                 ));
             }
             let rs = &s.rate_source;
-            let ok = sig.outputs.iter().any(|o| &o.0 == rs && o.1 == s.size)
+            let ok = sig
+                .outputs
+                .iter()
+                .any(|o| &o.name == rs && o.size == s.size)
                 || self.states.iter().any(|(m, o)| m == rs && o.size == s.size)
                 || self
                     .controls
@@ -175,7 +187,7 @@ impl<O: Ode> Phase<O> {
                     .any(|(m, o)| m == rs && o.size == s.size)
                 || (rs == "time" && s.size == 1);
             if !ok {
-                let outs: Vec<&str> = sig.outputs.iter().map(|o| o.0.as_str()).collect();
+                let outs: Vec<&str> = sig.outputs.iter().map(|o| o.name.as_str()).collect();
                 return Err(err(
                     n,
                     format!(
@@ -187,6 +199,9 @@ impl<O: Ode> Phase<O> {
             }
         }
         for (n, c) in &self.controls {
+            if c.size == 0 {
+                return Err(err(n, "has size 0; give a size of at least 1".into()));
+            }
             if c.lower > c.upper {
                 return Err(err(
                     n,
@@ -197,21 +212,50 @@ impl<O: Ode> Phase<O> {
                 ));
             }
         }
-        for (inp, size, _) in &sig.inputs {
+        for v in &sig.inputs {
+            let (inp, size) = (&v.name, &v.size);
+            let fed =
+                |targets: &Option<Vec<String>>| targets.as_ref().is_some_and(|t| t.contains(inp));
             let known = names.contains(&inp.as_str())
-                || self
-                    .controls
-                    .iter()
-                    .any(|(c, _)| inp == &format!("{c}_rate"))
+                || self.controls.iter().any(|(c, o)| {
+                    inp == &format!("{c}_rate")
+                        || inp == &format!("{c}_rate2")
+                        || fed(&o.targets)
+                        || fed(&o.rate_targets)
+                })
+                || self.states.iter().any(|(_, o)| fed(&o.targets))
+                || self.params.iter().any(|(_, o)| fed(&o.targets))
                 || inp == &self.time.target;
             if !known {
                 return Err(err(inp, "is an ODE input that is not a state, control, control rate, parameter or time; add a parameter of that name".into()));
             }
-            for (n, s) in &self.states {
-                if n == inp && s.size != *size {
+            let feeds = |own: &str, targets: &Option<Vec<String>>| {
+                targets.as_ref().map_or(own == inp, |t| t.contains(inp))
+            };
+            let sizes = self
+                .states
+                .iter()
+                .filter(|(n, o)| feeds(n, &o.targets))
+                .map(|(n, o)| (n.as_str(), o.size))
+                .chain(
+                    self.controls
+                        .iter()
+                        .filter(|(n, o)| feeds(n, &o.targets))
+                        .map(|(n, o)| (n.as_str(), o.size)),
+                )
+                .chain(
+                    self.params
+                        .iter()
+                        .filter(|(n, o)| feeds(n, &o.targets))
+                        .map(|(n, o)| (n.as_str(), o.val.len())),
+                );
+            for (n, sz) in sizes {
+                if sz != *size {
                     return Err(err(
                         n,
-                        format!("has size {} but the ODE input has size {size}", s.size),
+                        format!(
+                            "has size {sz} but the ODE input '{inp}' it feeds has size {size} per node; make the shapes agree"
+                        ),
                     ));
                 }
             }
@@ -228,7 +272,7 @@ impl<O: Ode> Phase<O> {
 
     /// Turn the phase into model systems, design variables and constraints.
     pub(crate) fn transcribe(&self) -> Result<Transcribed, DymosError> {
-        let sig = signature(&self.ode);
+        let sig = self.ode.ode_signature();
         self.validate(&sig)?;
         let grid = self.grid.build().map_err(|e| DymosError::Grid {
             phase: self.name.clone(),

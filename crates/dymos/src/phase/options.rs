@@ -44,8 +44,10 @@ impl Default for TimeOptions {
 pub struct StateOptions {
     /// The ODE output (or `state:<name>`, `control:<name>`, `time`) that is this state's rate.
     pub rate_source: String,
-    /// Per-node shape size (1 for a scalar state).
+    /// Entries per node (1 for a scalar state; the product of `shape`).
     pub size: usize,
+    /// Per-node shape (`[]` scalar, `[n]` vector, `[r, c]` matrix stored row-major).
+    pub shape: Vec<usize>,
     /// Units.
     pub units: Option<String>,
     /// Fix the initial value (to its guess).
@@ -72,6 +74,7 @@ impl StateOptions {
         StateOptions {
             rate_source: rate_source.into(),
             size: 1,
+            shape: Vec::new(),
             units: None,
             fix_initial: false,
             fix_final: false,
@@ -91,6 +94,14 @@ impl StateOptions {
     /// Set the per-node size (a vector state).
     pub fn size(mut self, n: usize) -> Self {
         self.size = n;
+        self.shape = vec![n];
+        self
+    }
+    /// Set the per-node shape, e.g. `&[3, 3]` for a matrix state (row-major; the ODE sees
+    /// `r * c` entries per node).
+    pub fn shape(mut self, shape: &[usize]) -> Self {
+        self.size = shape.iter().product();
+        self.shape = shape.to_vec();
         self
     }
     /// Fix the initial value.
@@ -125,6 +136,21 @@ impl StateOptions {
         self.targets = Some(t.iter().map(|s| s.to_string()).collect());
         self
     }
+    /// The value before any guess is set: 0, or the bound nearest to it.
+    pub(crate) fn default_guess(&self) -> f64 {
+        default_guess(self.lower, self.upper)
+    }
+}
+
+/// 0 when it is within the bounds, else the nearest bound.
+fn default_guess(lower: f64, upper: f64) -> f64 {
+    if lower > 0.0 {
+        lower
+    } else if upper < 0.0 {
+        upper
+    } else {
+        0.0
+    }
 }
 
 /// Options of a control.
@@ -142,10 +168,19 @@ pub struct ControlOptions {
     pub upper: f64,
     /// Scaling reference.
     pub ref_: f64,
+    /// Scaling offset (`ref0`). Default 0.
+    pub ref0: f64,
+    /// Fix the initial value (to its guess).
+    pub fix_initial: bool,
+    /// Fix the final value (to its guess; Gauss-Lobatto only, where a control value sits
+    /// at the last node).
+    pub fix_final: bool,
     /// Value continuity at segment boundaries (default true).
     pub continuity: bool,
     /// Rate continuity at segment boundaries (default true).
     pub rate_continuity: bool,
+    /// Second-rate continuity at segment boundaries (default false).
+    pub rate2_continuity: bool,
     /// ODE inputs fed by the control (default its name).
     pub targets: Option<Vec<String>>,
     /// ODE inputs fed by the control's rate (default `<name>_rate`, if the ODE has it).
@@ -161,8 +196,12 @@ impl Default for ControlOptions {
             lower: f64::NEG_INFINITY,
             upper: f64::INFINITY,
             ref_: 1.0,
+            ref0: 0.0,
+            fix_initial: false,
+            fix_final: false,
             continuity: true,
             rate_continuity: true,
+            rate2_continuity: false,
             targets: None,
             rate_targets: None,
         }
@@ -201,6 +240,46 @@ impl ControlOptions {
         self.ref_ = r;
         self
     }
+    /// Scaling (`ref0`, `ref`).
+    pub fn refs(mut self, ref0: f64, ref_: f64) -> Self {
+        self.ref0 = ref0;
+        self.ref_ = ref_;
+        self
+    }
+    /// Per-node size (a vector control).
+    pub fn size(mut self, n: usize) -> Self {
+        self.size = n;
+        self
+    }
+    /// Fix the initial value.
+    pub fn fix_initial(mut self, b: bool) -> Self {
+        self.fix_initial = b;
+        self
+    }
+    /// Fix the final value (Gauss-Lobatto).
+    pub fn fix_final(mut self, b: bool) -> Self {
+        self.fix_final = b;
+        self
+    }
+    /// Second-rate continuity at segment boundaries.
+    pub fn rate2_continuity(mut self, b: bool) -> Self {
+        self.rate2_continuity = b;
+        self
+    }
+    /// ODE inputs fed by the control.
+    pub fn targets(mut self, t: &[&str]) -> Self {
+        self.targets = Some(t.iter().map(|s| s.to_string()).collect());
+        self
+    }
+    /// ODE inputs fed by the control's rate.
+    pub fn rate_targets(mut self, t: &[&str]) -> Self {
+        self.rate_targets = Some(t.iter().map(|s| s.to_string()).collect());
+        self
+    }
+    /// The value before any guess is set: 0, or the bound nearest to it.
+    pub(crate) fn default_guess(&self) -> f64 {
+        default_guess(self.lower, self.upper)
+    }
 }
 
 /// Options of a parameter (a static value fed to every node).
@@ -232,6 +311,11 @@ impl ParameterOptions {
     /// Set the units.
     pub fn units(mut self, u: &str) -> Self {
         self.units = Some(u.into());
+        self
+    }
+    /// ODE inputs fed by the parameter.
+    pub fn targets(mut self, t: &[&str]) -> Self {
+        self.targets = Some(t.iter().map(|s| s.to_string()).collect());
         self
     }
     /// Optimize it between bounds.

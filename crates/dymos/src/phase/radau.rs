@@ -6,227 +6,49 @@
 //! every node (including segment ends, for boundary constraints), with value and rate
 //! continuity across segment boundaries.
 
-use super::{Loc, Phase, Transcribed};
+use super::common::{Build, flat, rate_units};
+use super::{Phase, Transcribed};
 use crate::error::DymosError;
 use crate::grid::GridData;
-use crate::ode::{Ode, OdeAtNodes, OdeSignature};
-use crate::phase::PhaseLayout;
-use crate::transcription::{ControlInterp, Difference, RadauDefects, SegmentMaps, TimeComp};
-use dymos_model::{Constraint, DesignVar, Group, IndepVarComp, Objective};
+use crate::ode_system::{OdeSignature, OdeSystem};
+use crate::transcription::{RadauDefects, SegmentMaps};
+use dymos_model::Constraint;
 
-fn rate_units(units: &Option<String>, time: &Option<String>) -> Option<String> {
-    match (units, time) {
-        (Some(u), Some(t)) => Some(format!("({u})/({t})")),
-        // A unitless state takes its rate from any source without conversion.
-        (None, _) => None,
-        (Some(u), None) => Some(u.clone()),
-    }
-}
-
-/// Flat source indices of a `size`-sized variable at the given positions.
-fn flat(pos: impl IntoIterator<Item = usize>, size: usize) -> Vec<usize> {
-    pos.into_iter()
-        .flat_map(|p| (0..size).map(move |e| p * size + e))
-        .collect()
-}
-
-pub(super) fn transcribe<O: Ode>(
+pub(super) fn transcribe<O: OdeSystem>(
     ph: &Phase<O>,
     sig: &OdeSignature,
     grid: GridData,
 ) -> Result<Transcribed, DymosError> {
-    let err = |variable: &str, reason: String| DymosError::Phase {
-        phase: ph.name.clone(),
-        variable: variable.into(),
-        reason,
-    };
-    let grid_err = |e| DymosError::Grid {
-        phase: ph.name.clone(),
-        source: e,
-    };
     let n = grid.num_nodes();
     let all: Vec<usize> = (0..n).collect();
     let mut input_of_node = vec![0usize; n];
     for (k, &node) in grid.state_disc_indices().iter().enumerate() {
         input_of_node[node] = grid.state_input_map()[k];
     }
-    let n_si = grid.num_state_inputs();
     let col = grid.col_indices().to_vec();
     let mut col_row = vec![usize::MAX; n];
     for (r, &node) in col.iter().enumerate() {
         col_row[node] = r;
     }
-    let (cdisc, cmap, n_ci) = (
-        grid.control_disc_indices(),
-        grid.control_input_map(),
-        grid.num_control_inputs(),
-    );
-    let seg = grid.node_segment();
-    let boundaries: Vec<(usize, usize)> = (1..n)
-        .filter(|&k| seg[k] != seg[k - 1])
-        .map(|k| (k - 1, k))
-        .collect();
     let tu = ph.time.units.clone();
-    let t = &ph.time;
-
-    let mut g = Group::new();
-    let mut ivc = IndepVarComp::new();
-    let with_units = |v: &mut dymos_model::VarSpec, u: &Option<String>| {
-        if let Some(u) = u {
-            v.units(u);
-        }
-    };
-    with_units(ivc.add_output("t_initial", 1).val(&[t.initial]), &tu);
-    with_units(ivc.add_output("t_duration", 1).val(&[t.duration]), &tu);
-    for (s, o) in &ph.states {
-        with_units(
-            ivc.add_output(&format!("states:{s}"), n_si * o.size)
-                .val(&[0.0]),
-            &o.units,
-        );
-    }
-    for (c, o) in &ph.controls {
-        with_units(
-            ivc.add_output(&format!("controls:{c}"), n_ci * o.size)
-                .val(&[0.0]),
-            &o.units,
-        );
-    }
-    for (p, o) in &ph.params {
-        with_units(
-            ivc.add_output(&format!("parameters:{p}"), o.val.len())
-                .val(&o.val),
-            &o.units,
-        );
-    }
-    g.add_ivc("indep", ivc, &["*"]);
-    g.add_explicit(
-        "time",
-        TimeComp {
-            ptau: grid.node_ptau().to_vec(),
-            dptau_dstau: grid.node_dptau_dstau(),
-            units: tu.clone(),
-        },
-        &["*"],
-    );
-
-    let mut cons: Vec<(String, Constraint)> = Vec::new();
-    let mut dvs: Vec<(String, DesignVar)> = Vec::new();
-
-    // Controls: interpolation to every node, continuity.
-    for (c, o) in &ph.controls {
-        let maps = SegmentMaps::new(&grid, cdisc, &all).map_err(grid_err)?;
-        let ru = rate_units(&o.units, &tu);
-        let name = format!("ci_{c}");
-        g.add_explicit(
-            &name,
-            ControlInterp::new(
-                maps,
-                n_ci,
-                n,
-                cmap.to_vec(),
-                o.size,
-                o.units.clone(),
-                ru.clone(),
-            ),
-            &[],
-        );
-        g.connect(&format!("controls:{c}"), &format!("{name}.u_in"));
-        g.connect("dt_dstau", &format!("{name}.dt_dstau"));
-        if !boundaries.is_empty() {
-            if o.continuity {
-                let d = Difference {
-                    n,
-                    size: o.size,
-                    pairs: boundaries.clone(),
-                    units: o.units.clone(),
-                };
-                g.add_explicit(&format!("cont_{c}"), d, &[]);
-                g.connect(&format!("{name}.u"), &format!("cont_{c}.a"));
-                cons.push((
-                    format!("cont_{c}.diff"),
-                    Constraint::equals(0.0).scaler(1.0 / o.ref_, 0.0),
-                ));
-            }
-            if o.rate_continuity {
-                let d = Difference {
-                    n,
-                    size: o.size,
-                    pairs: boundaries.clone(),
-                    units: ru.clone(),
-                };
-                g.add_explicit(&format!("rate_cont_{c}"), d, &[]);
-                g.connect(&format!("{name}.u_rate"), &format!("rate_cont_{c}.a"));
-                cons.push((
-                    format!("rate_cont_{c}.diff"),
-                    Constraint::equals(0.0).scaler(1.0 / o.ref_, 0.0),
-                ));
-            }
-        }
-        if o.opt {
-            dvs.push((
-                format!("controls:{c}"),
-                DesignVar::new().bounds(o.lower, o.upper).refs(0.0, o.ref_),
-            ));
-        }
-    }
+    let mut b = Build::new(ph, sig, grid, input_of_node.clone(), false);
+    b.indep_and_time();
+    b.controls(true)?;
 
     // The ODE at every node, fed by name.
-    g.add_ad(
-        "rhs",
-        OdeAtNodes {
-            ode: ph.ode.clone(),
-            n,
-        },
-        &[],
-    );
-    for (inp, _, _) in &sig.inputs {
-        let tgt = format!("rhs.{inp}");
-        if let Some((s, o)) = ph
-            .states
-            .iter()
-            .find(|(s, o)| o.targets.as_ref().map_or(s == inp, |t| t.contains(inp)))
-        {
-            g.connect_indices(
-                &format!("states:{s}"),
-                &tgt,
-                flat(input_of_node.iter().copied(), o.size),
-            );
-        } else if let Some((c, _)) = ph
-            .controls
-            .iter()
-            .find(|(c, o)| o.targets.as_ref().map_or(c == inp, |t| t.contains(inp)))
-        {
-            g.connect(&format!("ci_{c}.u"), &tgt);
-        } else if let Some((c, _)) = ph
-            .controls
-            .iter()
-            .find(|(c, _)| inp == &format!("{c}_rate"))
-        {
-            g.connect(&format!("ci_{c}.u_rate"), &tgt);
-        } else if let Some((p, o)) = ph
-            .params
-            .iter()
-            .find(|(p, o)| o.targets.as_ref().map_or(p == inp, |t| t.contains(inp)))
-        {
-            let sz = o.val.len();
-            g.connect_indices(
-                &format!("parameters:{p}"),
-                &tgt,
-                (0..n).flat_map(|_| 0..sz).collect(),
-            );
-        } else if inp == &t.target {
-            g.connect("t", &tgt);
-        }
-    }
+    ph.ode.add_instance(&mut b.g, "rhs", n);
+    let ion = input_of_node.clone();
+    b.connect_ode_inputs("rhs", &all, |s, o| {
+        (format!("states:{s}"), flat(ion.iter().copied(), o.size))
+    });
 
     // Defects per state, and state continuity when uncompressed.
-    let maps_all_to_col = || SegmentMaps::new(&grid, &all, &col).map_err(grid_err);
     for (s, o) in &ph.states {
         let ru = rate_units(&o.units, &tu);
         let name = format!("collocation_{s}");
+        let maps = SegmentMaps::new(&b.grid, &all, &col).map_err(|e| b.grid_err(e))?;
         let d = RadauDefects::new(
-            maps_all_to_col()?,
+            maps,
             n,
             col_row.clone(),
             col.len(),
@@ -234,231 +56,41 @@ pub(super) fn transcribe<O: Ode>(
             o.units.clone(),
             ru,
         );
-        g.add_explicit(&name, d, &[]);
-        g.connect_indices(
+        b.g.add_explicit(&name, d, &[]);
+        b.g.connect_indices(
             &format!("states:{s}"),
             &format!("{name}.x"),
             flat(input_of_node.iter().copied(), o.size),
         );
         let rs = &o.rate_source;
         let f = format!("{name}.f");
-        if sig.outputs.iter().any(|(out, _, _)| out == rs) {
-            g.connect_indices(&format!("rhs.{rs}"), &f, flat(col.iter().copied(), o.size));
+        if sig.output(rs).is_some() {
+            b.g.connect_indices(&format!("rhs.{rs}"), &f, flat(col.iter().copied(), o.size));
         } else if ph.states.iter().any(|(m, _)| m == rs) {
-            g.connect_indices(
+            b.g.connect_indices(
                 &format!("states:{rs}"),
                 &f,
                 flat(col.iter().map(|&k| input_of_node[k]), o.size),
             );
         } else if ph.controls.iter().any(|(m, _)| m == rs) {
-            g.connect_indices(&format!("ci_{rs}.u"), &f, flat(col.iter().copied(), o.size));
+            b.g.connect_indices(&format!("ci_{rs}.u"), &f, flat(col.iter().copied(), o.size));
         } else {
-            g.connect_indices("t", &f, col.clone());
+            b.g.connect_indices("t", &f, col.clone());
         }
-        g.connect_indices("dt_dstau", &format!("{name}.dt_dstau"), col.clone());
+        b.g.connect_indices("dt_dstau", &format!("{name}.dt_dstau"), col.clone());
         let dref = o.defect_ref.unwrap_or(o.ref_);
-        cons.push((
+        b.cons.push((
             format!("{name}.defect"),
             Constraint::equals(0.0).scaler(1.0 / dref, 0.0),
         ));
-        if !grid.compressed() && !boundaries.is_empty() {
-            let pairs = boundaries
-                .iter()
-                .map(|&(a, b)| (input_of_node[a], input_of_node[b]))
-                .collect();
-            g.add_explicit(
-                &format!("state_cont_{s}"),
-                Difference {
-                    n: n_si,
-                    size: o.size,
-                    pairs,
-                    units: o.units.clone(),
-                },
-                &[],
-            );
-            g.connect(&format!("states:{s}"), &format!("state_cont_{s}.a"));
-            cons.push((
-                format!("state_cont_{s}.diff"),
-                Constraint::equals(0.0).scaler(1.0 / o.ref_, 0.0),
-            ));
-        }
-        let last = input_of_node[n - 1];
-        let idx: Vec<usize> = (0..n_si)
-            .filter(|&k| !((o.fix_initial && k == 0) || (o.fix_final && k == last)))
-            .flat_map(|k| (0..o.size).map(move |e| k * o.size + e))
-            .collect();
-        if !idx.is_empty() {
-            dvs.push((
-                format!("states:{s}"),
-                DesignVar::new()
-                    .bounds(o.lower, o.upper)
-                    .refs(o.ref0, o.ref_)
-                    .indices(idx),
-            ));
-        }
+        b.state_dvs_and_continuity(s, o);
     }
-
-    // Time and parameters as design variables.
-    if !t.fix_initial {
-        dvs.push((
-            "t_initial".into(),
-            DesignVar::new().bounds(t.initial_bounds.0, t.initial_bounds.1),
-        ));
-    }
-    if !t.fix_duration {
-        dvs.push((
-            "t_duration".into(),
-            DesignVar::new()
-                .bounds(t.duration_bounds.0, t.duration_bounds.1)
-                .refs(0.0, t.duration_ref),
-        ));
-    }
-    for (p, o) in &ph.params {
-        if o.opt {
-            dvs.push((
-                format!("parameters:{p}"),
-                DesignVar::new().bounds(o.bounds.0, o.bounds.1),
-            ));
-        }
-    }
-
-    // Where a named quantity lives at a node: (path, flat indices).
-    let locate = |name: &str,
-                  node: usize,
-                  index: Option<usize>|
-     -> Result<(String, Vec<usize>), DymosError> {
-        let pick = |size: usize, base: usize| -> Result<Vec<usize>, DymosError> {
-            match index {
-                Some(i) if i >= size => Err(err(
-                    name,
-                    format!("index {i} is out of range for size {size}"),
-                )),
-                Some(i) => Ok(vec![base * size + i]),
-                None => Ok((0..size).map(|e| base * size + e).collect()),
-            }
-        };
-        if name == "time" {
-            return Ok(("t".into(), vec![node]));
-        }
-        if let Some((s, o)) = ph.states.iter().find(|(s, _)| s == name) {
-            return Ok((format!("states:{s}"), pick(o.size, input_of_node[node])?));
-        }
-        if let Some((c, o)) = ph.controls.iter().find(|(c, _)| c == name) {
-            return Ok((format!("ci_{c}.u"), pick(o.size, node)?));
-        }
-        if let Some((c, o)) = ph
-            .controls
-            .iter()
-            .find(|(c, _)| name == format!("{c}_rate"))
-        {
-            return Ok((format!("ci_{c}.u_rate"), pick(o.size, node)?));
-        }
-        if let Some((out, size, _)) = sig.outputs.iter().find(|(o, _, _)| o == name) {
-            return Ok((format!("rhs.{out}"), pick(*size, node)?));
-        }
-        Err(err(
-            name,
-            "is not a state, control, control rate, ODE output or 'time' of this phase".into(),
-        ))
-    };
-    for b in &ph.boundary {
-        let node = if b.loc == Loc::Initial { 0 } else { n - 1 };
-        if let Some((_, o)) = ph.states.iter().find(|(s, _)| s == &b.name) {
-            let fixed = if b.loc == Loc::Initial {
-                o.fix_initial
-            } else {
-                o.fix_final
-            };
-            if fixed {
-                return Err(err(
-                    &b.name,
-                    format!(
-                        "has a {:?} boundary constraint but its value there is fixed; remove one of them",
-                        b.loc
-                    ),
-                ));
-            }
-        }
-        if b.bound.lower > b.bound.upper {
-            return Err(err(
-                &b.name,
-                "boundary constraint has lower > upper; swap them".into(),
-            ));
-        }
-        let (path, idx) = locate(&b.name, node, b.index)?;
-        let c = Constraint::new()
-            .lower(b.bound.lower)
-            .upper(b.bound.upper)
-            .scaler(1.0 / b.bound.ref_, 0.0)
-            .indices(idx);
-        cons.push((path, c));
-    }
-    for (name, bound) in &ph.path {
-        let mut idx = Vec::new();
-        let mut path = String::new();
-        let nodes: Vec<usize> = if ph.states.iter().any(|(s, _)| s == name) {
-            // One row per state design value (shared boundary nodes only once).
-            (0..n)
-                .filter(|&k| k == 0 || input_of_node[k] != input_of_node[k - 1])
-                .collect()
-        } else {
-            all.clone()
-        };
-        for node in nodes {
-            let (p, i) = locate(name, node, None)?;
-            path = p;
-            idx.extend(i);
-        }
-        let c = Constraint::new()
-            .lower(bound.lower)
-            .upper(bound.upper)
-            .scaler(1.0 / bound.ref_, 0.0)
-            .indices(idx);
-        cons.push((path, c));
-    }
-    let objective = match &ph.objective {
-        None => None,
-        Some((name, loc, scaler)) => {
-            let node = if *loc == Loc::Initial { 0 } else { n - 1 };
-            let (path, idx) = locate(name, node, Some(0))?;
-            Some((path, Objective::new().scaler(*scaler).index(idx[0])))
-        }
-    };
-    let layout = PhaseLayout {
-        name: ph.name.clone(),
-        ptau: grid.node_ptau().to_vec(),
-        state_input_of_node: input_of_node,
-        n_state_inputs: n_si,
-        control_input_node: (0..n_ci)
-            .map(|k| {
-                cdisc[cmap
-                    .iter()
-                    .position(|&m| m == k)
-                    .expect("every input has a node")]
-            })
-            .collect(),
-        states: ph
-            .states
-            .iter()
-            .map(|(s, o)| (s.clone(), o.size, o.units.clone()))
-            .collect(),
-        controls: ph
-            .controls
-            .iter()
-            .map(|(c, o)| (c.clone(), o.size, o.units.clone()))
-            .collect(),
-        outputs: sig.outputs.clone(),
-        params: ph
-            .params
-            .iter()
-            .map(|(p, o)| (p.clone(), o.val.len()))
-            .collect(),
-    };
-    Ok(Transcribed {
-        group: g,
-        dvs,
-        cons,
-        objective,
-        layout,
-    })
+    b.time_and_parameter_dvs();
+    b.boundary_constraints()?;
+    // States once per design value (shared boundary nodes only once); the rest everywhere.
+    let state_nodes: Vec<usize> = (0..n)
+        .filter(|&k| k == 0 || input_of_node[k] != input_of_node[k - 1])
+        .collect();
+    b.path_constraints(&state_nodes, &all)?;
+    b.finish()
 }

@@ -2,6 +2,7 @@
 
 mod continuity;
 mod control_interp;
+mod control_rate2;
 mod gl_defects;
 mod gl_interp;
 mod interp;
@@ -10,6 +11,7 @@ mod time_comp;
 
 pub(crate) use continuity::Difference;
 pub(crate) use control_interp::ControlInterp;
+pub(crate) use control_rate2::{ControlRate2, Rate2Spec};
 pub(crate) use gl_defects::GlDefects;
 pub(crate) use gl_interp::{GlStateInterp, Interleave, gl_segments};
 pub(crate) use interp::SegmentMaps;

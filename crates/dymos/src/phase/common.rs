@@ -1,0 +1,564 @@
+//! What both transcriptions build the same way: time and the independent variables,
+//! controls, ODE input connections, state design variables and continuity, time and
+//! parameter design variables, boundary and path constraints, the objective and the layout.
+
+use super::{Loc, Phase, PhaseLayout, StateOptions, Transcribed};
+use crate::error::DymosError;
+use crate::grid::GridData;
+use crate::ode_system::{OdeSignature, OdeSystem};
+use crate::transcription::{
+    ControlInterp, ControlRate2, Difference, Rate2Spec, SegmentMaps, TimeComp,
+};
+use dymos_model::{Constraint, DesignVar, Group, IndepVarComp, Objective, VarSpec};
+
+/// Units of a rate: `units / time`. A unitless state takes its rate from any source
+/// without conversion.
+pub(super) fn rate_units(units: &Option<String>, time: &Option<String>) -> Option<String> {
+    match (units, time) {
+        (Some(u), Some(t)) => Some(format!("({u})/({t})")),
+        (None, _) => None,
+        (Some(u), None) => Some(u.clone()),
+    }
+}
+
+/// Units of a second rate: `units / time**2`.
+fn rate2_units(units: &Option<String>, time: &Option<String>) -> Option<String> {
+    match (units, time) {
+        (Some(u), Some(t)) => Some(format!("({u})/({t})**2")),
+        (None, _) => None,
+        (Some(u), None) => Some(u.clone()),
+    }
+}
+
+/// Flat source indices of a `size`-sized variable at the given positions.
+pub(super) fn flat(pos: impl IntoIterator<Item = usize>, size: usize) -> Vec<usize> {
+    pos.into_iter()
+        .flat_map(|p| (0..size).map(move |e| p * size + e))
+        .collect()
+}
+
+fn with_units(v: &mut VarSpec, u: &Option<String>) {
+    if let Some(u) = u {
+        v.units(u);
+    }
+}
+
+/// A phase being transcribed: the shared data and what has been built so far.
+pub(super) struct Build<'a, O: OdeSystem> {
+    pub ph: &'a Phase<O>,
+    pub sig: &'a OdeSignature,
+    pub grid: GridData,
+    pub n: usize,
+    /// For every node, the index of its state design value.
+    pub input_of_node: Vec<usize>,
+    /// Adjacent node pairs `(last of a segment, first of the next)`.
+    pub boundaries: Vec<(usize, usize)>,
+    /// Whether every node's state values are in `state_all.<s>` (else `states:<s>`).
+    pub state_all: bool,
+    pub g: Group,
+    pub cons: Vec<(String, Constraint)>,
+    pub dvs: Vec<(String, DesignVar)>,
+}
+
+impl<'a, O: OdeSystem> Build<'a, O> {
+    pub fn new(
+        ph: &'a Phase<O>,
+        sig: &'a OdeSignature,
+        grid: GridData,
+        input_of_node: Vec<usize>,
+        state_all: bool,
+    ) -> Self {
+        let n = grid.num_nodes();
+        let seg = grid.node_segment();
+        let boundaries = (1..n)
+            .filter(|&k| seg[k] != seg[k - 1])
+            .map(|k| (k - 1, k))
+            .collect();
+        Build {
+            ph,
+            sig,
+            grid,
+            n,
+            input_of_node,
+            boundaries,
+            state_all,
+            g: Group::new(),
+            cons: Vec::new(),
+            dvs: Vec::new(),
+        }
+    }
+
+    pub fn err(&self, variable: &str, reason: String) -> DymosError {
+        DymosError::Phase {
+            phase: self.ph.name.clone(),
+            variable: variable.into(),
+            reason,
+        }
+    }
+
+    pub fn grid_err(&self, e: crate::GridError) -> DymosError {
+        DymosError::Grid {
+            phase: self.ph.name.clone(),
+            source: e,
+        }
+    }
+
+    /// The independent variables (time, states, controls, parameters) and the time component.
+    pub fn indep_and_time(&mut self) {
+        let (ph, t) = (self.ph, &self.ph.time);
+        let (n_si, n_ci) = (self.grid.num_state_inputs(), self.grid.num_control_inputs());
+        let mut ivc = IndepVarComp::new();
+        with_units(ivc.add_output("t_initial", 1).val(&[t.initial]), &t.units);
+        with_units(ivc.add_output("t_duration", 1).val(&[t.duration]), &t.units);
+        for (s, o) in &ph.states {
+            let v = ivc.add_output(&format!("states:{s}"), n_si * o.size);
+            with_units(v.val(&[o.default_guess()]), &o.units);
+        }
+        for (c, o) in &ph.controls {
+            let v = ivc.add_output(&format!("controls:{c}"), n_ci * o.size);
+            with_units(v.val(&[o.default_guess()]), &o.units);
+        }
+        for (p, o) in &ph.params {
+            let v = ivc.add_output(&format!("parameters:{p}"), o.val.len());
+            with_units(v.val(&o.val), &o.units);
+        }
+        self.g.add_ivc("indep", ivc, &["*"]);
+        self.g.add_explicit(
+            "time",
+            TimeComp {
+                ptau: self.grid.node_ptau().to_vec(),
+                dptau_dstau: self.grid.node_dptau_dstau(),
+                units: t.units.clone(),
+            },
+            &["*"],
+        );
+    }
+
+    /// Controls: values and rates at every node, continuity constraints (value continuity
+    /// only when `value_continuity`: a compressed Gauss-Lobatto grid shares the values),
+    /// design variables.
+    pub fn controls(&mut self, value_continuity: bool) -> Result<(), DymosError> {
+        let (ph, n) = (self.ph, self.n);
+        let all: Vec<usize> = (0..n).collect();
+        let tu = &ph.time.units;
+        let cdisc = self.grid.control_disc_indices().to_vec();
+        let cmap = self.grid.control_input_map().to_vec();
+        let n_ci = self.grid.num_control_inputs();
+        for (c, o) in &ph.controls {
+            let maps = SegmentMaps::new(&self.grid, &cdisc, &all).map_err(|e| self.grid_err(e))?;
+            let ru = rate_units(&o.units, tu);
+            let name = format!("ci_{c}");
+            let interp = ControlInterp::new(
+                maps,
+                n_ci,
+                n,
+                cmap.clone(),
+                o.size,
+                o.units.clone(),
+                ru.clone(),
+            );
+            self.g.add_explicit(&name, interp, &[]);
+            self.g
+                .connect(&format!("controls:{c}"), &format!("{name}.u_in"));
+            self.g.connect("dt_dstau", &format!("{name}.dt_dstau"));
+            let needs_rate2 = o.rate2_continuity
+                || self
+                    .sig
+                    .inputs
+                    .iter()
+                    .any(|v| v.name == format!("{c}_rate2"))
+                || ph.refers_to(&format!("{c}_rate2"));
+            if needs_rate2 {
+                let r2 = ControlRate2::new(Rate2Spec {
+                    grid: &self.grid,
+                    from_nodes: &cdisc,
+                    input_of: cmap.clone(),
+                    n_in: n_ci,
+                    size: o.size,
+                    units: o.units.clone(),
+                    rate2_units: rate2_units(&o.units, tu),
+                })
+                .map_err(|e| self.grid_err(e))?;
+                self.g.add_explicit(&format!("ci2_{c}"), r2, &[]);
+                self.g
+                    .connect(&format!("controls:{c}"), &format!("ci2_{c}.u_in"));
+                self.g.connect("dt_dstau", &format!("ci2_{c}.dt_dstau"));
+            }
+            if !self.boundaries.is_empty() {
+                let kinds = [
+                    (
+                        o.continuity && value_continuity,
+                        "cont",
+                        "u",
+                        o.units.clone(),
+                    ),
+                    (o.rate_continuity, "rate_cont", "u_rate", ru.clone()),
+                    (
+                        o.rate2_continuity,
+                        "rate2_cont",
+                        "u_rate2",
+                        rate2_units(&o.units, tu),
+                    ),
+                ];
+                for (on, prefix, out, units) in kinds {
+                    if !on {
+                        continue;
+                    }
+                    let src = if out == "u_rate2" {
+                        format!("ci2_{c}.u_rate2")
+                    } else {
+                        format!("{name}.{out}")
+                    };
+                    let d = Difference {
+                        n,
+                        size: o.size,
+                        pairs: self.boundaries.clone(),
+                        units,
+                    };
+                    self.g.add_explicit(&format!("{prefix}_{c}"), d, &[]);
+                    self.g.connect(&src, &format!("{prefix}_{c}.a"));
+                    self.cons.push((
+                        format!("{prefix}_{c}.diff"),
+                        Constraint::equals(0.0).scaler(1.0 / o.ref_, 0.0),
+                    ));
+                }
+            }
+            if o.opt {
+                let last = cmap[cdisc.len() - 1];
+                if o.fix_final && cdisc[cdisc.len() - 1] != n - 1 {
+                    return Err(self.err(
+                        c,
+                        "fix_final on a control needs a control value at the phase's last node, which the Radau transcription does not have (its end value is interpolated); use a final boundary constraint on the control instead".into(),
+                    ));
+                }
+                let idx: Vec<usize> = (0..n_ci)
+                    .filter(|&k| !((o.fix_initial && k == 0) || (o.fix_final && k == last)))
+                    .flat_map(|k| (0..o.size).map(move |e| k * o.size + e))
+                    .collect();
+                if !idx.is_empty() {
+                    self.dvs.push((
+                        format!("controls:{c}"),
+                        DesignVar::new()
+                            .bounds(o.lower, o.upper)
+                            .refs(o.ref0, o.ref_)
+                            .indices(idx),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Feed the ODE instance `ode` (evaluated at `nodes`) by name; `state_src` gives the
+    /// source and indices of a state's values at those nodes.
+    pub fn connect_ode_inputs(
+        &mut self,
+        ode: &str,
+        nodes: &[usize],
+        state_src: impl Fn(&str, &StateOptions) -> (String, Vec<usize>),
+    ) {
+        let ph = self.ph;
+        let m = nodes.len();
+        for inp in &self.sig.inputs {
+            let inp = &inp.name;
+            let tgt = format!("{ode}.{inp}");
+            let feeds = |own: &str, targets: &Option<Vec<String>>| {
+                targets.as_ref().map_or(own == inp, |t| t.contains(inp))
+            };
+            if let Some((s, o)) = ph.states.iter().find(|(s, o)| feeds(s, &o.targets)) {
+                let (src, idx) = state_src(s, o);
+                self.g.connect_indices(&src, &tgt, idx);
+            } else if let Some((c, o)) = ph.controls.iter().find(|(c, o)| feeds(c, &o.targets)) {
+                self.g.connect_indices(
+                    &format!("ci_{c}.u"),
+                    &tgt,
+                    flat(nodes.iter().copied(), o.size),
+                );
+            } else if let Some((c, o)) = ph.controls.iter().find(|(c, o)| {
+                o.rate_targets
+                    .as_ref()
+                    .map_or(inp == &format!("{c}_rate"), |t| t.contains(inp))
+            }) {
+                self.g.connect_indices(
+                    &format!("ci_{c}.u_rate"),
+                    &tgt,
+                    flat(nodes.iter().copied(), o.size),
+                );
+            } else if let Some((c, o)) = ph
+                .controls
+                .iter()
+                .find(|(c, _)| inp == &format!("{c}_rate2"))
+            {
+                self.g.connect_indices(
+                    &format!("ci2_{c}.u_rate2"),
+                    &tgt,
+                    flat(nodes.iter().copied(), o.size),
+                );
+            } else if let Some((p, o)) = ph.params.iter().find(|(p, o)| feeds(p, &o.targets)) {
+                let sz = o.val.len();
+                self.g.connect_indices(
+                    &format!("parameters:{p}"),
+                    &tgt,
+                    (0..m).flat_map(|_| 0..sz).collect(),
+                );
+            } else if inp == &ph.time.target {
+                self.g.connect_indices("t", &tgt, nodes.to_vec());
+            }
+        }
+    }
+
+    /// A state's design variable (without its fixed ends) and, on an uncompressed grid,
+    /// its continuity across segment boundaries.
+    pub fn state_dvs_and_continuity(&mut self, s: &str, o: &StateOptions) {
+        let n_si = self.grid.num_state_inputs();
+        if !self.grid.compressed() && !self.boundaries.is_empty() {
+            let pairs = self
+                .boundaries
+                .iter()
+                .map(|&(a, b)| (self.input_of_node[a], self.input_of_node[b]))
+                .collect();
+            self.g.add_explicit(
+                &format!("state_cont_{s}"),
+                Difference {
+                    n: n_si,
+                    size: o.size,
+                    pairs,
+                    units: o.units.clone(),
+                },
+                &[],
+            );
+            self.g
+                .connect(&format!("states:{s}"), &format!("state_cont_{s}.a"));
+            self.cons.push((
+                format!("state_cont_{s}.diff"),
+                Constraint::equals(0.0).scaler(1.0 / o.ref_, 0.0),
+            ));
+        }
+        let last = self.input_of_node[self.n - 1];
+        let idx: Vec<usize> = (0..n_si)
+            .filter(|&k| !((o.fix_initial && k == 0) || (o.fix_final && k == last)))
+            .flat_map(|k| (0..o.size).map(move |e| k * o.size + e))
+            .collect();
+        if !idx.is_empty() {
+            self.dvs.push((
+                format!("states:{s}"),
+                DesignVar::new()
+                    .bounds(o.lower, o.upper)
+                    .refs(o.ref0, o.ref_)
+                    .indices(idx),
+            ));
+        }
+    }
+
+    /// Initial time, duration and optimized parameters as design variables.
+    pub fn time_and_parameter_dvs(&mut self) {
+        let (ph, t) = (self.ph, &self.ph.time);
+        if !t.fix_initial {
+            self.dvs.push((
+                "t_initial".into(),
+                DesignVar::new().bounds(t.initial_bounds.0, t.initial_bounds.1),
+            ));
+        }
+        if !t.fix_duration {
+            self.dvs.push((
+                "t_duration".into(),
+                DesignVar::new()
+                    .bounds(t.duration_bounds.0, t.duration_bounds.1)
+                    .refs(0.0, t.duration_ref),
+            ));
+        }
+        for (p, o) in &ph.params {
+            if o.opt {
+                self.dvs.push((
+                    format!("parameters:{p}"),
+                    DesignVar::new().bounds(o.bounds.0, o.bounds.1),
+                ));
+            }
+        }
+    }
+
+    /// Where a named quantity lives at a node: (path, flat indices). States at their
+    /// design values when `design` (or when the phase keeps no all-node states).
+    pub fn locate(
+        &self,
+        name: &str,
+        node: usize,
+        index: Option<usize>,
+        design: bool,
+    ) -> Result<(String, Vec<usize>), DymosError> {
+        let pick = |size: usize, base: usize| -> Result<Vec<usize>, DymosError> {
+            match index {
+                Some(i) if i >= size => {
+                    Err(self.err(name, format!("index {i} is out of range for size {size}")))
+                }
+                Some(i) => Ok(vec![base * size + i]),
+                None => Ok((0..size).map(|e| base * size + e).collect()),
+            }
+        };
+        let ph = self.ph;
+        if name == "time" {
+            return Ok(("t".into(), vec![node]));
+        }
+        if let Some((s, o)) = ph.states.iter().find(|(s, _)| s == name) {
+            return if design || !self.state_all {
+                Ok((
+                    format!("states:{s}"),
+                    pick(o.size, self.input_of_node[node])?,
+                ))
+            } else {
+                Ok((format!("state_all.{s}"), pick(o.size, node)?))
+            };
+        }
+        if let Some((c, o)) = ph.controls.iter().find(|(c, _)| c == name) {
+            return Ok((format!("ci_{c}.u"), pick(o.size, node)?));
+        }
+        for (suffix, out, prefix) in [("_rate", "u_rate", "ci_"), ("_rate2", "u_rate2", "ci2_")] {
+            if let Some((c, o)) = ph
+                .controls
+                .iter()
+                .find(|(c, _)| name == format!("{c}{suffix}"))
+            {
+                return Ok((format!("{prefix}{c}.{out}"), pick(o.size, node)?));
+            }
+        }
+        if let Some(v) = self.sig.output(name) {
+            return Ok((format!("rhs.{}", v.name), pick(v.size, node)?));
+        }
+        Err(self.err(
+            name,
+            "is not a state, control, control rate, ODE output or 'time' of this phase".into(),
+        ))
+    }
+
+    /// Initial and final boundary constraints (states on their design values).
+    pub fn boundary_constraints(&mut self) -> Result<(), DymosError> {
+        let ph = self.ph;
+        for b in &ph.boundary {
+            let node = if b.loc == Loc::Initial { 0 } else { self.n - 1 };
+            if let Some((_, o)) = ph.states.iter().find(|(s, _)| s == &b.name) {
+                let fixed = if b.loc == Loc::Initial {
+                    o.fix_initial
+                } else {
+                    o.fix_final
+                };
+                if fixed {
+                    return Err(self.err(
+                        &b.name,
+                        format!(
+                            "has a {:?} boundary constraint but its value there is fixed; remove one of them",
+                            b.loc
+                        ),
+                    ));
+                }
+            }
+            if b.bound.lower > b.bound.upper {
+                return Err(self.err(
+                    &b.name,
+                    "boundary constraint has lower > upper; swap them".into(),
+                ));
+            }
+            let (path, idx) = self.locate(&b.name, node, b.index, true)?;
+            let c = Constraint::new()
+                .lower(b.bound.lower)
+                .upper(b.bound.upper)
+                .scaler(1.0 / b.bound.ref_, 0.0)
+                .indices(idx);
+            self.cons.push((path, c));
+        }
+        Ok(())
+    }
+
+    /// Path constraints: states at `state_nodes`, everything else at `nodes`.
+    pub fn path_constraints(
+        &mut self,
+        state_nodes: &[usize],
+        nodes: &[usize],
+    ) -> Result<(), DymosError> {
+        let ph = self.ph;
+        for (name, bound) in &ph.path {
+            if bound.lower > bound.upper {
+                return Err(self.err(name, "path constraint has lower > upper; swap them".into()));
+            }
+            let at = if ph.states.iter().any(|(s, _)| s == name) {
+                state_nodes
+            } else {
+                nodes
+            };
+            let mut idx = Vec::new();
+            let mut path = String::new();
+            for &node in at {
+                let (p, i) = self.locate(name, node, None, false)?;
+                path = p;
+                idx.extend(i);
+            }
+            let c = Constraint::new()
+                .lower(bound.lower)
+                .upper(bound.upper)
+                .scaler(1.0 / bound.ref_, 0.0)
+                .indices(idx);
+            self.cons.push((path, c));
+        }
+        Ok(())
+    }
+
+    /// The objective, if the phase has one (states on their design values).
+    pub fn objective(&self) -> Result<Option<(String, Objective)>, DymosError> {
+        match &self.ph.objective {
+            None => Ok(None),
+            Some((name, loc, scaler)) => {
+                let node = if *loc == Loc::Initial { 0 } else { self.n - 1 };
+                let (path, idx) = self.locate(name, node, Some(0), true)?;
+                Ok(Some((path, Objective::new().scaler(*scaler).index(idx[0]))))
+            }
+        }
+    }
+
+    /// The finished phase.
+    pub fn finish(self) -> Result<Transcribed, DymosError> {
+        let objective = self.objective()?;
+        let ph = self.ph;
+        let (cdisc, cmap) = (
+            self.grid.control_disc_indices(),
+            self.grid.control_input_map(),
+        );
+        let control_input_node = (0..self.grid.num_control_inputs())
+            .map(|k| cmap.iter().position(|&m| m == k).map(|p| cdisc[p]))
+            .collect::<Option<Vec<usize>>>()
+            .ok_or_else(|| self.err("controls", "a control input has no node".into()))?;
+        let layout = PhaseLayout {
+            name: ph.name.clone(),
+            ptau: self.grid.node_ptau().to_vec(),
+            state_input_of_node: self.input_of_node,
+            n_state_inputs: self.grid.num_state_inputs(),
+            control_input_node,
+            states: ph
+                .states
+                .iter()
+                .map(|(s, o)| (s.clone(), o.size, o.units.clone()))
+                .collect(),
+            controls: ph
+                .controls
+                .iter()
+                .map(|(c, o)| (c.clone(), o.size, o.units.clone()))
+                .collect(),
+            outputs: self
+                .sig
+                .outputs
+                .iter()
+                .map(|v| (v.name.clone(), v.size, v.units.clone()))
+                .collect(),
+            params: ph
+                .params
+                .iter()
+                .map(|(p, o)| (p.clone(), o.val.len()))
+                .collect(),
+        };
+        Ok(Transcribed {
+            group: self.g,
+            dvs: self.dvs,
+            cons: self.cons,
+            objective,
+            layout,
+        })
+    }
+}
