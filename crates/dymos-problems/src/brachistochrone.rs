@@ -6,8 +6,8 @@
 use crate::run::{BuiltinProblem, ProblemError, RunOptions, RunSummary};
 use dymos::grid::{GridSpec, Transcription};
 use dymos::{
-    ControlOptions, DymosError, Loc, Ode, OptimalControlProblem, ParameterOptions, Phase,
-    StateOptions, TimeOptions, Trajectory,
+    ControlOptions, DymosError, Loc, Ode, OdeSystem, OptimalControlProblem, ParameterOptions,
+    Phase, StateOptions, TimeOptions, Trajectory,
 };
 use dymos_model::{AdSetup, AdVals, AdValsMut, DerivMode, Scalar};
 
@@ -37,7 +37,13 @@ impl Ode for BrachistochroneOde {
 
 /// The brachistochrone phase on this grid, with Dymos' options.
 pub fn phase(grid: GridSpec) -> Phase<BrachistochroneOde> {
-    let mut p = Phase::new("phase0", BrachistochroneOde, grid);
+    phase_with(BrachistochroneOde, grid)
+}
+
+/// The brachistochrone phase with any ODE of the same variables (`v`, `theta`, `g` in;
+/// `xdot`, `ydot`, `vdot` out), e.g. an [`OdeModel`](dymos::OdeModel) group.
+pub fn phase_with<O: OdeSystem>(ode: O, grid: GridSpec) -> Phase<O> {
+    let mut p = Phase::new("phase0", ode, grid);
     p.set_time_options(TimeOptions {
         fix_initial: true,
         duration_bounds: (0.5, 10.0),
@@ -76,8 +82,17 @@ pub fn phase(grid: GridSpec) -> Phase<BrachistochroneOde> {
 
 /// The problem set up with Dymos' initial guesses.
 pub fn problem(grid: GridSpec, mode: DerivMode) -> Result<OptimalControlProblem, DymosError> {
+    problem_of(phase(grid), mode)
+}
+
+/// A brachistochrone phase (from [`phase`] or [`phase_with`], possibly modified) set up
+/// with Dymos' initial guesses.
+pub fn problem_of<O: OdeSystem>(
+    ph: Phase<O>,
+    mode: DerivMode,
+) -> Result<OptimalControlProblem, DymosError> {
     let mut traj = Trajectory::new();
-    traj.add_phase(phase(grid));
+    traj.add_phase(ph);
     let mut p = OptimalControlProblem::new(traj, mode)?;
     p.set_time("phase0", 0.0, 2.0)?;
     p.set_linear_guess("phase0", "x", &[0.0], &[10.0])?;

@@ -82,6 +82,7 @@ impl OptimalControlProblem {
         let mut problem = Problem::new(root);
         let mut layouts = Vec::new();
         let mut have_obj = false;
+        let n_dvs: usize = parts.iter().map(|p| p.1.len()).sum();
         for (name, dvs, cons, obj, layout) in parts {
             for (v, dv) in dvs {
                 problem.add_design_var(&format!("{name}.{v}"), dv);
@@ -109,8 +110,25 @@ impl OptimalControlProblem {
                 reason: "no objective; add one with Phase::add_objective".into(),
             });
         }
+        if n_dvs == 0 {
+            return Err(DymosError::Phase {
+                phase: names.join(", "),
+                variable: "design variables".into(),
+                reason: "nothing is optimized (every state is fixed, controls have opt = false, time and parameters are fixed); free a state end, a control, the duration or a parameter".into(),
+            });
+        }
         problem.set_deriv_mode(mode)?;
         problem.setup()?;
+        let (n_x, n_eq) = equality_count(&mut problem)?;
+        if n_eq > n_x {
+            return Err(DymosError::Phase {
+                phase: names.join(", "),
+                variable: "degrees of freedom".into(),
+                reason: format!(
+                    "{n_x} design variables but {n_eq} equality constraints (defects, continuity, boundary equalities): too few degrees of freedom; free a state end, a control, the duration or a parameter, or drop an equality constraint"
+                ),
+            });
+        }
         Ok(OptimalControlProblem { problem, layouts })
     }
 
@@ -159,21 +177,7 @@ impl OptimalControlProblem {
             variable: name.into(),
             reason,
         };
-        let (path, nodes, size) = if let Some((_, sz, _)) = l.states.iter().find(|s| s.0 == name) {
-            let mut nodes = vec![0usize; l.n_state_inputs];
-            for (node, &k) in l.state_input_of_node.iter().enumerate().rev() {
-                nodes[k] = node;
-            }
-            (l.path(&format!("states:{name}")), nodes, *sz)
-        } else if let Some((_, sz, _)) = l.controls.iter().find(|c| c.0 == name) {
-            (
-                l.path(&format!("controls:{name}")),
-                l.control_input_node.clone(),
-                *sz,
-            )
-        } else {
-            return Err(bad("is not a state or control of this phase".into()));
-        };
+        let (path, nodes, size) = self.guess_target(&l, name).map_err(bad)?;
         if start.len() != size || end.len() != size {
             return Err(bad(format!("the guess needs {size} values at each end")));
         }
@@ -184,6 +188,71 @@ impl OptimalControlProblem {
         }
         self.problem.set_val(&path, &v)?;
         Ok(())
+    }
+
+    /// Guess a state or control from a few `(time, value)` points, interpolated linearly
+    /// (and extrapolated linearly beyond the first and last point) onto every node the
+    /// transcription needs. `times` are absolute, at the phase's current initial time and
+    /// duration (set those first with [`set_time`](Self::set_time)); `values` hold the
+    /// variable's per-node size entries for each time, point-major.
+    pub fn set_guess(
+        &mut self,
+        phase: &str,
+        name: &str,
+        times: &[f64],
+        values: &[f64],
+    ) -> Result<(), DymosError> {
+        let l = self.layout(phase)?.clone();
+        let bad = |reason: String| DymosError::Phase {
+            phase: phase.into(),
+            variable: name.into(),
+            reason,
+        };
+        let (path, nodes, size) = self.guess_target(&l, name).map_err(bad)?;
+        if times.is_empty() || values.len() != times.len() * size {
+            return Err(bad(format!(
+                "the guess needs {size} value(s) per time point: {} times but {} values",
+                times.len(),
+                values.len()
+            )));
+        }
+        if times.iter().any(|t| !t.is_finite()) || times.windows(2).any(|w| w[1] <= w[0]) {
+            return Err(bad(
+                "guess times must be finite and strictly increasing".into()
+            ));
+        }
+        let t0 = self.problem.get_val(&l.path("t_initial"))?[0];
+        let dt = self.problem.get_val(&l.path("t_duration"))?[0];
+        let mut v = Vec::with_capacity(nodes.len() * size);
+        for &node in &nodes {
+            let t = t0 + 0.5 * (l.ptau[node] + 1.0) * dt;
+            v.extend((0..size).map(|e| interp_linear(times, values, size, e, t)));
+        }
+        self.problem.set_val(&path, &v)?;
+        Ok(())
+    }
+
+    /// The design-value array of a state or control, the node of each value, and its size.
+    fn guess_target(
+        &self,
+        l: &PhaseLayout,
+        name: &str,
+    ) -> Result<(String, Vec<usize>, usize), String> {
+        if let Some((_, sz, _)) = l.states.iter().find(|s| s.0 == name) {
+            let mut nodes = vec![0usize; l.n_state_inputs];
+            for (node, &k) in l.state_input_of_node.iter().enumerate().rev() {
+                nodes[k] = node;
+            }
+            Ok((l.path(&format!("states:{name}")), nodes, *sz))
+        } else if let Some((_, sz, _)) = l.controls.iter().find(|c| c.0 == name) {
+            Ok((
+                l.path(&format!("controls:{name}")),
+                l.control_input_node.clone(),
+                *sz,
+            ))
+        } else {
+            Err("is not a state or control of this phase (set time with set_time, parameters with set_parameter)".into())
+        }
     }
 
     /// Set a parameter's value.
@@ -235,6 +304,11 @@ impl OptimalControlProblem {
                 .problem
                 .get_val(&l.path(&format!("ci_{}.u_rate", c.0)))?);
         }
+        if let Some(c) = l.controls.iter().find(|c| name == format!("{}_rate2", c.0)) {
+            return Ok(self
+                .problem
+                .get_val(&l.path(&format!("ci2_{}.u_rate2", c.0)))?);
+        }
         if l.outputs.iter().any(|o| o.0 == name) {
             return Ok(self.problem.get_val(&l.path(&format!("rhs.{name}")))?);
         }
@@ -263,6 +337,13 @@ impl OptimalControlProblem {
             vars.extend(l.states.iter().map(|(n, s, _)| (n.clone(), *s)));
             vars.extend(l.controls.iter().map(|(n, s, _)| (n.clone(), *s)));
             vars.extend(l.controls.iter().map(|(n, s, _)| (format!("{n}_rate"), *s)));
+            // Second rates only where the phase computes them.
+            vars.extend(
+                l.controls
+                    .iter()
+                    .map(|(n, s, _)| (format!("{n}_rate2"), *s))
+                    .filter(|(n, _)| self.timeseries(&l.name, n).is_ok()),
+            );
             vars.extend(l.outputs.iter().map(|(n, s, _)| (n.clone(), *s)));
             for (name, size) in vars {
                 let v = self.timeseries(&l.name, &name)?;
@@ -279,4 +360,27 @@ impl OptimalControlProblem {
         }
         Ok(cols)
     }
+}
+
+/// Entry `e` of a point-major table of `size`-sized values at time `t`, linear between the
+/// points and extrapolated linearly beyond them.
+fn interp_linear(times: &[f64], values: &[f64], size: usize, e: usize, t: f64) -> f64 {
+    let m = times.len();
+    if m == 1 {
+        return values[e];
+    }
+    let k = times.partition_point(|&x| x <= t).clamp(1, m - 1);
+    let (ta, tb) = (times[k - 1], times[k]);
+    let (a, b) = (values[(k - 1) * size + e], values[k * size + e]);
+    a + (b - a) * (t - ta) / (tb - ta)
+}
+
+/// The number of design variables and of equality constraints of a set-up problem.
+fn equality_count(p: &mut Problem) -> Result<(usize, usize), DymosError> {
+    use dymos_nlp::Nlp;
+    let nlp = p.nlp()?;
+    let (n, m) = (nlp.n_vars(), nlp.n_cons());
+    let (mut gl, mut gu) = (vec![0.0; m], vec![0.0; m]);
+    nlp.con_bounds(&mut gl, &mut gu);
+    Ok((n, gl.iter().zip(&gu).filter(|(l, u)| l == u).count()))
 }

@@ -184,7 +184,8 @@ impl<'a, O: OdeSystem> Build<'a, O> {
                     .connect(&format!("controls:{c}"), &format!("ci2_{c}.u_in"));
                 self.g.connect("dt_dstau", &format!("ci2_{c}.dt_dstau"));
             }
-            if !self.boundaries.is_empty() {
+            // A control held at its value (opt = false) has nothing to constrain.
+            if !self.boundaries.is_empty() && o.opt {
                 let kinds = [
                     (
                         o.continuity && value_continuity,

@@ -127,6 +127,20 @@ impl<O: OdeSystem> Phase<O> {
         self.objective = Some((name.into(), loc, scaler));
         self
     }
+    /// A state's options, to change them after [`add_state`](Self::add_state).
+    pub fn state_mut(&mut self, name: &str) -> Option<&mut StateOptions> {
+        self.states
+            .iter_mut()
+            .find(|s| s.0 == name)
+            .map(|s| &mut s.1)
+    }
+    /// A control's options, to change them after [`add_control`](Self::add_control).
+    pub fn control_mut(&mut self, name: &str) -> Option<&mut ControlOptions> {
+        self.controls
+            .iter_mut()
+            .find(|c| c.0 == name)
+            .map(|c| &mut c.1)
+    }
     /// The phase's name.
     pub fn name(&self) -> &str {
         &self.name
