@@ -348,3 +348,21 @@ fn double_integrator_gauss_lobatto_rates_from_state_and_control() {
     let x_f = s.values.iter().find(|(n, _)| n == "x_f").unwrap().1;
     assert!((x_f - 0.25).abs() < 1e-4, "x_f = {x_f}");
 }
+
+#[test]
+fn timeseries_units_follow_the_declarations() {
+    let p = problem(GridSpec::new(Transcription::Radau, 3, 3), DerivMode::Auto).unwrap();
+    let u = |n: &str| p.timeseries_units("phase0", n).unwrap();
+    assert_eq!(u("time").as_deref(), Some("s"));
+    assert_eq!(u("x").as_deref(), Some("m"));
+    assert_eq!(u("theta").as_deref(), Some("deg"));
+    assert_eq!(u("theta_rate").as_deref(), Some("deg/s"));
+    assert_eq!(u("vdot").as_deref(), Some("m/s**2"));
+    let table = p.timeseries_table_units().unwrap();
+    assert!(
+        table
+            .iter()
+            .any(|(l, u)| l == "phase0.v" && u.as_deref() == Some("m/s"))
+    );
+    assert!(p.timeseries_units("nope", "x").is_err());
+}

@@ -328,6 +328,23 @@ impl OptimalControlProblem {
         Ok(v[v.len() - sz..].to_vec())
     }
 
+    /// Units of a timeseries variable of a phase (as [`timeseries`](Self::timeseries) names
+    /// it); `None` when unitless.
+    pub fn timeseries_units(&self, phase: &str, name: &str) -> Result<Option<String>, DymosError> {
+        Ok(self.layout(phase)?.units_of(name))
+    }
+
+    /// The units of every column of [`timeseries_table`](Self::timeseries_table), by label.
+    pub fn timeseries_table_units(&self) -> Result<Vec<(String, Option<String>)>, DymosError> {
+        let mut out = Vec::new();
+        for (label, _) in self.timeseries_table()? {
+            let (phase, rest) = label.split_once('.').unwrap_or(("", label.as_str()));
+            let name = rest.split('[').next().unwrap_or(rest);
+            out.push((label.clone(), self.layout(phase)?.units_of(name)));
+        }
+        Ok(out)
+    }
+
     /// Every phase's timeseries as named columns: `<phase>.time`, then each state, control,
     /// control rate and ODE output (vector entries as `name[k]`), one value per node.
     pub fn timeseries_table(&self) -> Result<Vec<(String, Vec<f64>)>, DymosError> {

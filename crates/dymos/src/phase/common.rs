@@ -553,6 +553,7 @@ impl<'a, O: OdeSystem> Build<'a, O> {
                 .iter()
                 .map(|(p, o)| (p.clone(), o.val.len()))
                 .collect(),
+            time_units: ph.time.units.clone(),
         };
         Ok(Transcribed {
             group: self.g,
