@@ -104,6 +104,15 @@ pub fn problem_of<O: OdeSystem>(
 
 /// The grid from CLI options: `transcription` (radau), `segments` (10), `order` (3), `compressed` (true).
 pub fn grid_from(opts: &RunOptions) -> Result<GridSpec, ProblemError> {
+    grid_with_defaults(opts, 10, true)
+}
+
+/// [`grid_from`] with other defaults for the number of segments and compression.
+pub fn grid_with_defaults(
+    opts: &RunOptions,
+    default_segments: usize,
+    default_compressed: bool,
+) -> Result<GridSpec, ProblemError> {
     let t = match opts.get("transcription", "radau".to_string())?.as_str() {
         "radau" => Transcription::Radau,
         "gauss-lobatto" => Transcription::GaussLobatto,
@@ -114,9 +123,9 @@ pub fn grid_from(opts: &RunOptions) -> Result<GridSpec, ProblemError> {
             });
         }
     };
-    let segments: usize = opts.get("segments", 10)?;
+    let segments: usize = opts.get("segments", default_segments)?;
     let order: usize = opts.get("order", 3)?;
-    let compressed: bool = opts.get("compressed", true)?;
+    let compressed: bool = opts.get("compressed", default_compressed)?;
     Ok(GridSpec::new(t, segments, order).with_compressed(compressed))
 }
 

@@ -10,11 +10,13 @@
 //! | `brachistochrone-trapezoid` | t_f = 1.8016 s | known-answers.md |
 //! | `double-integrator` | x_f = 0.25 (bang-bang) | known-answers.md |
 //! | `brachistochrone-vector` | t_f = 1.8016 s, pos_f = (10, 5) | known-answers.md |
+//! | `length-constrained-brachistochrone` | t_f = 1.8768 s, S = 11.4 m | known-answers.md (paper Example 3) |
 
 pub mod brachistochrone;
 pub mod brachistochrone_vector;
 pub mod double_integrator;
 pub mod hs071;
+pub mod length_constrained;
 pub mod paraboloid;
 mod run;
 pub mod sellar;
@@ -34,6 +36,7 @@ pub fn all() -> Vec<&'static dyn BuiltinProblem> {
         &trapezoid::TrapezoidProblem,
         &double_integrator::DoubleIntegratorProblem,
         &brachistochrone_vector::BrachistochroneVectorProblem,
+        &length_constrained::LengthConstrainedProblem,
     ]
 }
 

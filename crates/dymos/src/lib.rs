@@ -27,18 +27,22 @@
 //! # Ok::<(), dymos::GridError>(())
 //! ```
 
+mod builder;
 pub mod error;
 pub mod grid;
 mod ode;
 mod ode_system;
 mod phase;
 mod problem;
+mod trajectory;
 mod transcription;
 
+pub use builder::ProblemBuilder;
 pub use error::{DymosError, GridError};
 pub use ode::Ode;
 pub use ode_system::{OdeModel, OdeSignature, OdeSystem, OdeVar};
 pub use phase::{
     Bound, ControlOptions, Loc, ParameterOptions, Phase, PhaseLayout, StateOptions, TimeOptions,
 };
-pub use problem::{AnyPhase, OptimalControlProblem, Trajectory, TranscribedPhase};
+pub use problem::OptimalControlProblem;
+pub use trajectory::{AnyPhase, LinkageConstraint, Trajectory, TranscribedPhase};

@@ -1,48 +1,10 @@
 //! A trajectory of phases as an optimization problem: guesses in, timeseries out.
 
 use crate::error::DymosError;
-use crate::ode_system::OdeSystem;
-use crate::phase::{Phase, PhaseLayout, Transcribed};
-use dymos_model::{DerivMode, DriverResult, Group, Problem};
+use crate::phase::PhaseLayout;
+use crate::trajectory::Trajectory;
+use dymos_model::{DerivMode, DriverResult, Problem};
 use dymos_nlp::{NlpSettings, NlpSolver};
-
-/// A phase whose ODE type is erased, as a trajectory holds it.
-pub trait AnyPhase {
-    /// The phase's name.
-    fn phase_name(&self) -> &str;
-    #[doc(hidden)]
-    fn transcribe_any(&self) -> Result<TranscribedPhase, DymosError>;
-}
-
-/// A transcribed phase (opaque).
-pub struct TranscribedPhase(pub(crate) Transcribed);
-
-impl<O: OdeSystem> AnyPhase for Phase<O> {
-    fn phase_name(&self) -> &str {
-        &self.name
-    }
-    fn transcribe_any(&self) -> Result<TranscribedPhase, DymosError> {
-        self.transcribe().map(TranscribedPhase)
-    }
-}
-
-/// One or more phases (linkages come later).
-#[derive(Default)]
-pub struct Trajectory {
-    phases: Vec<Box<dyn AnyPhase>>,
-}
-
-impl Trajectory {
-    /// An empty trajectory.
-    pub fn new() -> Self {
-        Self::default()
-    }
-    /// Add a phase.
-    pub fn add_phase(&mut self, phase: impl AnyPhase + 'static) -> &mut Self {
-        self.phases.push(Box::new(phase));
-        self
-    }
-}
 
 /// An optimal-control problem: the trajectory transcribed into a [`Problem`].
 pub struct OptimalControlProblem {
@@ -51,85 +13,14 @@ pub struct OptimalControlProblem {
 }
 
 impl OptimalControlProblem {
-    /// Transcribe and set up, with the given total-derivative mode.
+    /// Transcribe and set up, with the given total-derivative mode. To embed the
+    /// trajectory in a larger model, use [`ProblemBuilder`](crate::ProblemBuilder).
     pub fn new(traj: Trajectory, mode: DerivMode) -> Result<Self, DymosError> {
-        if traj.phases.is_empty() {
-            return Err(DymosError::UnknownPhase(
-                "(the trajectory has no phases; add one with Trajectory::add_phase)".into(),
-            ));
-        }
-        let mut root = Group::new();
-        let mut parts = Vec::new();
-        let mut names: Vec<String> = Vec::new();
-        for ph in &traj.phases {
-            let name = ph.phase_name().to_string();
-            if names.contains(&name) {
-                return Err(DymosError::Phase {
-                    phase: name,
-                    variable: "name".into(),
-                    reason: "two phases share this name; rename one".into(),
-                });
-            }
-            names.push(name.clone());
-            let TranscribedPhase(t) = ph.transcribe_any()?;
-            parts.push((name, t.dvs, t.cons, t.objective, t.layout));
-            root.add_group(
-                parts.last().map(|p| p.0.as_str()).unwrap_or_default(),
-                t.group,
-                &[],
-            );
-        }
-        let mut problem = Problem::new(root);
-        let mut layouts = Vec::new();
-        let mut have_obj = false;
-        let n_dvs: usize = parts.iter().map(|p| p.1.len()).sum();
-        for (name, dvs, cons, obj, layout) in parts {
-            for (v, dv) in dvs {
-                problem.add_design_var(&format!("{name}.{v}"), dv);
-            }
-            for (v, c) in cons {
-                problem.add_constraint(&format!("{name}.{v}"), c);
-            }
-            if let Some((v, o)) = obj {
-                if have_obj {
-                    return Err(DymosError::Phase {
-                        phase: name,
-                        variable: v,
-                        reason: "a second objective; a trajectory has one".into(),
-                    });
-                }
-                have_obj = true;
-                problem.add_objective(&format!("{name}.{v}"), o);
-            }
-            layouts.push(layout);
-        }
-        if !have_obj {
-            return Err(DymosError::Phase {
-                phase: names[0].clone(),
-                variable: "objective".into(),
-                reason: "no objective; add one with Phase::add_objective".into(),
-            });
-        }
-        if n_dvs == 0 {
-            return Err(DymosError::Phase {
-                phase: names.join(", "),
-                variable: "design variables".into(),
-                reason: "nothing is optimized (every state is fixed, controls have opt = false, time and parameters are fixed); free a state end, a control, the duration or a parameter".into(),
-            });
-        }
-        problem.set_deriv_mode(mode)?;
-        problem.setup()?;
-        let (n_x, n_eq) = equality_count(&mut problem)?;
-        if n_eq > n_x {
-            return Err(DymosError::Phase {
-                phase: names.join(", "),
-                variable: "degrees of freedom".into(),
-                reason: format!(
-                    "{n_x} design variables but {n_eq} equality constraints (defects, continuity, boundary equalities): too few degrees of freedom; free a state end, a control, the duration or a parameter, or drop an equality constraint"
-                ),
-            });
-        }
-        Ok(OptimalControlProblem { problem, layouts })
+        crate::builder::ProblemBuilder::new(traj).build(mode)
+    }
+
+    pub(crate) fn from_parts(problem: Problem, layouts: Vec<PhaseLayout>) -> Self {
+        OptimalControlProblem { problem, layouts }
     }
 
     fn layout(&self, phase: &str) -> Result<&PhaseLayout, DymosError> {
@@ -253,6 +144,17 @@ impl OptimalControlProblem {
         } else {
             Err("is not a state or control of this phase (set time with set_time, parameters with set_parameter)".into())
         }
+    }
+
+    /// Set a trajectory parameter's value (one added with `Trajectory::add_parameter`).
+    pub fn set_trajectory_parameter(&mut self, name: &str, val: &[f64]) -> Result<(), DymosError> {
+        self.problem
+            .set_val(&format!("traj.parameters:{name}"), val)
+            .map_err(|_| DymosError::Phase {
+                phase: "(trajectory)".into(),
+                variable: name.into(),
+                reason: "is not an unconnected trajectory parameter; add it with Trajectory::add_parameter".into(),
+            })
     }
 
     /// Set a parameter's value.
@@ -390,14 +292,4 @@ fn interp_linear(times: &[f64], values: &[f64], size: usize, e: usize, t: f64) -
     let (ta, tb) = (times[k - 1], times[k]);
     let (a, b) = (values[(k - 1) * size + e], values[k * size + e]);
     a + (b - a) * (t - ta) / (tb - ta)
-}
-
-/// The number of design variables and of equality constraints of a set-up problem.
-fn equality_count(p: &mut Problem) -> Result<(usize, usize), DymosError> {
-    use dymos_nlp::Nlp;
-    let nlp = p.nlp()?;
-    let (n, m) = (nlp.n_vars(), nlp.n_cons());
-    let (mut gl, mut gu) = (vec![0.0; m], vec![0.0; m]);
-    nlp.con_bounds(&mut gl, &mut gu);
-    Ok((n, gl.iter().zip(&gu).filter(|(l, u)| l == u).count()))
 }

@@ -7,7 +7,7 @@ use crate::error::DymosError;
 use crate::grid::GridData;
 use crate::ode_system::{OdeSignature, OdeSystem};
 use crate::transcription::{
-    ControlInterp, ControlRate2, Difference, Rate2Spec, SegmentMaps, TimeComp,
+    ControlInterp, ControlRate2, Difference, Passthrough, Rate2Spec, SegmentMaps, TimeComp,
 };
 use dymos_model::{Constraint, DesignVar, Group, IndepVarComp, Objective, VarSpec};
 
@@ -118,11 +118,24 @@ impl<'a, O: OdeSystem> Build<'a, O> {
             let v = ivc.add_output(&format!("controls:{c}"), n_ci * o.size);
             with_units(v.val(&[o.default_guess()]), &o.units);
         }
-        for (p, o) in &ph.params {
+        for (p, o) in ph.params.iter().filter(|(_, o)| !o.connected) {
             let v = ivc.add_output(&format!("parameters:{p}"), o.val.len());
             with_units(v.val(&o.val), &o.units);
         }
         self.g.add_ivc("indep", ivc, &["*"]);
+        // Connected parameters pass through a component whose input is reachable from
+        // outside the phase as `param_<p>.val`.
+        for (p, o) in ph.params.iter().filter(|(_, o)| o.connected) {
+            let out = format!("parameters:{p}");
+            let pass = Passthrough {
+                size: o.val.len(),
+                val: o.val.clone(),
+                units: o.units.clone(),
+                output: out.clone(),
+            };
+            self.g
+                .add_explicit(&format!("param_{p}"), pass, &[out.as_str()]);
+        }
         self.g.add_explicit(
             "time",
             TimeComp {
@@ -369,7 +382,7 @@ impl<'a, O: OdeSystem> Build<'a, O> {
             ));
         }
         for (p, o) in &ph.params {
-            if o.opt {
+            if o.opt && !o.connected {
                 self.dvs.push((
                     format!("parameters:{p}"),
                     DesignVar::new().bounds(o.bounds.0, o.bounds.1),
@@ -554,6 +567,13 @@ impl<'a, O: OdeSystem> Build<'a, O> {
                 .map(|(p, o)| (p.clone(), o.val.len()))
                 .collect(),
             time_units: ph.time.units.clone(),
+            state_all: self.state_all,
+            fixed_states: ph
+                .states
+                .iter()
+                .map(|(s, o)| (s.clone(), o.fix_initial, o.fix_final))
+                .collect(),
+            fixed_time: (ph.time.fix_initial, ph.time.fix_duration),
         };
         Ok(Transcribed {
             group: self.g,

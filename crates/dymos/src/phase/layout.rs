@@ -23,9 +23,85 @@ pub struct PhaseLayout {
     pub params: Vec<(String, usize)>,
     /// Units of time.
     pub time_units: Option<String>,
+    /// Whether every node's state values are in `state_all.<s>` (Gauss-Lobatto).
+    pub state_all: bool,
+    /// States whose initial / final values are fixed: (name, fix_initial, fix_final).
+    pub fixed_states: Vec<(String, bool, bool)>,
+    /// Time: (fix_initial, fix_duration).
+    pub fixed_time: (bool, bool),
 }
 
 impl PhaseLayout {
+    /// Size per node of a timeseries variable.
+    pub fn size_of(&self, name: &str) -> Option<usize> {
+        if name == "time" {
+            return Some(1);
+        }
+        let find = |v: &[(String, usize, Option<String>)], n: &str| {
+            v.iter().find(|x| x.0 == n).map(|x| x.1)
+        };
+        find(&self.states, name)
+            .or_else(|| find(&self.controls, name))
+            .or_else(|| find(&self.outputs, name))
+            .or_else(|| {
+                let base = name.strip_suffix("_rate2").or(name.strip_suffix("_rate"))?;
+                find(&self.controls, base)
+            })
+    }
+
+    /// The model path (relative to the phase) and flat indices of a timeseries variable at
+    /// one node, or at every node when `node` is `None`. States are read from their design
+    /// values at a node, and from all-node values (Gauss-Lobatto) for the whole timeseries.
+    pub fn locate(&self, name: &str, node: Option<usize>) -> Option<(String, Vec<usize>)> {
+        let n = self.ptau.len();
+        let size = self.size_of(name)?;
+        let nodes: Vec<usize> = match node {
+            Some(k) if k < n => vec![k],
+            Some(_) => return None,
+            None => (0..n).collect(),
+        };
+        let flat = |pos: &[usize]| -> Vec<usize> {
+            pos.iter()
+                .flat_map(|&p| (0..size).map(move |e| p * size + e))
+                .collect()
+        };
+        if name == "time" {
+            return Some(("t".into(), nodes));
+        }
+        if self.states.iter().any(|s| s.0 == name) {
+            if node.is_none() && self.state_all {
+                return Some((format!("state_all.{name}"), flat(&nodes)));
+            }
+            let pos: Vec<usize> = nodes.iter().map(|&k| self.state_input_of_node[k]).collect();
+            return Some((format!("states:{name}"), flat(&pos)));
+        }
+        if self.controls.iter().any(|c| c.0 == name) {
+            return Some((format!("ci_{name}.u"), flat(&nodes)));
+        }
+        if let Some(c) = name.strip_suffix("_rate2")
+            && self.controls.iter().any(|x| x.0 == c)
+        {
+            return Some((format!("ci2_{c}.u_rate2"), flat(&nodes)));
+        }
+        if let Some(c) = name.strip_suffix("_rate")
+            && self.controls.iter().any(|x| x.0 == c)
+        {
+            return Some((format!("ci_{c}.u_rate"), flat(&nodes)));
+        }
+        Some((format!("rhs.{name}"), flat(&nodes)))
+    }
+
+    /// Whether a variable's value at the first (`initial`) or last node is fixed.
+    pub(crate) fn is_fixed(&self, name: &str, initial: bool) -> bool {
+        if name == "time" {
+            let (fi, fd) = self.fixed_time;
+            return if initial { fi } else { fi && fd };
+        }
+        self.fixed_states
+            .iter()
+            .any(|(s, a, b)| s == name && if initial { *a } else { *b })
+    }
+
     /// Units of a timeseries variable (`time`, a state, control, control rate or second
     /// rate, or an ODE output); `None` when unitless or unknown.
     pub fn units_of(&self, name: &str) -> Option<String> {

@@ -146,6 +146,39 @@ impl<O: OdeSystem> Phase<O> {
         &self.name
     }
 
+    /// Take a trajectory parameter: connect the phase's parameter of that name, or declare
+    /// one when the ODE has an input of that name. Whether the phase uses it.
+    pub(crate) fn take_parameter(&mut self, name: &str, opts: &ParameterOptions) -> bool {
+        if let Some((_, o)) = self.params.iter_mut().find(|(p, _)| p == name) {
+            o.connected = true;
+            o.opt = false;
+            if o.units.is_none() {
+                o.units = opts.units.clone();
+            }
+            if o.val.len() != opts.val.len() {
+                // The size check in `validate` reports the mismatch with the ODE input.
+                o.val = opts.val.clone();
+            }
+            return true;
+        }
+        let taken = self.states.iter().any(|(s, _)| s == name)
+            || self.controls.iter().any(|(c, _)| c == name);
+        let used = self
+            .ode
+            .ode_signature()
+            .inputs
+            .iter()
+            .any(|v| v.name == name);
+        if used && !taken {
+            let mut o = opts.clone();
+            o.connected = true;
+            o.opt = false;
+            self.params.push((name.into(), o));
+            return true;
+        }
+        false
+    }
+
     /// Whether a constraint or the objective refers to `name`.
     pub(crate) fn refers_to(&self, name: &str) -> bool {
         self.boundary.iter().any(|b| b.name == name)

@@ -295,6 +295,9 @@ pub struct ParameterOptions {
     pub bounds: (f64, f64),
     /// ODE inputs fed by the parameter (default its name).
     pub targets: Option<Vec<String>>,
+    /// The value comes from a connection (a trajectory parameter or another system of the
+    /// model) instead of the phase; `val` then only sizes it.
+    pub connected: bool,
 }
 
 impl ParameterOptions {
@@ -306,7 +309,13 @@ impl ParameterOptions {
             opt: false,
             bounds: (f64::NEG_INFINITY, f64::INFINITY),
             targets: None,
+            connected: false,
         }
+    }
+    /// Take the value from a connection (see [`connected`](Self::connected)).
+    pub fn connected(mut self) -> Self {
+        self.connected = true;
+        self
     }
     /// Set the units.
     pub fn units(mut self, u: &str) -> Self {

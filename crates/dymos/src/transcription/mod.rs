@@ -6,6 +6,8 @@ mod control_rate2;
 mod gl_defects;
 mod gl_interp;
 mod interp;
+mod linkage;
+mod passthrough;
 mod radau_collocation;
 mod time_comp;
 
@@ -15,5 +17,7 @@ pub(crate) use control_rate2::{ControlRate2, Rate2Spec};
 pub(crate) use gl_defects::GlDefects;
 pub(crate) use gl_interp::{GlStateInterp, Interleave, gl_segments};
 pub(crate) use interp::SegmentMaps;
+pub(crate) use linkage::Linkage;
+pub(crate) use passthrough::Passthrough;
 pub(crate) use radau_collocation::RadauDefects;
 pub(crate) use time_comp::TimeComp;

@@ -1,0 +1,287 @@
+//! A trajectory embedded in a larger design model: systems before it (sizing) and after it
+//! (post-processing), connected to its parameters and timeseries, with design variables,
+//! constraints and an objective anywhere in the model.
+
+use crate::error::DymosError;
+use crate::problem::OptimalControlProblem;
+use crate::trajectory::{Trajectory, TranscribedPhase, add_trajectory_systems};
+use dymos_model::{Constraint, DerivMode, DesignVar, Group, Objective, Problem};
+
+enum Conn {
+    Plain(String, String, Option<Vec<usize>>),
+    Timeseries {
+        phase: String,
+        var: String,
+        tgt: String,
+    },
+    PhaseParameter {
+        src: String,
+        phase: String,
+        param: String,
+    },
+    TrajParameter {
+        src: String,
+        param: String,
+    },
+}
+
+/// Builds an [`OptimalControlProblem`] whose model holds the trajectory's phases (as groups
+/// named after them) beside other systems.
+///
+/// ```
+/// # use dymos::{ProblemBuilder, Trajectory};
+/// # use dymos_model::{Group, Constraint};
+/// # fn f(traj: Trajectory, post: Group) -> Result<(), dymos::DymosError> {
+/// let mut b = ProblemBuilder::new(traj);
+/// b.add_system("length", post)
+///     .connect_timeseries("phase0", "x", "length.x")
+///     .connect_timeseries("phase0", "theta", "length.theta")
+///     .add_constraint("length.S", Constraint::new().upper(11.4));
+/// let p = b.build(dymos_model::DerivMode::Auto)?;
+/// # let _ = p; Ok(()) }
+/// ```
+pub struct ProblemBuilder {
+    traj: Trajectory,
+    systems: Vec<(String, Group)>,
+    conns: Vec<Conn>,
+    dvs: Vec<(String, DesignVar)>,
+    cons: Vec<(String, Constraint)>,
+    objective: Option<(String, Objective)>,
+}
+
+impl ProblemBuilder {
+    /// Start from a trajectory.
+    pub fn new(traj: Trajectory) -> Self {
+        ProblemBuilder {
+            traj,
+            systems: Vec::new(),
+            conns: Vec::new(),
+            dvs: Vec::new(),
+            cons: Vec::new(),
+            objective: None,
+        }
+    }
+    /// Add a system (a group) at the model's root, named `name`.
+    pub fn add_system(&mut self, name: &str, group: Group) -> &mut Self {
+        self.systems.push((name.into(), group));
+        self
+    }
+    /// Connect two variables by their model paths.
+    pub fn connect(&mut self, src: &str, tgt: &str) -> &mut Self {
+        self.conns.push(Conn::Plain(src.into(), tgt.into(), None));
+        self
+    }
+    /// Connect with source indices.
+    pub fn connect_indices(&mut self, src: &str, tgt: &str, idx: Vec<usize>) -> &mut Self {
+        self.conns
+            .push(Conn::Plain(src.into(), tgt.into(), Some(idx)));
+        self
+    }
+    /// Connect a phase's timeseries variable (every node, node-major) to an input.
+    pub fn connect_timeseries(&mut self, phase: &str, var: &str, tgt: &str) -> &mut Self {
+        self.conns.push(Conn::Timeseries {
+            phase: phase.into(),
+            var: var.into(),
+            tgt: tgt.into(),
+        });
+        self
+    }
+    /// Feed a phase parameter (declared with [`ParameterOptions::connected`]
+    /// (crate::ParameterOptions::connected)) from a variable of the model.
+    pub fn connect_parameter(&mut self, src: &str, phase: &str, param: &str) -> &mut Self {
+        self.conns.push(Conn::PhaseParameter {
+            src: src.into(),
+            phase: phase.into(),
+            param: param.into(),
+        });
+        self
+    }
+    /// Feed a trajectory parameter (declared `connected`) from a variable of the model:
+    /// every phase that uses it receives the value.
+    pub fn connect_trajectory_parameter(&mut self, src: &str, param: &str) -> &mut Self {
+        self.conns.push(Conn::TrajParameter {
+            src: src.into(),
+            param: param.into(),
+        });
+        self
+    }
+    /// A design variable anywhere in the model.
+    pub fn add_design_var(&mut self, name: &str, dv: DesignVar) -> &mut Self {
+        self.dvs.push((name.into(), dv));
+        self
+    }
+    /// A constraint anywhere in the model.
+    pub fn add_constraint(&mut self, name: &str, c: Constraint) -> &mut Self {
+        self.cons.push((name.into(), c));
+        self
+    }
+    /// The objective, when it is not a phase's.
+    pub fn add_objective(&mut self, name: &str, o: Objective) -> &mut Self {
+        self.objective = Some((name.into(), o));
+        self
+    }
+
+    /// Transcribe the phases, assemble the model and set it up.
+    pub fn build(mut self, mode: DerivMode) -> Result<OptimalControlProblem, DymosError> {
+        if self.traj.phases.is_empty() {
+            return Err(DymosError::UnknownPhase(
+                "(the trajectory has no phases; add one with Trajectory::add_phase)".into(),
+            ));
+        }
+        let users = self.traj.fan_out_parameters()?;
+        let mut root = Group::new();
+        let mut parts = Vec::new();
+        let mut names: Vec<String> = Vec::new();
+        for ph in &self.traj.phases {
+            let name = ph.phase_name().to_string();
+            if names.contains(&name) || self.systems.iter().any(|s| s.0 == name) {
+                return Err(DymosError::Phase {
+                    phase: name,
+                    variable: "name".into(),
+                    reason: "two phases (or a phase and a system) share this name; rename one"
+                        .into(),
+                });
+            }
+            names.push(name.clone());
+            let TranscribedPhase(t) = ph.transcribe_any()?;
+            root.add_group(&name, t.group, &[]);
+            parts.push((name, t.dvs, t.cons, t.objective, t.layout));
+        }
+        let layouts: Vec<_> = parts.iter().map(|p| p.4.clone()).collect();
+        let (tdvs, tcons) = add_trajectory_systems(&self.traj, &users, &layouts, &mut root)?;
+        for (name, g) in std::mem::take(&mut self.systems) {
+            root.add_group(&name, g, &[]);
+        }
+        for c in &self.conns {
+            self.connect_one(c, &layouts, &users, &mut root)?;
+        }
+        let mut problem = Problem::new(root);
+        let mut objective = self.objective.take();
+        let mut n_dvs = tdvs.len() + self.dvs.len();
+        for (name, dvs, cons, obj, _) in parts {
+            n_dvs += dvs.len();
+            for (v, dv) in dvs {
+                problem.add_design_var(&format!("{name}.{v}"), dv);
+            }
+            for (v, c) in cons {
+                problem.add_constraint(&format!("{name}.{v}"), c);
+            }
+            if let Some((v, o)) = obj {
+                if objective.is_some() {
+                    return Err(DymosError::Phase {
+                        phase: name,
+                        variable: v,
+                        reason: "a second objective; a problem has one".into(),
+                    });
+                }
+                objective = Some((format!("{name}.{v}"), o));
+            }
+        }
+        for (v, dv) in tdvs.into_iter().chain(self.dvs) {
+            problem.add_design_var(&v, dv);
+        }
+        for (v, c) in tcons.into_iter().chain(self.cons) {
+            problem.add_constraint(&v, c);
+        }
+        let Some((v, o)) = objective else {
+            return Err(DymosError::Phase {
+                phase: names[0].clone(),
+                variable: "objective".into(),
+                reason: "no objective; add one with Phase::add_objective".into(),
+            });
+        };
+        problem.add_objective(&v, o);
+        if n_dvs == 0 {
+            return Err(DymosError::Phase {
+                phase: names.join(", "),
+                variable: "design variables".into(),
+                reason: "nothing is optimized (every state is fixed, controls have opt = false, time and parameters are fixed); free a state end, a control, the duration or a parameter".into(),
+            });
+        }
+        problem.set_deriv_mode(mode)?;
+        problem.setup()?;
+        let (n_x, n_eq) = equality_count(&mut problem)?;
+        if n_eq > n_x {
+            return Err(DymosError::Phase {
+                phase: names.join(", "),
+                variable: "degrees of freedom".into(),
+                reason: format!(
+                    "{n_x} design variables but {n_eq} equality constraints (defects, continuity, linkages, boundary equalities): too few degrees of freedom; free a state end, a control, the duration or a parameter, or drop an equality constraint"
+                ),
+            });
+        }
+        Ok(OptimalControlProblem::from_parts(problem, layouts))
+    }
+
+    fn connect_one(
+        &self,
+        c: &Conn,
+        layouts: &[crate::PhaseLayout],
+        users: &[Vec<String>],
+        root: &mut Group,
+    ) -> Result<(), DymosError> {
+        let layout = |phase: &str| {
+            layouts
+                .iter()
+                .find(|l| l.name == phase)
+                .ok_or_else(|| DymosError::UnknownPhase(phase.into()))
+        };
+        match c {
+            Conn::Plain(src, tgt, None) => {
+                root.connect(src, tgt);
+            }
+            Conn::Plain(src, tgt, Some(idx)) => {
+                root.connect_indices(src, tgt, idx.clone());
+            }
+            Conn::Timeseries { phase, var, tgt } => {
+                let l = layout(phase)?;
+                let (path, idx) = l
+                    .size_of(var)
+                    .and_then(|_| l.locate(var, None))
+                    .ok_or_else(|| DymosError::Phase {
+                        phase: phase.clone(),
+                        variable: var.clone(),
+                        reason: "is not in the timeseries (time, states, controls, control rates, ODE outputs)".into(),
+                    })?;
+                root.connect_indices(&format!("{phase}.{path}"), tgt, idx);
+            }
+            Conn::PhaseParameter { src, phase, param } => {
+                let l = layout(phase)?;
+                if !l.params.iter().any(|p| &p.0 == param) {
+                    return Err(DymosError::Phase {
+                        phase: phase.clone(),
+                        variable: param.clone(),
+                        reason: "is not a parameter of this phase; declare it with ParameterOptions::connected()".into(),
+                    });
+                }
+                root.connect(src, &format!("{phase}.param_{param}.val"));
+            }
+            Conn::TrajParameter { src, param } => {
+                let k = self
+                    .traj
+                    .params
+                    .iter()
+                    .position(|p| &p.name == param && p.opts.connected)
+                    .ok_or_else(|| DymosError::Phase {
+                        phase: "(trajectory)".into(),
+                        variable: param.clone(),
+                        reason: "is not a connected trajectory parameter; add it with Trajectory::add_parameter(name, ParameterOptions::new(..).connected())".into(),
+                    })?;
+                for ph in &users[k] {
+                    root.connect(src, &format!("{ph}.param_{param}.val"));
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The number of design variables and of equality constraints of a set-up problem.
+fn equality_count(p: &mut Problem) -> Result<(usize, usize), DymosError> {
+    use dymos_nlp::Nlp;
+    let nlp = p.nlp()?;
+    let (n, m) = (nlp.n_vars(), nlp.n_cons());
+    let (mut gl, mut gu) = (vec![0.0; m], vec![0.0; m]);
+    nlp.con_bounds(&mut gl, &mut gu);
+    Ok((n, gl.iter().zip(&gu).filter(|(l, u)| l == u).count()))
+}

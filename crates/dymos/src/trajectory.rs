@@ -1,0 +1,319 @@
+//! A trajectory: phases, the linkages between them, and parameters shared by them.
+
+use crate::error::DymosError;
+use crate::ode_system::OdeSystem;
+use crate::phase::{Bound, Loc, ParameterOptions, Phase, PhaseLayout, Transcribed};
+use crate::transcription::Linkage;
+use dymos_model::{Constraint, DesignVar, Group, IndepVarComp};
+
+/// A phase whose ODE type is erased, as a trajectory holds it.
+pub trait AnyPhase {
+    /// The phase's name.
+    fn phase_name(&self) -> &str;
+    #[doc(hidden)]
+    fn transcribe_any(&self) -> Result<TranscribedPhase, DymosError>;
+    #[doc(hidden)]
+    fn connect_parameter(&mut self, name: &str, opts: &ParameterOptions) -> bool;
+}
+
+/// A transcribed phase (opaque).
+pub struct TranscribedPhase(pub(crate) Transcribed);
+
+impl<O: OdeSystem> AnyPhase for Phase<O> {
+    fn phase_name(&self) -> &str {
+        &self.name
+    }
+    fn transcribe_any(&self) -> Result<TranscribedPhase, DymosError> {
+        self.transcribe().map(TranscribedPhase)
+    }
+    fn connect_parameter(&mut self, name: &str, opts: &ParameterOptions) -> bool {
+        self.take_parameter(name, opts)
+    }
+}
+
+/// `a_mult * a(loc_a) + b_mult * b(loc_b)` bounded, between two phases' variables
+/// (`time`, states, controls, control rates, ODE outputs).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinkageConstraint {
+    /// First phase.
+    pub phase_a: String,
+    /// Its variable.
+    pub var_a: String,
+    /// Where in the first phase.
+    pub loc_a: Loc,
+    /// Second phase.
+    pub phase_b: String,
+    /// Its variable.
+    pub var_b: String,
+    /// Where in the second phase.
+    pub loc_b: Loc,
+    /// Multiplier of `a` (default 1).
+    pub a_mult: f64,
+    /// Multiplier of `b` (default -1: the difference).
+    pub b_mult: f64,
+    /// The bound on the combination (default equals 0).
+    pub bound: Bound,
+}
+
+impl LinkageConstraint {
+    /// `a(end of phase_a) - b(start of phase_b) = 0`.
+    pub fn continuity(phase_a: &str, var_a: &str, phase_b: &str, var_b: &str) -> Self {
+        LinkageConstraint {
+            phase_a: phase_a.into(),
+            var_a: var_a.into(),
+            loc_a: Loc::Final,
+            phase_b: phase_b.into(),
+            var_b: var_b.into(),
+            loc_b: Loc::Initial,
+            a_mult: 1.0,
+            b_mult: -1.0,
+            bound: Bound::equals(0.0),
+        }
+    }
+    /// Choose the locations.
+    pub fn at(mut self, loc_a: Loc, loc_b: Loc) -> Self {
+        self.loc_a = loc_a;
+        self.loc_b = loc_b;
+        self
+    }
+    /// Choose the multipliers.
+    pub fn mults(mut self, a_mult: f64, b_mult: f64) -> Self {
+        self.a_mult = a_mult;
+        self.b_mult = b_mult;
+        self
+    }
+    /// Choose the bound.
+    pub fn bound(mut self, bound: Bound) -> Self {
+        self.bound = bound;
+        self
+    }
+}
+
+/// A parameter of the trajectory, fanned out to every phase that uses it.
+pub(crate) struct TrajParameter {
+    pub name: String,
+    pub opts: ParameterOptions,
+}
+
+/// One or more phases, linked, with shared parameters.
+#[derive(Default)]
+pub struct Trajectory {
+    pub(crate) phases: Vec<Box<dyn AnyPhase>>,
+    pub(crate) linkages: Vec<LinkageConstraint>,
+    /// `(phases, vars)` of `link_phases` calls, expanded at transcription.
+    pub(crate) links: Vec<(Vec<String>, Vec<String>)>,
+    pub(crate) params: Vec<TrajParameter>,
+}
+
+impl Trajectory {
+    /// An empty trajectory.
+    pub fn new() -> Self {
+        Self::default()
+    }
+    /// Add a phase.
+    pub fn add_phase(&mut self, phase: impl AnyPhase + 'static) -> &mut Self {
+        self.phases.push(Box::new(phase));
+        self
+    }
+    /// Link each phase's end to the next one's start in `vars` (`"*"` for time and every
+    /// state the two phases share), as equality constraints for the optimizer. Branching is
+    /// two calls from the same phase.
+    pub fn link_phases(&mut self, phases: &[&str], vars: &[&str]) -> &mut Self {
+        self.links.push((
+            phases.iter().map(|s| s.to_string()).collect(),
+            vars.iter().map(|s| s.to_string()).collect(),
+        ));
+        self
+    }
+    /// Add a general linkage constraint.
+    pub fn add_linkage_constraint(&mut self, c: LinkageConstraint) -> &mut Self {
+        self.linkages.push(c);
+        self
+    }
+    /// A parameter of the whole trajectory (fixed, or optimized with
+    /// [`ParameterOptions::optimize`]), connected to the parameter or ODE input of that name
+    /// in every phase that has one.
+    pub fn add_parameter(&mut self, name: &str, opts: ParameterOptions) -> &mut Self {
+        self.params.push(TrajParameter {
+            name: name.into(),
+            opts,
+        });
+        self
+    }
+
+    /// Fan the trajectory parameters out (each phase takes the ones it uses); returns, per
+    /// parameter, the phases that took it.
+    pub(crate) fn fan_out_parameters(&mut self) -> Result<Vec<Vec<String>>, DymosError> {
+        let mut users = Vec::new();
+        for p in &self.params {
+            let mut took = Vec::new();
+            for ph in &mut self.phases {
+                if ph.connect_parameter(&p.name, &p.opts) {
+                    took.push(ph.phase_name().to_string());
+                }
+            }
+            if took.is_empty() {
+                return Err(DymosError::Phase {
+                    phase: "(trajectory)".into(),
+                    variable: p.name.clone(),
+                    reason: "trajectory parameter is used by no phase (no phase parameter or ODE input has this name); remove it or rename it".into(),
+                });
+            }
+            users.push(took);
+        }
+        Ok(users)
+    }
+
+    /// The linkage constraints of `link_phases` calls and `add_linkage_constraint`.
+    pub(crate) fn all_linkages(
+        &self,
+        layouts: &[PhaseLayout],
+    ) -> Result<Vec<LinkageConstraint>, DymosError> {
+        let find = |name: &str| {
+            layouts
+                .iter()
+                .find(|l| l.name == name)
+                .ok_or_else(|| DymosError::UnknownPhase(format!("{name} (in a linkage)")))
+        };
+        let mut out = Vec::new();
+        for (phases, vars) in &self.links {
+            for w in phases.windows(2) {
+                let (a, b) = (find(&w[0])?, find(&w[1])?);
+                let mut names: Vec<String> = Vec::new();
+                for v in vars {
+                    if v == "*" {
+                        names.push("time".into());
+                        names.extend(
+                            a.states
+                                .iter()
+                                .filter(|s| b.states.iter().any(|t| t.0 == s.0))
+                                .map(|s| s.0.clone()),
+                        );
+                    } else {
+                        names.push(v.clone());
+                    }
+                }
+                for v in names {
+                    out.push(LinkageConstraint::continuity(&w[0], &v, &w[1], &v));
+                }
+            }
+        }
+        out.extend(self.linkages.iter().cloned());
+        Ok(out)
+    }
+}
+
+type NamedDvs = Vec<(String, DesignVar)>;
+type NamedCons = Vec<(String, Constraint)>;
+
+/// Add the trajectory's parameters (an independent-variable component `traj`) and
+/// linkages (components `link_<k>`) to the root group; returns design variables and
+/// constraints (root paths).
+pub(crate) fn add_trajectory_systems(
+    traj: &Trajectory,
+    users: &[Vec<String>],
+    layouts: &[PhaseLayout],
+    root: &mut Group,
+) -> Result<(NamedDvs, NamedCons), DymosError> {
+    let mut dvs = Vec::new();
+    let mut cons = Vec::new();
+    if traj.params.iter().any(|p| !p.opts.connected) {
+        let mut ivc = IndepVarComp::new();
+        for p in traj.params.iter().filter(|p| !p.opts.connected) {
+            let v = ivc
+                .add_output(&format!("parameters:{}", p.name), p.opts.val.len())
+                .val(&p.opts.val);
+            if let Some(u) = &p.opts.units {
+                v.units(u);
+            }
+        }
+        root.add_ivc("traj", ivc, &[]);
+    }
+    for (p, took) in traj.params.iter().zip(users) {
+        if !p.opts.connected {
+            for ph in took {
+                root.connect(
+                    &format!("traj.parameters:{}", p.name),
+                    &format!("{ph}.param_{}.val", p.name),
+                );
+            }
+        }
+        if p.opts.opt && !p.opts.connected {
+            dvs.push((
+                format!("traj.parameters:{}", p.name),
+                DesignVar::new().bounds(p.opts.bounds.0, p.opts.bounds.1),
+            ));
+        }
+    }
+    for (k, c) in traj.all_linkages(layouts)?.iter().enumerate() {
+        let bad = |phase: &str, var: &str, reason: String| DymosError::Phase {
+            phase: phase.into(),
+            variable: var.into(),
+            reason,
+        };
+        let side = |phase: &str, var: &str, loc: Loc| {
+            let l = layouts
+                .iter()
+                .find(|l| l.name == phase)
+                .ok_or_else(|| DymosError::UnknownPhase(format!("{phase} (in a linkage)")))?;
+            let node = if loc == Loc::Initial {
+                0
+            } else {
+                l.ptau.len() - 1
+            };
+            let size = l.size_of(var).ok_or_else(|| {
+                bad(phase, var, "is not a variable of this phase, so it cannot be linked; link time, a state, control, control rate or ODE output".into())
+            })?;
+            let (path, idx) = l
+                .locate(var, Some(node))
+                .ok_or_else(|| bad(phase, var, "has no value at that node".into()))?;
+            Ok::<_, DymosError>((l, format!("{phase}.{path}"), idx, size, node))
+        };
+        let (la, pa, ia, sa, _) = side(&c.phase_a, &c.var_a, c.loc_a)?;
+        let (lb, pb, ib, sb, _) = side(&c.phase_b, &c.var_b, c.loc_b)?;
+        if sa != sb {
+            return Err(bad(
+                &c.phase_b,
+                &c.var_b,
+                format!(
+                    "has size {sb} but is linked to '{}' of phase '{}' with size {sa}; link variables of the same shape",
+                    c.var_a, c.phase_a
+                ),
+            ));
+        }
+        if la.is_fixed(&c.var_a, c.loc_a == Loc::Initial)
+            && lb.is_fixed(&c.var_b, c.loc_b == Loc::Initial)
+            && c.bound.lower == c.bound.upper
+        {
+            return Err(bad(
+                &c.phase_b,
+                &c.var_b,
+                format!(
+                    "is fixed at the linked end and so is '{}' of phase '{}': the linkage cannot be satisfied by the optimizer; free one of them",
+                    c.var_a, c.phase_a
+                ),
+            ));
+        }
+        let name = format!("link_{k}");
+        root.add_explicit(
+            &name,
+            Linkage {
+                size: sa,
+                a_mult: c.a_mult,
+                b_mult: c.b_mult,
+                units: la.units_of(&c.var_a),
+            },
+            &[],
+        );
+        root.connect_indices(&pa, &format!("{name}.a"), ia);
+        root.connect_indices(&pb, &format!("{name}.b"), ib);
+        cons.push((
+            format!("{name}.out"),
+            Constraint::new()
+                .lower(c.bound.lower)
+                .upper(c.bound.upper)
+                .scaler(1.0 / c.bound.ref_, 0.0),
+        ));
+    }
+    Ok((dvs, cons))
+}
