@@ -186,3 +186,47 @@ fn wire_length_partials_and_hessian_are_exact() {
     let s = p.problem().get_val("length.S").unwrap()[0];
     assert!((s - 125f64.sqrt()).abs() < 1e-9, "S = {s}");
 }
+
+#[test]
+fn connected_linkages_give_the_same_optimum_with_fewer_variables() {
+    let mut linked = OptimalControlProblem::new(two_phase(true), DerivMode::Auto).unwrap();
+    let mut t = two_phase(false);
+    t.link_phases_connected(&["a", "b"], &["*"]).unwrap();
+    let mut connected = OptimalControlProblem::new(t, DerivMode::Auto).unwrap();
+    let (n1, m1) = linked.problem().nlp_size().unwrap();
+    let (n2, m2) = connected.problem().nlp_size().unwrap();
+    // t_initial and the three initial states of b leave the design, their linkages too.
+    assert_eq!((n1 - n2, m1 - m2), (4, 4));
+    for p in [&mut linked, &mut connected] {
+        guess(p);
+        solve(p);
+    }
+    let tf = |p: &OptimalControlProblem| p.final_value("b", "time").unwrap()[0];
+    assert!((tf(&linked) - tf(&connected)).abs() < 1e-6);
+    assert!((tf(&connected) - 1.8016).abs() < 1e-3);
+    for v in ["time", "x", "y", "v"] {
+        let a = connected.final_value("a", v).unwrap()[0];
+        let b = connected.timeseries("b", v).unwrap()[0];
+        assert!((a - b).abs() < 1e-12, "{v}: {a} vs {b}");
+    }
+    let c = connected.problem_mut().check_totals(1e-6).unwrap();
+    assert!(c.max_rel_err < 1e-5, "{}", c.max_rel_err);
+    // A cycle of connected phases, and a fixed start, are refused.
+    let mut t = Trajectory::new();
+    t.add_phase(half("c", Transcription::Radau, false))
+        .add_phase(half("d", Transcription::Radau, false));
+    t.link_phases_connected(&["c", "d"], &["x"]).unwrap();
+    let e = t
+        .link_phases_connected(&["d", "c"], &["y"])
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(e.contains("cycle"), "{e}");
+    let mut t = two_phase(false);
+    let e = t
+        .link_phases_connected(&["b", "a"], &["x"])
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(e.contains("'a'") && e.contains("fix_initial"), "{e}");
+}

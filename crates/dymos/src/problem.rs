@@ -48,7 +48,10 @@ impl OptimalControlProblem {
         t_duration: f64,
     ) -> Result<(), DymosError> {
         let l = self.layout(phase)?.clone();
-        self.problem.set_val(&l.path("t_initial"), &[t_initial])?;
+        // A connected initial time comes from elsewhere.
+        if !l.input_initial.iter().any(|s| s == "time") {
+            self.problem.set_val(&l.path("t_initial"), &[t_initial])?;
+        }
         self.problem.set_val(&l.path("t_duration"), &[t_duration])?;
         Ok(())
     }
@@ -134,7 +137,12 @@ impl OptimalControlProblem {
             for (node, &k) in l.state_input_of_node.iter().enumerate().rev() {
                 nodes[k] = node;
             }
-            Ok((l.path(&format!("states:{name}")), nodes, *sz))
+            let var = if l.input_initial.iter().any(|s| s == name) {
+                "free_states"
+            } else {
+                "states"
+            };
+            Ok((l.path(&format!("{var}:{name}")), nodes, *sz))
         } else if let Some((_, sz, _)) = l.controls.iter().find(|c| c.0 == name) {
             Ok((
                 l.path(&format!("controls:{name}")),

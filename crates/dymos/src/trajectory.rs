@@ -14,6 +14,10 @@ pub trait AnyPhase {
     fn transcribe_any(&self) -> Result<TranscribedPhase, DymosError>;
     #[doc(hidden)]
     fn connect_parameter(&mut self, name: &str, opts: &ParameterOptions) -> bool;
+    #[doc(hidden)]
+    fn state_names(&self) -> Vec<String>;
+    #[doc(hidden)]
+    fn connect_initial(&mut self, var: &str) -> Result<(), String>;
 }
 
 /// A transcribed phase (opaque).
@@ -28,6 +32,26 @@ impl<O: OdeSystem> AnyPhase for Phase<O> {
     }
     fn connect_parameter(&mut self, name: &str, opts: &ParameterOptions) -> bool {
         self.take_parameter(name, opts)
+    }
+    fn state_names(&self) -> Vec<String> {
+        self.states.iter().map(|s| s.0.clone()).collect()
+    }
+    fn connect_initial(&mut self, var: &str) -> Result<(), String> {
+        if var == "time" {
+            if self.time.fix_initial {
+                return Err("has a fixed initial time; a connected linkage sets it, so set fix_initial = false".into());
+            }
+            self.time.input_initial = true;
+            return Ok(());
+        }
+        match self.state_mut(var) {
+            Some(o) if o.fix_initial => Err("is fixed at the start; a connected linkage sets it, so drop fix_initial".into()),
+            Some(o) => {
+                o.input_initial = true;
+                Ok(())
+            }
+            None => Err("is not a state of this phase (connected linkages carry time and states; use a linkage constraint for other variables)".into()),
+        }
     }
 }
 
@@ -102,6 +126,8 @@ pub struct Trajectory {
     pub(crate) linkages: Vec<LinkageConstraint>,
     /// `(phases, vars)` of `link_phases` calls, expanded at transcription.
     pub(crate) links: Vec<(Vec<String>, Vec<String>)>,
+    /// `(phase_a, phase_b, var)` carried by connection (the end of `a` is the start of `b`).
+    pub(crate) connected: Vec<(String, String, String)>,
     pub(crate) params: Vec<TrajParameter>,
 }
 
@@ -125,6 +151,94 @@ impl Trajectory {
         ));
         self
     }
+    /// Link each phase's end to the next one's start in `vars` (`"*"` for time and every
+    /// state the two phases share) by connection: the next phase's initial time and states
+    /// are not design variables but the previous phase's final values, so the NLP is smaller
+    /// than with [`link_phases`](Self::link_phases). The phases are transcribed in order.
+    pub fn link_phases_connected(
+        &mut self,
+        phases: &[&str],
+        vars: &[&str],
+    ) -> Result<&mut Self, DymosError> {
+        for w in phases.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            let find = |n: &str| self.phases.iter().position(|p| p.phase_name() == n);
+            let (Some(ia), Some(ib)) = (find(a), find(b)) else {
+                return Err(DymosError::UnknownPhase(format!(
+                    "{a} or {b} (in a connected linkage)"
+                )));
+            };
+            if ia == ib {
+                return Err(DymosError::Phase {
+                    phase: a.into(),
+                    variable: "linkage".into(),
+                    reason: "a phase cannot be connected to itself".into(),
+                });
+            }
+            let mut names = Vec::new();
+            for v in vars {
+                if *v == "*" {
+                    names.push("time".to_string());
+                    let sb = self.phases[ib].state_names();
+                    names.extend(
+                        self.phases[ia]
+                            .state_names()
+                            .into_iter()
+                            .filter(|s| sb.contains(s)),
+                    );
+                } else {
+                    names.push(v.to_string());
+                }
+            }
+            for v in names {
+                if self.connected.iter().any(|(_, pb, pv)| pb == b && *pv == v) {
+                    return Err(DymosError::Phase {
+                        phase: b.into(),
+                        variable: v,
+                        reason: "already receives its initial value from a connected linkage; a phase start has one source".into(),
+                    });
+                }
+                self.phases[ib]
+                    .connect_initial(&v)
+                    .map_err(|reason| DymosError::Phase {
+                        phase: b.into(),
+                        variable: v.clone(),
+                        reason,
+                    })?;
+                self.connected.push((a.into(), b.into(), v));
+            }
+        }
+        self.check_connected_cycles()?;
+        Ok(self)
+    }
+
+    /// A cycle of connected phases (a's end feeds b's start ... feeds a's start) has no
+    /// evaluation order.
+    fn check_connected_cycles(&self) -> Result<(), DymosError> {
+        for (start, _, _) in &self.connected {
+            let mut frontier = vec![start.clone()];
+            let mut seen: Vec<String> = Vec::new();
+            while let Some(p) = frontier.pop() {
+                for (a, b, _) in &self.connected {
+                    if *a == p {
+                        if b == start {
+                            return Err(DymosError::Phase {
+                                phase: start.clone(),
+                                variable: "linkage".into(),
+                                reason: "connected linkages form a cycle of phases; make one of them a linkage constraint (link_phases)".into(),
+                            });
+                        }
+                        if !seen.contains(b) {
+                            seen.push(b.clone());
+                            frontier.push(b.clone());
+                        }
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Add a general linkage constraint.
     pub fn add_linkage_constraint(&mut self, c: LinkageConstraint) -> &mut Self {
         self.linkages.push(c);
@@ -244,6 +358,40 @@ pub(crate) fn add_trajectory_systems(
                 DesignVar::new().bounds(p.opts.bounds.0, p.opts.bounds.1),
             ));
         }
+    }
+    for (a, b, v) in &traj.connected {
+        let la = layouts
+            .iter()
+            .find(|l| &l.name == a)
+            .ok_or_else(|| DymosError::UnknownPhase(a.clone()))?;
+        let lb = layouts
+            .iter()
+            .find(|l| &l.name == b)
+            .ok_or_else(|| DymosError::UnknownPhase(b.clone()))?;
+        let (path, idx) =
+            la.locate(v, Some(la.ptau.len() - 1))
+                .ok_or_else(|| DymosError::Phase {
+                    phase: a.clone(),
+                    variable: v.clone(),
+                    reason:
+                        "is not a state of this phase, so it cannot be connected to the next phase"
+                            .into(),
+                })?;
+        if la.size_of(v) != lb.size_of(v) {
+            return Err(DymosError::Phase {
+                phase: b.clone(),
+                variable: v.clone(),
+                reason: format!(
+                    "has a different size than in phase '{a}'; connect variables of the same shape"
+                ),
+            });
+        }
+        let tgt = if v == "time" {
+            format!("{b}.tin.val")
+        } else {
+            format!("{b}.sx_{v}.initial")
+        };
+        root.connect_indices(&format!("{a}.{path}"), &tgt, idx);
     }
     for (k, c) in traj.all_linkages(layouts)?.iter().enumerate() {
         let bad = |phase: &str, var: &str, reason: String| DymosError::Phase {

@@ -7,7 +7,8 @@ use crate::error::DymosError;
 use crate::grid::GridData;
 use crate::ode_system::{OdeSignature, OdeSystem};
 use crate::transcription::{
-    ControlInterp, ControlRate2, Difference, Passthrough, Rate2Spec, SegmentMaps, TimeComp,
+    ControlInterp, ControlRate2, Difference, Passthrough, Rate2Spec, SegmentMaps, StateAssemble,
+    TimeComp,
 };
 use dymos_model::{Constraint, DesignVar, Group, IndepVarComp, Objective, VarSpec};
 
@@ -35,6 +36,16 @@ pub(super) fn flat(pos: impl IntoIterator<Item = usize>, size: usize) -> Vec<usi
     pos.into_iter()
         .flat_map(|p| (0..size).map(move |e| p * size + e))
         .collect()
+}
+
+/// The independent variable holding a state's design values: `states:<s>`, or
+/// `free_states:<s>` when the initial value is connected (then `states:<s>` is assembled).
+pub(crate) fn state_design_name(s: &str, o: &StateOptions) -> String {
+    if o.input_initial {
+        format!("free_states:{s}")
+    } else {
+        format!("states:{s}")
+    }
 }
 
 fn with_units(v: &mut VarSpec, u: &Option<String>) {
@@ -108,10 +119,12 @@ impl<'a, O: OdeSystem> Build<'a, O> {
         let (ph, t) = (self.ph, &self.ph.time);
         let (n_si, n_ci) = (self.grid.num_state_inputs(), self.grid.num_control_inputs());
         let mut ivc = IndepVarComp::new();
-        with_units(ivc.add_output("t_initial", 1).val(&[t.initial]), &t.units);
+        if !t.input_initial {
+            with_units(ivc.add_output("t_initial", 1).val(&[t.initial]), &t.units);
+        }
         with_units(ivc.add_output("t_duration", 1).val(&[t.duration]), &t.units);
         for (s, o) in &ph.states {
-            let v = ivc.add_output(&format!("states:{s}"), n_si * o.size);
+            let v = ivc.add_output(&state_design_name(s, o), n_si * o.size);
             with_units(v.val(&[o.default_guess()]), &o.units);
         }
         for (c, o) in &ph.controls {
@@ -123,6 +136,29 @@ impl<'a, O: OdeSystem> Build<'a, O> {
             with_units(v.val(&o.val), &o.units);
         }
         self.g.add_ivc("indep", ivc, &["*"]);
+        if t.input_initial {
+            let pass = Passthrough {
+                size: 1,
+                val: vec![t.initial],
+                units: t.units.clone(),
+                output: "t_initial".into(),
+            };
+            self.g.add_explicit("tin", pass, &["t_initial"]);
+        }
+        // States whose initial value is connected: `states:<s>` = [initial, free[1..]].
+        for (s, o) in ph.states.iter().filter(|(_, o)| o.input_initial) {
+            let out = format!("states:{s}");
+            let asm = StateAssemble {
+                n: n_si,
+                size: o.size,
+                units: o.units.clone(),
+                free: state_design_name(s, o),
+                out: out.clone(),
+            };
+            let free = state_design_name(s, o);
+            self.g
+                .add_explicit(&format!("sx_{s}"), asm, &[out.as_str(), free.as_str()]);
+        }
         // Connected parameters pass through a component whose input is reachable from
         // outside the phase as `param_<p>.val`.
         for (p, o) in ph.params.iter().filter(|(_, o)| o.connected) {
@@ -349,13 +385,14 @@ impl<'a, O: OdeSystem> Build<'a, O> {
             ));
         }
         let last = self.input_of_node[self.n - 1];
+        let first_fixed = o.fix_initial || o.input_initial;
         let idx: Vec<usize> = (0..n_si)
-            .filter(|&k| !((o.fix_initial && k == 0) || (o.fix_final && k == last)))
+            .filter(|&k| !((first_fixed && k == 0) || (o.fix_final && k == last)))
             .flat_map(|k| (0..o.size).map(move |e| k * o.size + e))
             .collect();
         if !idx.is_empty() {
             self.dvs.push((
-                format!("states:{s}"),
+                state_design_name(s, o),
                 DesignVar::new()
                     .bounds(o.lower, o.upper)
                     .refs(o.ref0, o.ref_)
@@ -367,7 +404,7 @@ impl<'a, O: OdeSystem> Build<'a, O> {
     /// Initial time, duration and optimized parameters as design variables.
     pub fn time_and_parameter_dvs(&mut self) {
         let (ph, t) = (self.ph, &self.ph.time);
-        if !t.fix_initial {
+        if !t.fix_initial && !t.input_initial {
             self.dvs.push((
                 "t_initial".into(),
                 DesignVar::new().bounds(t.initial_bounds.0, t.initial_bounds.1),
@@ -574,6 +611,13 @@ impl<'a, O: OdeSystem> Build<'a, O> {
                 .map(|(s, o)| (s.clone(), o.fix_initial, o.fix_final))
                 .collect(),
             fixed_time: (ph.time.fix_initial, ph.time.fix_duration),
+            input_initial: ph
+                .states
+                .iter()
+                .filter(|(_, o)| o.input_initial)
+                .map(|(s, _)| s.clone())
+                .chain(ph.time.input_initial.then(|| "time".to_string()))
+                .collect(),
         };
         Ok(Transcribed {
             group: self.g,

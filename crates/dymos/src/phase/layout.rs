@@ -29,6 +29,8 @@ pub struct PhaseLayout {
     pub fixed_states: Vec<(String, bool, bool)>,
     /// Time: (fix_initial, fix_duration).
     pub fixed_time: (bool, bool),
+    /// States (and `time`) whose initial value comes from a connection.
+    pub input_initial: Vec<String>,
 }
 
 impl PhaseLayout {
@@ -93,6 +95,9 @@ impl PhaseLayout {
 
     /// Whether a variable's value at the first (`initial`) or last node is fixed.
     pub(crate) fn is_fixed(&self, name: &str, initial: bool) -> bool {
+        if initial && self.input_initial.iter().any(|s| s == name) {
+            return false;
+        }
         if name == "time" {
             let (fi, fd) = self.fixed_time;
             return if initial { fi } else { fi && fd };

@@ -21,6 +21,9 @@ pub struct TimeOptions {
     pub units: Option<String>,
     /// ODE input that receives time (default `time`, if the ODE has it).
     pub target: String,
+    /// The initial time comes from a connection (`tin.val` of the phase), e.g. the end of
+    /// the previous phase; it is then not a design variable.
+    pub input_initial: bool,
 }
 
 impl Default for TimeOptions {
@@ -35,6 +38,7 @@ impl Default for TimeOptions {
             duration_ref: 1.0,
             units: Some("s".into()),
             target: "time".into(),
+            input_initial: false,
         }
     }
 }
@@ -66,6 +70,9 @@ pub struct StateOptions {
     pub defect_ref: Option<f64>,
     /// ODE inputs that receive the state (default: the state's name, if the ODE has it).
     pub targets: Option<Vec<String>>,
+    /// The initial value comes from a connection (`sx_<name>.initial` of the phase), e.g.
+    /// the end of the previous phase; it is then not a design variable.
+    pub input_initial: bool,
 }
 
 impl StateOptions {
@@ -84,6 +91,7 @@ impl StateOptions {
             ref0: 0.0,
             defect_ref: None,
             targets: None,
+            input_initial: false,
         }
     }
     /// Set the units.
@@ -134,6 +142,11 @@ impl StateOptions {
     /// ODE inputs fed by this state.
     pub fn targets(mut self, t: &[&str]) -> Self {
         self.targets = Some(t.iter().map(|s| s.to_string()).collect());
+        self
+    }
+    /// Take the initial value from a connection.
+    pub fn input_initial(mut self, b: bool) -> Self {
+        self.input_initial = b;
         self
     }
     /// The value before any guess is set: 0, or the bound nearest to it.

@@ -9,6 +9,7 @@ mod interp;
 mod linkage;
 mod passthrough;
 mod radau_collocation;
+mod state_assemble;
 mod time_comp;
 
 pub(crate) use continuity::Difference;
@@ -20,4 +21,5 @@ pub(crate) use interp::SegmentMaps;
 pub(crate) use linkage::Linkage;
 pub(crate) use passthrough::Passthrough;
 pub(crate) use radau_collocation::RadauDefects;
+pub(crate) use state_assemble::StateAssemble;
 pub(crate) use time_comp::TimeComp;
