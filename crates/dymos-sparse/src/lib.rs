@@ -8,7 +8,9 @@
 //! - [`Coloring`], a partition of a Jacobian pattern `J` (`nrows x ncols`) into groups of
 //!   columns seeded together in forward mode (`J * s`) and/or groups of rows seeded together
 //!   in reverse mode (`s^T * J`), with exact *direct* recovery of every nonzero from one
-//!   entry of one compressed product;
+//!   entry of one compressed product, or, for bidirectional colorings where it saves solves,
+//!   *substitution* recovery (some nonzeros are a product entry minus nonzeros recovered
+//!   before; accurate to rounding, see [`Coloring::recover`]);
 //! - [`compress`], which forms those products from known values (for tests and benches).
 //!
 //! # Modes
@@ -19,14 +21,15 @@
 //! | `ReverseUncolored` | `nrows` | one reverse solve per row |
 //! | `Forward` | column colors | greedy distance-2 coloring of the column intersection graph, best of largest-first, smallest-last and incidence-degree orderings (Coleman & Moré 1983) |
 //! | `Reverse` | row colors | the same on the rows (forward of the transpose) |
-//! | `Bidirectional` | column + row colors | each nonzero read from its column's forward product or its row's reverse product (Coleman & Verma 1998); dense rows go reverse, dense columns forward |
+//! | `Bidirectional` | column + row colors | each nonzero read from its column's forward product or its row's reverse product (Coleman & Verma 1998); dense rows go reverse, dense columns forward; then color classes are eliminated while a substitution order still recovers every nonzero |
 //!
 //! A forward color can only hold columns that never share a row, so it needs at least as
 //! many colors as the densest row has nonzeros; one dense row makes forward mode cost
 //! `ncols` solves and one dense column makes reverse mode cost `nrows`. A bidirectional
 //! partition handles both at once: block-diagonal plus a dense row and column
 //! ("arrowhead") needs about block size + 2 solves. [`Coloring::best`] picks the cheapest
-//! colored mode.
+//! colored mode. One-sided colorings and both sides of a bidirectional one are finally
+//! improved by iterated greedy recoloring (Culberson 1992), which never adds colors.
 //!
 //! # Example
 //! ```

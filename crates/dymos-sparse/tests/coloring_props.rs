@@ -61,16 +61,30 @@ fn structurally_orthogonal(p: &Pattern, groups: &[Vec<usize>]) -> bool {
 
 fn check_all_modes(p: &Pattern, seed: u64) -> Result<(), TestCaseError> {
     let values = values_for(p, seed);
-    for mode in ColoringMode::ALL {
-        let c = Coloring::compute(p, mode);
+    let strategies = ColoringMode::ALL
+        .into_iter()
+        .map(|mode| (mode, Coloring::compute(p, mode)))
+        .chain([
+            (
+                ColoringMode::Bidirectional,
+                Coloring::bidirectional_direct(p),
+            ),
+            (
+                ColoringMode::Bidirectional,
+                Coloring::bidirectional_substitution(p),
+            ),
+        ]);
+    for (mode, c) in strategies {
         prop_assert_eq!(c.mode(), mode);
         prop_assert!(c.validate().is_ok(), "{:?}: {:?}", mode, c.validate());
         let recovered = round_trip(&c, &values);
+        // Direct recovery is bit-exact; substitution to 1e-12 relative.
+        let tol = if c.is_direct() { 0.0 } else { 1e-12 };
         prop_assert!(
             recovered
                 .iter()
                 .zip(&values)
-                .all(|(a, b)| a.to_bits() == b.to_bits()),
+                .all(|(a, b)| a.to_bits() == b.to_bits() || (a - b).abs() <= tol * b.abs()),
             "{:?} recovery differs",
             mode
         );

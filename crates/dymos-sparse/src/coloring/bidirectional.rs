@@ -16,7 +16,7 @@
 //! rest leaves whole), skipped when their clique bound cannot beat the best total so far, and
 //! a coloring aborts as soon as it cannot; this keeps dense lines and long bands cheap.
 
-use super::greedy::{SideColoring, color_side};
+use super::greedy::{SideColoring, color_side, polish};
 use super::side_graph::{Side, SideGraph};
 use crate::Pattern;
 use crate::buckets::Buckets;
@@ -221,7 +221,14 @@ pub(crate) fn bidirectional_split(p: &Pattern) -> BiSplit {
             rows: row_col,
         });
     }
-    best.expect("the first candidate is colored without a limit")
+    let best = best.expect("the first candidate is colored without a limit");
+    let gc = SideGraph::new(p, &rows, &best.fwd, Side::Columns);
+    let gr = SideGraph::new(p, &rows, &best.fwd, Side::Rows);
+    BiSplit {
+        cols: polish(&gc, best.cols),
+        rows: polish(&gr, best.rows),
+        fwd: best.fwd,
+    }
 }
 
 #[cfg(test)]

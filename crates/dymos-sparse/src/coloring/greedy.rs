@@ -1,5 +1,6 @@
 //! Greedy coloring of one side's conflict graph, trying several orderings.
 
+use super::iterated::iterated_greedy;
 use super::ordering::{Ordering, degrees};
 use super::side_graph::SideGraph;
 
@@ -59,6 +60,22 @@ pub(crate) fn color_side(g: &SideGraph, limit: usize) -> Option<SideColoring> {
         }
     }
     best
+}
+
+/// [`color_side`], then improved by iterated greedy recoloring.
+pub(crate) fn color_side_polished(g: &SideGraph, limit: usize) -> Option<SideColoring> {
+    let c = color_side(g, limit)?;
+    Some(polish(g, c))
+}
+
+/// Iterated greedy recoloring of a valid coloring of `g` (never more colors).
+pub(crate) fn polish(g: &SideGraph, c: SideColoring) -> SideColoring {
+    let lb = g.lower_bound();
+    if c.n_colors <= lb {
+        c
+    } else {
+        iterated_greedy(g, c, lb)
+    }
 }
 
 #[cfg(test)]

@@ -1,9 +1,11 @@
 //! The [`Coloring`] type: how a Jacobian pattern is seeded and how its nonzeros are recovered.
 
 use super::bidirectional::bidirectional_split;
-use super::greedy::{SideColoring, color_side};
+use super::greedy::{SideColoring, color_side_polished};
 use super::mode::{ColoringMode, Direction};
 use super::side_graph::{Side, SideGraph};
+use super::subst_search;
+use super::substitution::SubstPlan;
 use crate::row_index::RowIndex;
 use crate::{Pattern, SparseError};
 
@@ -42,6 +44,8 @@ pub struct Coloring {
     pub(crate) row_color: Vec<Option<usize>>,
     /// Per CSC entry: recovered from the forward product (else from the reverse one).
     pub(crate) fwd_entry: Vec<bool>,
+    /// The substitution order, for a coloring that is not recovered directly.
+    pub(crate) subst: Option<SubstPlan>,
 }
 
 impl Coloring {
@@ -49,7 +53,8 @@ impl Coloring {
     ///
     /// Greedy distance-2 coloring of the column intersection graph, trying the
     /// largest-first, smallest-last and incidence-degree orderings (Coleman & Moré 1983)
-    /// and keeping the fewest colors. The work is `O(sum over rows of nnz(row)^2)`.
+    /// and keeping the fewest colors, then iterated greedy recoloring (bounded passes). The
+    /// work is `O(sum over rows of nnz(row)^2)` per pass.
     pub fn forward(p: &Pattern) -> Coloring {
         Coloring::one_sided(p, Side::Columns, usize::MAX).expect("no limit")
     }
@@ -83,13 +88,20 @@ impl Coloring {
         )
     }
 
-    /// Bidirectional partition with direct recovery (Coleman & Verma 1998).
+    /// Bidirectional partition (Coleman & Verma 1998): the fewer solves of
+    /// [`Coloring::bidirectional_direct`] and [`Coloring::bidirectional_substitution`],
+    /// preferring direct recovery on a tie.
     ///
-    /// Each nonzero is recovered either from its column's forward product or from its row's
-    /// reverse product; dense rows end up reverse and dense columns forward. The total
-    /// `n_fwd + n_rev` is never more than that of [`Coloring::forward`] or
-    /// [`Coloring::reverse`].
+    /// The total `n_fwd + n_rev` is never more than that of [`Coloring::forward`] or
+    /// [`Coloring::reverse`]. [`Coloring::is_direct`] tells which recovery was kept.
     pub fn bidirectional(p: &Pattern) -> Coloring {
+        Coloring::bidirectional_substitution(p)
+    }
+
+    /// Bidirectional partition with direct recovery: each nonzero is read from its column's
+    /// forward product or from its row's reverse product, bit-exactly. Dense rows end up
+    /// reverse and dense columns forward.
+    pub fn bidirectional_direct(p: &Pattern) -> Coloring {
         let split = bidirectional_split(p);
         Coloring::assemble(
             ColoringMode::Bidirectional,
@@ -98,6 +110,44 @@ impl Coloring {
             split.rows.colors,
             split.fwd,
         )
+    }
+
+    /// Bidirectional partition with substitution recovery where it saves solves: starting
+    /// from [`Coloring::bidirectional_direct`], color classes are eliminated as long as every
+    /// nonzero can still be recovered, some by subtracting already recovered ones from a
+    /// product entry (see [`Coloring::recover`] for the accuracy). Returns the direct
+    /// coloring when no class can be eliminated. The search stops after a fixed work budget
+    /// on large patterns.
+    pub fn bidirectional_substitution(p: &Pattern) -> Coloring {
+        let direct = Coloring::bidirectional_direct(p);
+        match subst_search::improve(p, &direct.col_color, &direct.row_color) {
+            Some(s) => {
+                let fwd_entry = s.plan.fwd.clone();
+                let mut c = Coloring::assemble(
+                    ColoringMode::Bidirectional,
+                    p.clone(),
+                    s.col_color,
+                    s.row_color,
+                    fwd_entry,
+                );
+                if s.plan.n_indirect > 0 {
+                    c.subst = Some(s.plan);
+                }
+                c
+            }
+            None => direct,
+        }
+    }
+
+    /// Whether every nonzero is read directly from one product entry (bit-exact recovery).
+    /// `false` only for a bidirectional coloring with substitution.
+    pub fn is_direct(&self) -> bool {
+        self.subst.is_none()
+    }
+
+    /// Number of nonzeros recovered by substitution (0 for direct recovery).
+    pub fn n_substituted(&self) -> usize {
+        self.subst.as_ref().map_or(0, |s| s.n_indirect)
     }
 
     /// The coloring of `p` in `mode`.
@@ -161,7 +211,7 @@ impl Coloring {
     fn one_sided(p: &Pattern, side: Side, limit: usize) -> Option<Coloring> {
         let fwd = vec![side == Side::Columns; p.nnz()];
         let rows = RowIndex::new(p);
-        let colored = color_side(&SideGraph::new(p, &rows, &fwd, side), limit)?;
+        let colored = color_side_polished(&SideGraph::new(p, &rows, &fwd, side), limit)?;
         let none = |n| SideColoring {
             colors: vec![None; n],
             n_colors: 0,
@@ -195,6 +245,7 @@ impl Coloring {
             col_color,
             row_color,
             fwd_entry,
+            subst: None,
         }
     }
 

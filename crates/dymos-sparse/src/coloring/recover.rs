@@ -2,6 +2,7 @@
 
 use super::mode::ColoringMode;
 use super::partition::{Coloring, check_len};
+use super::substitution::{Equations, recover_by_plan};
 use crate::row_index::RowIndex;
 use crate::{SparseError, compress};
 
@@ -10,7 +11,11 @@ impl Coloring {
     ///
     /// `fwd[c]` (length `nrows`) is `J` times the sum of `e_j` over `fwd_groups()[c]`;
     /// `rev[c]` (length `ncols`) is the sum of `e_i^T` over `rev_groups()[c]` times `J`.
-    /// Each value is copied from one product entry, so recovery is exact. Returns
+    /// With direct recovery ([`Coloring::is_direct`]) each value is copied from one product
+    /// entry, so recovery is exact. With substitution, some values are a product entry minus
+    /// values recovered before; each carries a rounding error of about `f64::EPSILON` times
+    /// the sum of the magnitudes subtracted along its chain ([`Coloring::validate`] checks
+    /// `1e-12` relative on values of similar magnitude). Returns
     /// [`SparseError::LengthMismatch`] if a slice has the wrong length.
     pub fn recover(
         &self,
@@ -28,6 +33,10 @@ impl Coloring {
             check_len(&format!("rev[{c}]"), p.ncols(), z.len())?;
         }
         check_len("values", p.nnz(), values.len())?;
+        if let Some(plan) = &self.subst {
+            recover_by_plan(p, plan, &self.col_color, &self.row_color, fwd, rev, values);
+            return Ok(());
+        }
         for j in 0..p.ncols() {
             for k in p.col_range(j) {
                 let i = p.row_idx()[k];
@@ -47,6 +56,10 @@ impl Coloring {
     /// and that every nonzero read from a forward product is the only nonzero of its row
     /// among the columns of its color (likewise for reverse). Finally it compresses
     /// pseudo-random values, recovers them and compares exactly.
+    ///
+    /// For substitution recovery it checks instead that every nonzero is recovered once,
+    /// from one of its equations, after all the other members of that equation, and the
+    /// simulated recovery to `1e-12` relative.
     pub fn validate(&self) -> Result<(), SparseError> {
         let p = &self.pattern;
         check_len("column colors", p.ncols(), self.col_color.len())?;
@@ -55,9 +68,53 @@ impl Coloring {
         check_groups(&self.fwd_groups, &self.col_color, "forward", "column")?;
         check_groups(&self.rev_groups, &self.row_color, "reverse", "row")?;
         self.check_mode()?;
+        if self.subst.is_some() {
+            self.check_plan()?;
+            return self.check_by_simulation(1e-12);
+        }
         self.check_forward_entries()?;
         self.check_reverse_entries()?;
-        self.check_by_simulation()
+        self.check_by_simulation(0.0)
+    }
+
+    fn check_plan(&self) -> Result<(), SparseError> {
+        let p = &self.pattern;
+        let plan = self.subst.as_ref().expect("a substitution plan");
+        let invalid = |m: String| Err(SparseError::InvalidColoring(m));
+        if self.mode != ColoringMode::Bidirectional {
+            return invalid(format!("substitution recovery in mode {:?}", self.mode));
+        }
+        if plan.order.len() != p.nnz() || plan.ptr.len() != p.nnz() + 1 {
+            return invalid("the substitution order does not cover every nonzero".into());
+        }
+        let eqs = Equations::new(p, &RowIndex::new(p), &self.col_color, &self.row_color);
+        let mut done = vec![false; p.nnz()];
+        for (s, &k) in plan.order.iter().enumerate() {
+            if k >= p.nnz() || done[k] || plan.fwd[k] != self.fwd_entry[k] {
+                return invalid(format!("step {s} recovers nonzero {k} twice or badly"));
+            }
+            let e = if plan.fwd[k] {
+                eqs.eq_f[k]
+            } else {
+                eqs.eq_r[k]
+            };
+            if e == usize::MAX {
+                return invalid(format!("nonzero {k} is read from a product it is not in"));
+            }
+            let mut expect: Vec<usize> =
+                eqs.members(e).iter().copied().filter(|&m| m != k).collect();
+            let mut got = plan.others[plan.ptr[s]..plan.ptr[s + 1]].to_vec();
+            expect.sort_unstable();
+            got.sort_unstable();
+            if expect != got || got.iter().any(|&m| !done[m]) {
+                return invalid(format!(
+                    "step {s} (nonzero {k}) does not subtract exactly the other, already \
+                     recovered, members of its product entry"
+                ));
+            }
+            done[k] = true;
+        }
+        Ok(())
     }
 
     fn check_mode(&self) -> Result<(), SparseError> {
@@ -170,7 +227,7 @@ impl Coloring {
         Ok(())
     }
 
-    fn check_by_simulation(&self) -> Result<(), SparseError> {
+    fn check_by_simulation(&self, rel_tol: f64) -> Result<(), SparseError> {
         let mut state = 0x9E37_79B9_7F4A_7C15_u64 ^ self.pattern.nnz() as u64;
         let values: Vec<f64> = (0..self.pattern.nnz())
             .map(|_| {
@@ -182,7 +239,8 @@ impl Coloring {
         let (fwd, rev) = compress(self, &values);
         let mut recovered = vec![0.0; values.len()];
         self.recover(&fwd, &rev, &mut recovered)?;
-        match (0..values.len()).find(|&k| recovered[k] != values[k]) {
+        let off = |k: usize| (recovered[k] - values[k]).abs() > rel_tol * values[k].abs();
+        match (0..values.len()).find(|&k| off(k) || recovered[k].is_nan()) {
             None => Ok(()),
             Some(k) => Err(SparseError::InvalidColoring(format!(
                 "simulated recovery of nonzero {k} gave {} instead of {}",

@@ -145,6 +145,17 @@ impl SideGraph {
         });
     }
 
+    /// The number of neighbour visits of one greedy pass over all vertices.
+    pub(crate) fn work(&self) -> usize {
+        (0..self.all_ptr.len() - 1)
+            .map(|o| {
+                let mine = self.mine_ptr[o + 1] - self.mine_ptr[o];
+                let all = self.all_ptr[o + 1] - self.all_ptr[o];
+                mine * all + (all - mine) * mine
+            })
+            .sum()
+    }
+
     /// A lower bound on the number of colors: the largest clique formed at one other `o`
     /// (all mine vertices there, plus one non-mine active vertex if there is a mine one).
     pub(crate) fn lower_bound(&self) -> usize {

@@ -1,6 +1,8 @@
 //! Pattern builders and round-trip helpers shared by the integration tests.
 #![allow(dead_code)]
 
+pub mod fixture;
+
 use dymos_sparse::{Coloring, Pattern, compress};
 
 /// `n x n` band with `lower` sub- and `upper` super-diagonals.
