@@ -126,3 +126,36 @@ fn colors_do_not_grow_with_the_grid() {
     assert!(b.n_total() <= Coloring::bidirectional(&small).n_total());
     assert_exact(&b, 5);
 }
+
+#[test]
+fn the_forward_part_meets_a_clique_bound() {
+    // In segment 1, the x defects (rows 102-104 of this fixture) read theta (3 nodes), x (4
+    // nodes), v at their own node and t_duration; the v defects read all the segment's v
+    // nodes. So theta, x, the 3 v collocation nodes and t_duration pairwise share a row:
+    // an 11-clique of the column intersection graph without S. A split that reads the
+    // defects forward needs 11 forward colors, and S in reverse 1 more: 12, what we reach.
+    let p = load("lcb_radau50x3.txt");
+    let s = p.nrows() - 1;
+    let mut clique: Vec<usize> = Vec::new();
+    for (i, j) in p.entries() {
+        if (102..=104).contains(&i) && !clique.contains(&j) {
+            clique.push(j);
+        }
+    }
+    assert_eq!(clique.len(), 11);
+    let share_row = |a: usize, b: usize| p.col(a).iter().any(|&i| i != s && p.contains(i, b));
+    for &a in &clique {
+        for &b in &clique {
+            assert!(a == b || share_row(a, b), "columns {a} and {b}");
+        }
+    }
+    let without_s = p.select_rows(&(0..s).collect::<Vec<_>>());
+    let f = Coloring::forward(&without_s);
+    assert_eq!(
+        f.n_fwd(),
+        clique.len(),
+        "forward without S reaches the clique bound"
+    );
+    let b = Coloring::bidirectional(&p);
+    assert_eq!((b.n_fwd(), b.n_rev()), (clique.len(), 1));
+}
