@@ -118,6 +118,11 @@ proptest! {
         prop_assert_eq!(f.n_rev(), 0);
         prop_assert_eq!(r.n_fwd(), 0);
         prop_assert!(b.n_total() <= f.n_fwd().min(r.n_rev()));
+        let direct = Coloring::bidirectional_direct(&p);
+        prop_assert!(direct.is_direct());
+        prop_assert_eq!(direct.n_substituted(), 0);
+        prop_assert!(b.n_total() <= direct.n_total());
+        prop_assert!(b.is_direct() || b.n_total() < direct.n_total());
         prop_assert_eq!(best.n_total(), f.n_total().min(r.n_total()).min(b.n_total()));
         prop_assert_ne!(best.mode(), ColoringMode::ForwardUncolored);
     }
