@@ -16,10 +16,10 @@ use crate::row_index::RowIndex;
 const MAX_BLOCKERS: usize = 16;
 
 /// Work budget: nonzeros visited by trial plans (at least [`MIN_PLANS`] plans).
-const BUDGET: usize = 4_000_000;
+const BUDGET: usize = 1_000_000;
 
 /// Trial plans allowed whatever the size.
-const MIN_PLANS: usize = 20;
+const MIN_PLANS: usize = 10;
 
 /// A substitution coloring: the colors of both sides and its recovery order.
 pub(crate) struct SubstColoring {
