@@ -10,11 +10,13 @@
 //! | `brachistochrone-trapezoid` | t_f = 1.8016 s | known-answers.md |
 //! | `double-integrator` | x_f = 0.25 (bang-bang) | known-answers.md |
 //! | `brachistochrone-vector` | t_f = 1.8016 s, pos_f = (10, 5) | known-answers.md |
+//! | `min-time-climb` | t_f = 318-327 s (paper about 321 s) | paper III.A, known-answers.md |
 
 pub mod brachistochrone;
 pub mod brachistochrone_vector;
 pub mod double_integrator;
 pub mod hs071;
+pub mod min_time_climb;
 pub mod paraboloid;
 mod run;
 pub mod sellar;
@@ -34,6 +36,7 @@ pub fn all() -> Vec<&'static dyn BuiltinProblem> {
         &trapezoid::TrapezoidProblem,
         &double_integrator::DoubleIntegratorProblem,
         &brachistochrone_vector::BrachistochroneVectorProblem,
+        &min_time_climb::MinTimeClimbProblem,
     ]
 }
 

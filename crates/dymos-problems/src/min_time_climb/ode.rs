@@ -1,0 +1,112 @@
+//! The min-time-climb ODE: atmosphere, Mach, aerodynamics, propulsion and flight dynamics
+//! (the XDSM of the paper's Figure 4), composed as generic per-node functions in one
+//! [`Ode`], and the same disciplines as separate components in a group ([`xdsm_group`]).
+
+use super::aero::{AeroComp, lift_drag};
+use super::eom::{FlightPathEomComp, flight_path_rates};
+use super::propulsion::{PropulsionComp, mass_rate, max_thrust, thrust_table};
+use dymos::Ode;
+use dymos_components::atmosphere::{AtmosphereComp, UsAtmosphere1976};
+use dymos_components::interp::GridInterp;
+use dymos_model::{AdFunction, AdSetup, AdVals, AdValsMut, Group, Scalar};
+use std::sync::Arc;
+
+/// The ODE of the minimum time to climb: inputs `h` (m), `v` (m/s), `gam` (rad), `m` (kg),
+/// `alpha` (rad); outputs the rates `r_dot`, `h_dot`, `v_dot`, `gam_dot`, `m_dot` and `mach`,
+/// `thrust`, `f_drag`, `f_lift` for constraints and the timeseries.
+#[derive(Clone)]
+pub struct MinTimeClimbOde {
+    thrust: Arc<GridInterp>,
+    atm: &'static UsAtmosphere1976,
+}
+
+impl Default for MinTimeClimbOde {
+    fn default() -> Self {
+        MinTimeClimbOde {
+            thrust: thrust_table(),
+            atm: UsAtmosphere1976::standard(),
+        }
+    }
+}
+
+impl Ode for MinTimeClimbOde {
+    fn setup(&self, s: &mut AdSetup) {
+        s.add_input("h", 1).units("m");
+        s.add_input("v", 1).units("m/s");
+        s.add_input("gam", 1).units("rad");
+        s.add_input("m", 1).units("kg");
+        s.add_input("alpha", 1).units("rad");
+        s.add_output("r_dot", 1).units("m/s");
+        s.add_output("h_dot", 1).units("m/s");
+        s.add_output("v_dot", 1).units("m/s**2");
+        s.add_output("gam_dot", 1).units("rad/s");
+        s.add_output("m_dot", 1).units("kg/s");
+        s.add_output("mach", 1);
+        s.add_output("thrust", 1).units("N");
+        s.add_output("f_drag", 1).units("N");
+        s.add_output("f_lift", 1).units("N");
+        s.depends("r_dot", &["v", "gam"])
+            .depends("h_dot", &["v", "gam"])
+            .depends("m_dot", &["h", "v"])
+            .depends("mach", &["h", "v"])
+            .depends("thrust", &["h", "v"])
+            .depends("f_drag", &["h", "v", "alpha"])
+            .depends("f_lift", &["h", "v", "alpha"]);
+    }
+    fn compute<D: Scalar>(&self, i: &AdVals<D>, o: &mut AdValsMut<D>) {
+        let (h, v, gam, m, alpha) = (
+            i.scalar("h"),
+            i.scalar("v"),
+            i.scalar("gam"),
+            i.scalar("m"),
+            i.scalar("alpha"),
+        );
+        let atm = self.atm.eval(h);
+        let mach = v / atm.sos;
+        let (l, d) = lift_drag(mach, atm.rho, v, alpha);
+        let t = max_thrust(&self.thrust, mach, h);
+        let [r_dot, h_dot, v_dot, gam_dot] = flight_path_rates(t, d, l, m, v, gam, alpha);
+        o.set("r_dot", r_dot);
+        o.set("h_dot", h_dot);
+        o.set("v_dot", v_dot);
+        o.set("gam_dot", gam_dot);
+        o.set("m_dot", mass_rate(t));
+        o.set("mach", mach);
+        o.set("thrust", t);
+        o.set("f_drag", d);
+        o.set("f_lift", l);
+    }
+}
+
+/// `mach = v / sos` over `n` nodes.
+#[derive(Debug, Clone, Copy)]
+pub struct MachComp {
+    /// Number of nodes.
+    pub n: usize,
+}
+
+impl AdFunction for MachComp {
+    fn setup(&mut self, s: &mut AdSetup) {
+        s.nodes(self.n);
+        s.add_input("v", 1).units("m/s");
+        s.add_input("sos", 1).units("m/s");
+        s.add_output("mach", 1);
+    }
+    fn compute<D: Scalar>(&self, i: &AdVals<D>, o: &mut AdValsMut<D>) {
+        o.set("mach", i.scalar("v") / i.scalar("sos"));
+    }
+}
+
+/// The ODE's disciplines as components over `n` nodes, connected by promotion in the order
+/// of the paper's Figure 4: atmosphere (`h` to `rho`, `sos`), Mach, aerodynamics (lift and
+/// drag), propulsion (thrust and fuel flow), flight dynamics (the rates). Its unconnected
+/// inputs are `h`, `v`, `gam`, `m`, `alpha`, `throttle`.
+pub fn xdsm_group(n: usize) -> Group {
+    let mut g = Group::new();
+    g.add_ad("atmos", AtmosphereComp::new(n), &["*"])
+        .add_ad("mach_comp", MachComp { n }, &["*"])
+        .add_ad("aero", AeroComp { n }, &["*"])
+        .add_ad("prop", PropulsionComp::new(n), &["*"])
+        .add_ad("eom", FlightPathEomComp { n }, &["*"]);
+    g
+}

@@ -1,0 +1,135 @@
+//! The phase with Dymos' options and scaling, the initial guess, and the built-in problem.
+
+use super::MinTimeClimbOde;
+use crate::run::{BuiltinProblem, ProblemError, RunOptions, RunSummary};
+use dymos::grid::{GridSpec, Transcription};
+use dymos::{
+    Bound, ControlOptions, DymosError, Loc, OptimalControlProblem, Phase, StateOptions,
+    TimeOptions, Trajectory,
+};
+use dymos_model::DerivMode;
+
+/// Initial altitude (m), speed (m/s) and mass (kg); final altitude (m).
+pub(crate) const H0: f64 = 100.0;
+pub(crate) const V0: f64 = 135.964;
+pub(crate) const M0: f64 = 19030.468;
+pub(crate) const H_F: f64 = 20_000.0;
+
+/// The climb phase on this grid: states r, h, v, gam, m (initial values fixed), control
+/// alpha in [-8, 8] deg, duration in [50, 400] s; final h = 20 km, Mach = 1, gam = 0; path
+/// constraints 100 m <= h <= 20 km, 0.1 <= Mach <= 1.8; minimize the final time.
+pub fn phase(grid: GridSpec) -> Phase<MinTimeClimbOde> {
+    let mut p = Phase::new("phase0", MinTimeClimbOde::default(), grid);
+    p.set_time_options(TimeOptions {
+        fix_initial: true,
+        duration_bounds: (50.0, 400.0),
+        duration: 350.0,
+        duration_ref: 100.0,
+        ..Default::default()
+    });
+    let state = |rate: &str, units: &str, lo: f64, hi: f64, r: f64| {
+        StateOptions::new(rate)
+            .units(units)
+            .fix_initial(true)
+            .bounds(lo, hi)
+            .refs(0.0, r)
+            .defect_ref(r)
+    };
+    p.add_state("r", state("r_dot", "m", 0.0, 1e6, 1e3))
+        .add_state("h", state("h_dot", "m", 0.0, 20_000.0, 1e3))
+        .add_state("v", state("v_dot", "m/s", 10.0, f64::INFINITY, 1e2))
+        .add_state("gam", state("gam_dot", "rad", -1.5, 1.5, 1.0))
+        .add_state("m", state("m_dot", "kg", 10.0, 1e5, 1e3));
+    p.add_control(
+        "alpha",
+        ControlOptions::new()
+            .units("deg")
+            .bounds(-8.0, 8.0)
+            .continuity(true, true),
+    );
+    p.add_boundary_constraint("h", Loc::Final, Bound::equals(H_F).scaled(1e3), None)
+        .add_boundary_constraint("mach", Loc::Final, Bound::equals(1.0), None)
+        .add_boundary_constraint("gam", Loc::Final, Bound::equals(0.0), None)
+        .add_path_constraint("h", Bound::between(H0, H_F).scaled(H_F))
+        .add_path_constraint("mach", Bound::between(0.1, 1.8));
+    p.add_objective("time", Loc::Final, 1.0);
+    p
+}
+
+/// The problem with Dymos' initial guess (straight lines between the boundary values of
+/// Dymos' example, duration 350 s, alpha 0).
+pub fn problem(grid: GridSpec, mode: DerivMode) -> Result<OptimalControlProblem, DymosError> {
+    let mut traj = Trajectory::new();
+    traj.add_phase(phase(grid));
+    let mut p = OptimalControlProblem::new(traj, mode)?;
+    p.set_time("phase0", 0.0, 350.0)?;
+    p.set_linear_guess("phase0", "r", &[0.0], &[111_319.54])?;
+    p.set_linear_guess("phase0", "h", &[H0], &[H_F])?;
+    p.set_linear_guess("phase0", "v", &[V0], &[283.159])?;
+    p.set_linear_guess("phase0", "gam", &[0.0], &[0.0])?;
+    p.set_linear_guess("phase0", "m", &[M0], &[16_841.431])?;
+    p.set_linear_guess("phase0", "alpha", &[0.0], &[0.0])?;
+    Ok(p)
+}
+
+/// The grid from CLI options: `transcription` (gauss-lobatto), `segments` (15), `order` (3),
+/// `compressed` (true): the paper's grid by default.
+pub fn grid_from(opts: &RunOptions) -> Result<GridSpec, ProblemError> {
+    let t = match opts
+        .get("transcription", "gauss-lobatto".to_string())?
+        .as_str()
+    {
+        "radau" => Transcription::Radau,
+        "gauss-lobatto" => Transcription::GaussLobatto,
+        other => {
+            return Err(ProblemError::BadOption {
+                option: "transcription".into(),
+                value: other.into(),
+            });
+        }
+    };
+    let segments: usize = opts.get("segments", 15)?;
+    let order: usize = opts.get("order", 3)?;
+    let compressed: bool = opts.get("compressed", true)?;
+    Ok(GridSpec::new(t, segments, order).with_compressed(compressed))
+}
+
+/// The built-in `min-time-climb`.
+pub struct MinTimeClimbProblem;
+
+impl BuiltinProblem for MinTimeClimbProblem {
+    fn name(&self) -> &'static str {
+        "min-time-climb"
+    }
+    fn description(&self) -> &'static str {
+        "supersonic minimum time to climb (Bryson's F-4, paper III.A); t_f about 321-325 s"
+    }
+    fn options(&self) -> &'static [(&'static str, &'static str)] {
+        &[
+            (
+                "transcription",
+                "gauss-lobatto|radau (default gauss-lobatto)",
+            ),
+            ("segments", "number of segments (default 15)"),
+            ("order", "order of each segment (default 3)"),
+            ("compressed", "true|false (default true)"),
+        ]
+    }
+    fn run(&self, opts: &RunOptions) -> Result<RunSummary, ProblemError> {
+        let t0 = std::time::Instant::now();
+        let oc = problem(grid_from(opts)?, opts.deriv_mode)
+            .map_err(|e| ProblemError::Dymos(e.to_string()))?;
+        crate::run::solve_oc(self.name(), oc, opts, t0, |p| {
+            let f = |n: &str| p.final_value("phase0", n).map(|v| v[0]);
+            Ok(vec![
+                ("t_f".into(), f("time")?),
+                ("h_f".into(), f("h")?),
+                ("mach_f".into(), f("mach")?),
+                ("m_f".into(), f("m")?),
+                ("v_f".into(), f("v")?),
+                ("gam_f".into(), f("gam")?),
+                ("r_f".into(), f("r")?),
+            ])
+        })
+    }
+}
