@@ -217,3 +217,47 @@ fn bad_tables_are_rejected_with_reasons() {
     ));
     assert!(e.to_string().contains("not finite"));
 }
+
+#[test]
+fn grid_equals_nested_one_d_interpolation() {
+    // the tensor-product cell polynomials (linear, splines) and the recursive path (Akima)
+    // against 1-D interpolants applied axis by axis, on non-polynomial data
+    let xs = grid();
+    let ys = vec![0.0, 0.5, 1.5, 2.0, 4.0, 4.5];
+    let f = |x: f64, y: f64| (0.8 * x).sin() * (0.3 * y).cos() + 0.1 * x * y * y;
+    let vals = table2(&xs, &ys, f);
+    for m in METHODS {
+        for e in [Extrapolation::Polynomial, Extrapolation::Constant] {
+            let g = GridInterp::new(vec![xs.clone(), ys.clone()], &vals, m)
+                .unwrap()
+                .with_extrapolation(e);
+            for (x, y) in [
+                (0.1, 0.2),
+                (-1.5, 5.0),
+                (2.05, 1.0),
+                (3.9, -0.5),
+                (1.2, 1.5),
+            ] {
+                let col: Vec<f64> = xs
+                    .iter()
+                    .map(|&xi| {
+                        let row: Vec<f64> = ys.iter().map(|&yj| f(xi, yj)).collect();
+                        Interp1d::new(&ys, &row, m)
+                            .unwrap()
+                            .with_extrapolation(e)
+                            .eval(y)
+                    })
+                    .collect();
+                let expect = Interp1d::new(&xs, &col, m)
+                    .unwrap()
+                    .with_extrapolation(e)
+                    .eval(x);
+                let v = g.eval(&[x, y]).unwrap();
+                assert!(
+                    (v - expect).abs() < 1e-12,
+                    "{m:?} {e:?} ({x}, {y}): {v} vs {expect}"
+                );
+            }
+        }
+    }
+}
