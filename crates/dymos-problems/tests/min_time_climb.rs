@@ -228,3 +228,55 @@ fn composed_ode_matches_the_component_group() {
     let c = oc.problem_mut().check_partials(1e-6).unwrap();
     assert!(c.worst_rel() < 1e-5, "{c}");
 }
+
+/// The energy-state climb's trim (paper III.B, Figure 7): alpha converged by Newton so that
+/// L = m g; its value against the closed form alpha = m g / (q S CLalpha) (the aero model is
+/// linear in alpha), and the totals through the Newton solver against central finite
+/// differences of the converged model to 1e-5 (and the exact Hessian of a Lagrangian).
+#[test]
+fn steady_flight_trim_by_newton_and_its_totals() {
+    use dymos_model::{Constraint, Group};
+    use dymos_problems::min_time_climb::aero::{S_REF, cl_alpha};
+    use dymos_problems::min_time_climb::steady_flight::steady_flight_group;
+    let n = 4;
+    let mut model = Group::new();
+    model.add_group("trim", steady_flight_group(n), &["*"]);
+    let mut p = Problem::new(model);
+    for d in ["h", "v", "m"] {
+        p.add_design_var(d, DesignVar::new());
+    }
+    p.add_objective("f_drag", Objective::new().index(2));
+    p.add_constraint("alpha", Constraint::new().upper(0.2));
+    p.add_constraint("f_drag", Constraint::new().lower(0.0));
+    p.setup().unwrap();
+    let (h, v, m) = (
+        [1_000.0, 6_000.0, 11_000.0, 17_000.0],
+        [200.0, 260.0, 420.0, 500.0],
+        [19_000.0, 18_500.0, 17_500.0, 17_000.0],
+    );
+    p.set_val("h", &h).unwrap();
+    p.set_val("v", &v).unwrap();
+    p.set_val("m", &m).unwrap();
+    p.run_model().unwrap();
+    let alpha = p.get_val("alpha").unwrap();
+    let lift = p.get_val("f_lift").unwrap();
+    for k in 0..n {
+        let atm = UsAtmosphere1976::standard().eval(h[k]);
+        let q = 0.5 * atm.rho * v[k] * v[k];
+        let expect = m[k] * 9.80665 / (q * S_REF * cl_alpha(v[k] / atm.sos));
+        assert!(
+            (alpha[k] - expect).abs() < 1e-9 * expect.abs(),
+            "alpha {k}: {} vs {expect}",
+            alpha[k]
+        );
+        assert!((lift[k] - m[k] * 9.80665).abs() < 1e-6, "L = m g at {k}");
+    }
+    let c = p.check_totals(1e-6).unwrap();
+    assert!(
+        c.max_rel_err < 1e-5,
+        "rel err {}: {:?} vs {:?}",
+        c.max_rel_err,
+        c.computed,
+        c.fd
+    );
+}
