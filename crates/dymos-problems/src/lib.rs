@@ -11,12 +11,14 @@
 //! | `double-integrator` | x_f = 0.25 (bang-bang) | known-answers.md |
 //! | `brachistochrone-vector` | t_f = 1.8016 s, pos_f = (10, 5) | known-answers.md |
 //! | `length-constrained-brachistochrone` | t_f = 1.8768 s, S = 11.4 m | known-answers.md (paper Example 3) |
+//! | `min-time-climb` | t_f = 318-327 s (paper about 321 s) | paper III.A, known-answers.md |
 
 pub mod brachistochrone;
 pub mod brachistochrone_vector;
 pub mod double_integrator;
 pub mod hs071;
 pub mod length_constrained;
+pub mod min_time_climb;
 pub mod paraboloid;
 mod run;
 pub mod sellar;
@@ -37,6 +39,7 @@ pub fn all() -> Vec<&'static dyn BuiltinProblem> {
         &double_integrator::DoubleIntegratorProblem,
         &brachistochrone_vector::BrachistochroneVectorProblem,
         &length_constrained::LengthConstrainedProblem,
+        &min_time_climb::MinTimeClimbProblem,
     ]
 }
 
