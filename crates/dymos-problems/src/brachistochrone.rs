@@ -129,6 +129,14 @@ pub fn grid_with_defaults(
     Ok(GridSpec::new(t, segments, order).with_compressed(compressed))
 }
 
+/// The grid options [`grid_from`] reads, for `dymos list`.
+pub const GRID_OPTIONS: &[(&str, &str)] = &[
+    ("transcription", "radau|gauss-lobatto (default radau)"),
+    ("segments", "number of segments (default 10)"),
+    ("order", "order of each segment (default 3)"),
+    ("compressed", "true|false (default true)"),
+];
+
 /// The built-in `brachistochrone`.
 pub struct BrachistochroneProblem;
 
@@ -140,12 +148,7 @@ impl BuiltinProblem for BrachistochroneProblem {
         "minimum-time bead on a wire (Dymos' first example); t_f = 1.8016 s"
     }
     fn options(&self) -> &'static [(&'static str, &'static str)] {
-        &[
-            ("transcription", "radau|gauss-lobatto (default radau)"),
-            ("segments", "number of segments (default 10)"),
-            ("order", "order of each segment (default 3)"),
-            ("compressed", "true|false (default true)"),
-        ]
+        GRID_OPTIONS
     }
     fn run(&self, opts: &RunOptions) -> Result<RunSummary, ProblemError> {
         let t0 = std::time::Instant::now();

@@ -10,11 +10,14 @@
 //! | `brachistochrone-trapezoid` | t_f = 1.8016 s | known-answers.md |
 //! | `double-integrator` | x_f = 0.25 (bang-bang) | known-answers.md |
 //! | `brachistochrone-vector` | t_f = 1.8016 s, pos_f = (10, 5) | known-answers.md |
+//! | `cannonball` | range = 3183.25 m | known-answers.md (Dymos' multi-phase cannonball) |
+//! | `cannonball-matrix` | t_f = 2.03873598 s | known-answers.md (Dymos' matrix-state test) |
 //! | `length-constrained-brachistochrone` | t_f = 1.8768 s, S = 11.4 m | known-answers.md (paper Example 3) |
 //! | `min-time-climb` | t_f = 318-327 s (paper about 321 s) | paper III.A, known-answers.md |
 
 pub mod brachistochrone;
 pub mod brachistochrone_vector;
+pub mod cannonball;
 pub mod double_integrator;
 pub mod hs071;
 pub mod length_constrained;
@@ -39,6 +42,8 @@ pub fn all() -> Vec<&'static dyn BuiltinProblem> {
         &double_integrator::DoubleIntegratorProblem,
         &brachistochrone_vector::BrachistochroneVectorProblem,
         &length_constrained::LengthConstrainedProblem,
+        &cannonball::CannonballProblem,
+        &cannonball::MatrixCannonballProblem,
         &min_time_climb::MinTimeClimbProblem,
     ]
 }

@@ -230,3 +230,48 @@ fn connected_linkages_give_the_same_optimum_with_fewer_variables() {
         .to_string();
     assert!(e.contains("'a'") && e.contains("fix_initial"), "{e}");
 }
+
+fn run_builtin(name: &str, extra: &[(&str, &str)]) -> dymos_problems::RunSummary {
+    let mut o = RunOptions::default();
+    for (k, v) in extra {
+        o.extra.insert(k.to_string(), v.to_string());
+    }
+    by_name(name).unwrap().run(&o).unwrap()
+}
+
+fn value(s: &dymos_problems::RunSummary, k: &str) -> f64 {
+    s.values.iter().find(|(n, _)| n == k).unwrap().1
+}
+
+#[test]
+fn cannonball_two_phases_with_sizing() {
+    let s = run_builtin("cannonball", &[]);
+    assert_eq!(s.status, Status::Optimal, "{}", s.status);
+    let range = value(&s, "range");
+    assert!((range / 3183.25 - 1.0).abs() < 1e-2, "range = {range}");
+    let r = value(&s, "radius");
+    assert!((0.01..=0.10).contains(&r), "radius = {r}");
+    // Continuity across the linkage, from the timeseries.
+    let col = |n: &str| &s.timeseries.iter().find(|(c, _)| c == n).unwrap().1;
+    for v in ["time", "r", "h", "gam", "v"] {
+        let a = *col(&format!("ascent.{v}")).last().unwrap();
+        let b = col(&format!("descent.{v}"))[0];
+        assert!((a - b).abs() < 1e-8, "{v}: {a} vs {b}");
+    }
+    // The initial kinetic energy constraint is active: 0.5 m v0^2 = 400 kJ.
+    let ke0 = col("ascent.ke")[0];
+    assert!((ke0 / 4e5 - 1.0).abs() < 1e-7, "ke0 = {ke0}");
+}
+
+#[test]
+fn cannonball_matrix_state() {
+    for t in ["radau", "gauss-lobatto"] {
+        let s = run_builtin("cannonball-matrix", &[("transcription", t)]);
+        assert_eq!(s.status, Status::Optimal, "{t}: {}", s.status);
+        let want = 2.0 * 10.0 / 9.81;
+        let t_f = value(&s, "t_f");
+        assert!((t_f / want - 1.0).abs() < 1e-5, "{t}: t_f = {t_f}");
+        assert!((value(&s, "x_f") / (10.0 * want) - 1.0).abs() < 1e-5, "{t}");
+        assert!(value(&s, "y_f").abs() < 1e-6, "{t}");
+    }
+}
