@@ -275,3 +275,62 @@ fn cannonball_matrix_state() {
         assert!(value(&s, "y_f").abs() < 1e-6, "{t}");
     }
 }
+
+#[test]
+fn branching_one_phase_feeds_two() {
+    let a = half("a", Transcription::Radau, true);
+    let mut b1 = half("b1", Transcription::GaussLobatto, false);
+    b1.add_objective("time", Loc::Final, 1.0);
+    let b2 = half("b2", Transcription::Radau, false);
+    let mut traj = Trajectory::new();
+    traj.add_phase(a).add_phase(b1).add_phase(b2);
+    traj.add_parameter("g", ParameterOptions::new(&[9.80665]).units("m/s**2"));
+    traj.link_phases(&["a", "b1"], &["*"]);
+    traj.link_phases(&["a", "b2"], &["*"]);
+    // The second branch must arrive when the first does: the same (unique) optimal path.
+    traj.add_linkage_constraint(
+        LinkageConstraint::continuity("b1", "time", "b2", "time").at(Loc::Final, Loc::Final),
+    );
+    let mut p = OptimalControlProblem::new(traj, DerivMode::Auto).unwrap();
+    p.set_time("a", 0.0, 0.9).unwrap();
+    for (v, s, e) in [
+        ("x", 0.0, 4.0),
+        ("y", 10.0, 8.0),
+        ("v", 0.0, 6.0),
+        ("theta", 5.0, 50.0),
+    ] {
+        p.set_linear_guess("a", v, &[s], &[e]).unwrap();
+    }
+    for b in ["b1", "b2"] {
+        p.set_time(b, 0.9, 0.9).unwrap();
+        for (v, s, e) in [
+            ("x", 4.0, 10.0),
+            ("y", 8.0, 5.0),
+            ("v", 6.0, 9.9),
+            ("theta", 50.0, 100.0),
+        ] {
+            p.set_linear_guess(b, v, &[s], &[e]).unwrap();
+        }
+    }
+    solve(&mut p);
+    for b in ["b1", "b2"] {
+        let t_f = p.final_value(b, "time").unwrap()[0];
+        assert!((t_f - 1.8016).abs() < 1e-3, "{b}: t_f = {t_f}");
+        for v in ["time", "x", "y", "v"] {
+            let end = p.final_value("a", v).unwrap()[0];
+            let start = p.timeseries(b, v).unwrap()[0];
+            assert!((end - start).abs() < 1e-8, "{b} {v}: {end} vs {start}");
+        }
+    }
+}
+
+#[test]
+fn linkage_of_incompatible_units_is_an_error() {
+    let mut t = two_phase(false);
+    t.add_linkage_constraint(LinkageConstraint::continuity("a", "x", "b", "theta"));
+    let e = OptimalControlProblem::new(t, DerivMode::Auto)
+        .err()
+        .expect("an error")
+        .to_string();
+    assert!(e.contains("deg") && e.contains('m'), "{e}");
+}
