@@ -189,3 +189,15 @@ impl BuiltinProblem for LengthConstrainedProblem {
         })
     }
 }
+
+/// Table 2 of the paper: one solve per derivative mode on this problem (see
+/// [`compare_derivatives`](crate::compare::compare_derivatives)).
+pub fn compare(opts: &RunOptions) -> Result<Vec<crate::compare::ModeRow>, ProblemError> {
+    let grid = grid_with_defaults(opts, 50, false)?;
+    let build = move |mode: DerivMode| {
+        problem(grid.clone(), mode)
+            .map(OptimalControlProblem::into_problem)
+            .map_err(|e| ProblemError::Dymos(e.to_string()))
+    };
+    crate::compare::compare_derivatives(&LengthConstrainedProblem, opts, &build)
+}

@@ -18,6 +18,7 @@
 pub mod brachistochrone;
 pub mod brachistochrone_vector;
 pub mod cannonball;
+pub mod compare;
 pub mod double_integrator;
 pub mod hs071;
 pub mod length_constrained;

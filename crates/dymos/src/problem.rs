@@ -35,6 +35,11 @@ impl OptimalControlProblem {
         &self.problem
     }
 
+    /// The underlying model problem, by value.
+    pub fn into_problem(self) -> Problem {
+        self.problem
+    }
+
     /// The underlying model problem, mutable.
     pub fn problem_mut(&mut self) -> &mut Problem {
         &mut self.problem
