@@ -210,7 +210,11 @@ impl ProblemBuilder {
                 ),
             });
         }
-        Ok(OptimalControlProblem::from_parts(problem, layouts))
+        Ok(OptimalControlProblem::from_parts(
+            problem,
+            layouts,
+            std::mem::take(&mut self.traj.phases),
+        ))
     }
 
     fn connect_one(

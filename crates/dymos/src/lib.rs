@@ -34,6 +34,7 @@ mod ode;
 mod ode_system;
 mod phase;
 mod problem;
+pub mod simulate;
 mod trajectory;
 mod transcription;
 
@@ -45,4 +46,5 @@ pub use phase::{
     Bound, ControlOptions, Loc, ParameterOptions, Phase, PhaseLayout, StateOptions, TimeOptions,
 };
 pub use problem::OptimalControlProblem;
+pub use simulate::{PhaseSimulation, SimStatus, SimulateOptions, Simulation};
 pub use trajectory::{AnyPhase, LinkageConstraint, Trajectory, TranscribedPhase};

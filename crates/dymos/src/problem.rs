@@ -2,7 +2,8 @@
 
 use crate::error::DymosError;
 use crate::phase::PhaseLayout;
-use crate::trajectory::Trajectory;
+use crate::simulate::{PhaseData, SimulateOptions, Simulation, simulate_phase};
+use crate::trajectory::{AnyPhase, Trajectory};
 use dymos_model::{DerivMode, DriverResult, Problem};
 use dymos_nlp::{NlpSettings, NlpSolver};
 
@@ -10,6 +11,7 @@ use dymos_nlp::{NlpSettings, NlpSolver};
 pub struct OptimalControlProblem {
     problem: Problem,
     layouts: Vec<PhaseLayout>,
+    phases: Vec<Box<dyn AnyPhase>>,
 }
 
 impl OptimalControlProblem {
@@ -19,8 +21,65 @@ impl OptimalControlProblem {
         crate::builder::ProblemBuilder::new(traj).build(mode)
     }
 
-    pub(crate) fn from_parts(problem: Problem, layouts: Vec<PhaseLayout>) -> Self {
-        OptimalControlProblem { problem, layouts }
+    pub(crate) fn from_parts(
+        problem: Problem,
+        layouts: Vec<PhaseLayout>,
+        phases: Vec<Box<dyn AnyPhase>>,
+    ) -> Self {
+        OptimalControlProblem {
+            problem,
+            layouts,
+            phases,
+        }
+    }
+
+    /// Integrate every phase's ODE explicitly from its solved initial states, with its
+    /// controls interpolated from the current solution and its parameters (see
+    /// [`crate::simulate`]); a failure is a [`SimStatus::Failed`](crate::SimStatus) phase
+    /// holding the nodes it reached.
+    pub fn simulate(&self, opts: &SimulateOptions) -> Result<Simulation, DymosError> {
+        let mut out = Vec::new();
+        for (ph, l) in self.phases.iter().zip(&self.layouts) {
+            let model = ph.sim_model()?;
+            let time = self.timeseries(&l.name, "time")?;
+            let mut segments = Vec::new();
+            let mut start = 0;
+            for k in 1..=l.node_segment.len() {
+                if k == l.node_segment.len() || l.node_segment[k] != l.node_segment[k - 1] {
+                    segments.push(start..k);
+                    start = k;
+                }
+            }
+            let controls = model
+                .controls
+                .iter()
+                .map(|(c, _)| self.timeseries(&l.name, c))
+                .collect::<Result<Vec<_>, _>>()?;
+            let states = model
+                .states
+                .iter()
+                .map(|s| self.timeseries(&l.name, &s.0))
+                .collect::<Result<Vec<_>, _>>()?;
+            let params = l
+                .params
+                .iter()
+                .map(|(p, _)| {
+                    self.problem
+                        .get_val(&l.path(&format!("parameters:{p}")))
+                        .map(|v| (p.clone(), v))
+                })
+                .collect::<Result<Vec<_>, _>>()?;
+            let data = PhaseData {
+                name: l.name.clone(),
+                time,
+                segments,
+                controls,
+                params,
+                states,
+            };
+            out.push(simulate_phase(model, &data, opts));
+        }
+        Ok(Simulation { phases: out })
     }
 
     fn layout(&self, phase: &str) -> Result<&PhaseLayout, DymosError> {

@@ -17,6 +17,8 @@ pub trait AnyPhase {
     #[doc(hidden)]
     fn state_names(&self) -> Vec<String>;
     #[doc(hidden)]
+    fn sim_model(&self) -> Result<crate::simulate::SimModel, DymosError>;
+    #[doc(hidden)]
     fn connect_initial(&mut self, var: &str) -> Result<(), String>;
 }
 
@@ -35,6 +37,9 @@ impl<O: OdeSystem> AnyPhase for Phase<O> {
     }
     fn state_names(&self) -> Vec<String> {
         self.states.iter().map(|s| s.0.clone()).collect()
+    }
+    fn sim_model(&self) -> Result<crate::simulate::SimModel, DymosError> {
+        Phase::sim_model(self)
     }
     fn connect_initial(&mut self, var: &str) -> Result<(), String> {
         if var == "time" {

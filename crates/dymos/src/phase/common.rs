@@ -611,6 +611,7 @@ impl<'a, O: OdeSystem> Build<'a, O> {
                 .map(|(s, o)| (s.clone(), o.fix_initial, o.fix_final))
                 .collect(),
             fixed_time: (ph.time.fix_initial, ph.time.fix_duration),
+            node_segment: self.grid.node_segment().to_vec(),
             input_initial: ph
                 .states
                 .iter()

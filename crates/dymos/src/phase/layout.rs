@@ -31,6 +31,8 @@ pub struct PhaseLayout {
     pub fixed_time: (bool, bool),
     /// States (and `time`) whose initial value comes from a connection.
     pub input_initial: Vec<String>,
+    /// The segment of every node.
+    pub node_segment: Vec<usize>,
 }
 
 impl PhaseLayout {

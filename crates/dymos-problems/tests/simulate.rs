@@ -1,0 +1,109 @@
+//! Explicit simulation confirms the collocation solutions: integrating each solved ODE with
+//! Dormand-Prince 5(4) from the solved initial states, with the solved controls, lands on the solution
+//! at every node to the transcription's accuracy; a failing ODE returns the partial
+//! trajectory and a status.
+
+use dymos::grid::{GridSpec, Transcription};
+use dymos::{
+    Loc, Ode, OptimalControlProblem, Phase, SimStatus, SimulateOptions, StateOptions, TimeOptions,
+    Trajectory,
+};
+use dymos_model::{AdSetup, AdVals, AdValsMut, DerivMode, Scalar};
+use dymos_nlp::{NlpSettings, Status, default_solver};
+use dymos_problems::brachistochrone::problem;
+
+fn solved(mut p: OptimalControlProblem) -> OptimalControlProblem {
+    let r = p
+        .run_driver(&*default_solver(), &NlpSettings::default())
+        .unwrap();
+    assert_eq!(r.solution.status, Status::Optimal);
+    p
+}
+
+#[test]
+fn brachistochrone_simulation_matches_the_solution() {
+    for t in [Transcription::Radau, Transcription::GaussLobatto] {
+        let p = solved(problem(GridSpec::new(t, 10, 3), DerivMode::Auto).unwrap());
+        let sim = p.simulate(&SimulateOptions::default()).unwrap();
+        let ph = &sim.phases[0];
+        assert_eq!(ph.status, SimStatus::Completed, "{t:?}");
+        assert_eq!(ph.time.len(), p.timeseries("phase0", "time").unwrap().len());
+        let err = sim.max_error();
+        assert!(err < 1e-4, "{t:?}: {:?}", ph.max_error);
+        // The simulated end point is the problem's (10, 5).
+        let x = &ph.states.iter().find(|s| s.0 == "x").unwrap().1;
+        assert!((x.last().unwrap() - 10.0).abs() < 1e-3, "{t:?}");
+    }
+}
+
+/// The cannonball's simulated states converge to the solution as the grid is refined (the
+/// drag-dominated start of the ascent is what a coarse grid gets wrong).
+#[test]
+fn cannonball_simulation_converges_with_the_grid() {
+    let err = |n: usize| {
+        let p = solved(
+            dymos_problems::cannonball::problem(
+                GridSpec::new(Transcription::Radau, n, 3),
+                GridSpec::new(Transcription::GaussLobatto, n, 3),
+                DerivMode::Auto,
+            )
+            .unwrap(),
+        );
+        let sim = p.simulate(&SimulateOptions::default()).unwrap();
+        assert_eq!(sim.phases.len(), 2);
+        for ph in &sim.phases {
+            assert_eq!(ph.status, SimStatus::Completed, "{}", ph.phase);
+        }
+        sim.max_error()
+    };
+    let (coarse, fine) = (err(5), err(20));
+    assert!(coarse < 1e-2, "{coarse}");
+    assert!(
+        fine < 1e-4 && fine < coarse / 20.0,
+        "5 segments {coarse}, 20 segments {fine}"
+    );
+}
+
+/// `x' = 1 / (1 - t)`: finite on [0, 1), not at t = 1.
+#[derive(Clone)]
+struct Blowup;
+
+impl Ode for Blowup {
+    fn setup(&self, s: &mut AdSetup) {
+        s.add_input("time", 1);
+        s.add_output("xdot", 1);
+    }
+    fn compute<D: Scalar>(&self, i: &AdVals<D>, o: &mut AdValsMut<D>) {
+        let t = i.scalar("time");
+        o.set(
+            "xdot",
+            (-t + 1.0).recip() * (-t + 1.0).signum() / (-t + 1.0).signum(),
+        );
+    }
+}
+
+#[test]
+fn a_failing_ode_returns_a_status_and_the_nodes_reached() {
+    let mut ph = Phase::new("p", Blowup, GridSpec::new(Transcription::Radau, 4, 3));
+    ph.set_time_options(TimeOptions {
+        fix_duration: true,
+        duration: 2.0,
+        ..Default::default()
+    });
+    ph.add_state("x", StateOptions::new("xdot").fix_initial(true));
+    ph.add_objective("x", Loc::Final, 1.0);
+    let mut traj = Trajectory::new();
+    traj.add_phase(ph);
+    let mut p = OptimalControlProblem::new(traj, DerivMode::Auto).unwrap();
+    p.set_time("p", 0.0, 2.0).unwrap();
+    p.problem_mut().run_model().ok();
+    let sim = p.simulate(&SimulateOptions::default()).unwrap();
+    let s = &sim.phases[0];
+    assert!(matches!(s.status, SimStatus::Failed(_)), "{:?}", s.status);
+    assert!(
+        !s.time.is_empty() && *s.time.last().unwrap() <= 1.0,
+        "{:?}",
+        s.time
+    );
+    assert!(sim.max_error().is_infinite());
+}

@@ -1,0 +1,307 @@
+//! Explicit simulation: integrate a solved phase's ODE from its solved initial states, with
+//! its controls interpolated from the solution (the segment polynomials through the
+//! control values at the nodes) and its parameters, by an adaptive Runge-Kutta method
+//! (Dormand-Prince 5(4), `ode_solvers::Dopri5`), node to node, and compare with the
+//! collocation solution.
+//!
+//! The crate's DOP853 was tried first: on the brachistochrone it took over 300 steps for an
+//! interval of 0.06 s at rtol = 1e-10 (Dopri5: 3) and then reported stiffness, and its dense
+//! output returned wrong values; Dopri5 with sparse output is used instead.
+
+mod model;
+
+pub use model::SimModel;
+pub(crate) use model::{Rate, Source};
+
+use crate::grid::{differentiation_matrix, interpolation_matrix};
+use ode_solvers::dop_shared::OutputType;
+use ode_solvers::{DVector, Dopri5, System};
+use std::cell::RefCell;
+
+/// Options of a simulation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SimulateOptions {
+    /// Relative tolerance of the integrator.
+    pub rtol: f64,
+    /// Absolute tolerance of the integrator.
+    pub atol: f64,
+}
+
+impl Default for SimulateOptions {
+    fn default() -> Self {
+        SimulateOptions {
+            rtol: 1e-10,
+            atol: 1e-10,
+        }
+    }
+}
+
+/// How a phase's simulation ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SimStatus {
+    /// Integrated to the end of the phase.
+    Completed,
+    /// Stopped early (the ODE failed or returned NaN, or the step size underflowed);
+    /// the trajectory holds the nodes reached.
+    Failed(String),
+}
+
+/// One phase's simulated trajectory, at the solution's nodes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PhaseSimulation {
+    /// The phase.
+    pub phase: String,
+    /// Times of the nodes reached.
+    pub time: Vec<f64>,
+    /// Each state's simulated values, node-major.
+    pub states: Vec<(String, Vec<f64>)>,
+    /// Each state's largest difference from the solution, relative to the state's largest
+    /// magnitude (at least 1).
+    pub max_error: Vec<(String, f64)>,
+    /// How it ended.
+    pub status: SimStatus,
+}
+
+/// A simulated trajectory.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Simulation {
+    /// Per phase.
+    pub phases: Vec<PhaseSimulation>,
+}
+
+impl Simulation {
+    /// The largest relative state error over all phases (infinite if a phase failed).
+    pub fn max_error(&self) -> f64 {
+        self.phases
+            .iter()
+            .flat_map(|p| {
+                let failed = p.status != SimStatus::Completed;
+                p.max_error
+                    .iter()
+                    .map(move |e| if failed { f64::INFINITY } else { e.1 })
+            })
+            .fold(0.0, f64::max)
+    }
+}
+
+/// The solution of one phase, as simulation reads it.
+pub(crate) struct PhaseData {
+    pub name: String,
+    /// Node times.
+    pub time: Vec<f64>,
+    /// Node index ranges of the segments.
+    pub segments: Vec<std::ops::Range<usize>>,
+    /// Controls at every node (node-major), in the SimModel's order.
+    pub controls: Vec<Vec<f64>>,
+    /// Parameter values by name.
+    pub params: Vec<(String, Vec<f64>)>,
+    /// Solved states at every node (node-major), in the SimModel's order.
+    pub states: Vec<Vec<f64>>,
+}
+
+/// The right-hand side within one segment.
+struct SegmentRhs<'a> {
+    model: &'a RefCell<SimModel>,
+    data: &'a PhaseData,
+    seg: std::ops::Range<usize>,
+    failure: &'a RefCell<Option<String>>,
+}
+
+impl SegmentRhs<'_> {
+    /// Control `c` (value, rate or second rate) at `t`, by Lagrange interpolation through
+    /// the segment's nodes.
+    fn control(&self, c: usize, order: u8, size: usize, t: f64) -> Result<Vec<f64>, String> {
+        let nodes: Vec<f64> = self.seg.clone().map(|k| self.data.time[k]).collect();
+        let vals = &self.data.controls[c];
+        let m = match order {
+            0 => interpolation_matrix(&nodes, &[t]),
+            1 => differentiation_matrix(&nodes, &[t]),
+            _ => {
+                let d1 = differentiation_matrix(&nodes, &nodes).map_err(|e| e.to_string())?;
+                let d = differentiation_matrix(&nodes, &[t]).map_err(|e| e.to_string())?;
+                let row: Vec<f64> = (0..nodes.len())
+                    .map(|j| (0..nodes.len()).map(|i| d.row(0)[i] * d1.row(i)[j]).sum())
+                    .collect();
+                let mut out = vec![0.0; size];
+                for (j, w) in row.iter().enumerate() {
+                    for (e, o) in out.iter_mut().enumerate() {
+                        *o += w * vals[(self.seg.start + j) * size + e];
+                    }
+                }
+                return Ok(out);
+            }
+        }
+        .map_err(|e| e.to_string())?;
+        let mut out = vec![0.0; size];
+        for (j, w) in m.row(0).iter().enumerate() {
+            for (e, o) in out.iter_mut().enumerate() {
+                *o += w * vals[(self.seg.start + j) * size + e];
+            }
+        }
+        Ok(out)
+    }
+
+    fn eval(&self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
+        let mut m = self.model.borrow_mut();
+        for k in 0..m.inputs.len() {
+            let (name, size, src) = m.inputs[k].clone();
+            let v = match src {
+                Source::State(off) => y[off..off + size].to_vec(),
+                Source::Control(c, order) => self.control(c, order, size, t)?,
+                Source::Parameter(p) => self
+                    .data
+                    .params
+                    .iter()
+                    .find(|x| x.0 == p)
+                    .map(|x| x.1.clone())
+                    .ok_or_else(|| format!("parameter '{p}' has no value"))?,
+                Source::Time => vec![t],
+            };
+            m.eval
+                .set_val(&format!("in.{name}"), &v)
+                .map_err(|e| e.to_string())?;
+        }
+        m.eval.run_model().map_err(|e| e.to_string())?;
+        for k in 0..m.states.len() {
+            let (_, size, off, rate) = m.states[k].clone();
+            let r = match rate {
+                Rate::Output(o, f) => m
+                    .eval
+                    .get_val(&format!("rhs.{o}"))
+                    .map_err(|e| e.to_string())?
+                    .iter()
+                    .map(|v| v * f)
+                    .collect(),
+                Rate::State(src) => y[src..src + size].to_vec(),
+                Rate::Control(c) => {
+                    let sz = m.controls[c].1;
+                    self.control(c, 0, sz, t)?
+                }
+                Rate::Time => vec![1.0],
+            };
+            dy[off..off + size].copy_from_slice(&r);
+        }
+        if dy.iter().any(|v| !v.is_finite()) {
+            return Err(format!("the ODE's rates are not finite at t = {t}"));
+        }
+        Ok(())
+    }
+}
+
+impl System<f64, DVector<f64>> for SegmentRhs<'_> {
+    fn system(&self, t: f64, y: &DVector<f64>, dy: &mut DVector<f64>) {
+        if let Err(e) = self.eval(t, y.as_slice(), dy.as_mut_slice()) {
+            self.failure.borrow_mut().get_or_insert(e);
+            dy.fill(f64::NAN);
+        }
+    }
+    fn solout(&mut self, _t: f64, _y: &DVector<f64>, _dy: &DVector<f64>) -> bool {
+        self.failure.borrow().is_some()
+    }
+}
+
+/// Integrate one phase node to node.
+pub(crate) fn simulate_phase(
+    model: SimModel,
+    data: &PhaseData,
+    opts: &SimulateOptions,
+) -> PhaseSimulation {
+    let n_y: usize = model.states.iter().map(|s| s.1).sum();
+    let names: Vec<(String, usize, usize)> = model
+        .states
+        .iter()
+        .map(|s| (s.0.clone(), s.1, s.2))
+        .collect();
+    let model = RefCell::new(model);
+    let failure = RefCell::new(None);
+    let mut y: Vec<f64> = names
+        .iter()
+        .flat_map(|(_, size, _)| (0..*size).map(|_| 0.0))
+        .collect();
+    for (k, (_, size, off)) in names.iter().enumerate() {
+        y[*off..off + size].copy_from_slice(&data.states[k][..*size]);
+    }
+    let mut time = vec![data.time[0]];
+    let mut traj = vec![y.clone()];
+    let mut status = SimStatus::Completed;
+    'segments: for seg in &data.segments {
+        for k in seg.start..seg.end {
+            if k == 0 {
+                continue;
+            }
+            let (t0, t1) = (data.time[k - 1], data.time[k]);
+            if t1 > t0 {
+                let rhs = SegmentRhs {
+                    model: &model,
+                    data,
+                    seg: seg.clone(),
+                    failure: &failure,
+                };
+                // Sparse output (every accepted step); the last is at t1.
+                let mut solver = Dopri5::from_param(
+                    rhs,
+                    t0,
+                    t1,
+                    t1 - t0,
+                    DVector::from_vec(y.clone()),
+                    opts.rtol,
+                    opts.atol,
+                    0.9,
+                    0.04,
+                    0.2,
+                    10.0,
+                    t1 - t0,
+                    0.0,
+                    100_000,
+                    1000,
+                    OutputType::Sparse,
+                );
+                let r = solver.integrate();
+                if let Some(e) = failure.borrow().clone() {
+                    status = SimStatus::Failed(e);
+                    break 'segments;
+                }
+                match r {
+                    Ok(_) => match solver.y_out().last() {
+                        Some(v) => y = v.as_slice().to_vec(),
+                        None => {
+                            status = SimStatus::Failed("the integrator returned no output".into());
+                            break 'segments;
+                        }
+                    },
+                    Err(e) => {
+                        status = SimStatus::Failed(format!("{e:?} between t = {t0} and {t1}"));
+                        break 'segments;
+                    }
+                }
+            }
+            time.push(t1);
+            traj.push(y.clone());
+        }
+    }
+    let reached = time.len();
+    let mut states = Vec::new();
+    let mut max_error = Vec::new();
+    for (k, (name, size, off)) in names.iter().enumerate() {
+        let sim: Vec<f64> = traj
+            .iter()
+            .flat_map(|y| y[*off..off + size].to_vec())
+            .collect();
+        let sol = &data.states[k][..reached * size];
+        let scale = sol.iter().fold(1.0_f64, |m, v| m.max(v.abs()));
+        let err = sim
+            .iter()
+            .zip(sol)
+            .fold(0.0_f64, |m, (a, b)| m.max((a - b).abs() / scale));
+        states.push((name.clone(), sim));
+        max_error.push((name.clone(), err));
+    }
+    let _ = n_y;
+    PhaseSimulation {
+        phase: data.name.clone(),
+        time,
+        states,
+        max_error,
+        status,
+    }
+}
