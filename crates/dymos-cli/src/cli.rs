@@ -68,12 +68,20 @@ pub struct RunArgs {
     #[arg(long, value_name = "FILE|-")]
     pub json: Option<PathBuf>,
 
+    /// Directory for the files a run writes (for optimal-control problems the timeseries,
+    /// `timeseries.csv`); default `dymos_out/<problem>`.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+
+    /// Write no files (only the terminal output and `--json`).
+    #[arg(long = "no-files", conflicts_with = "out")]
+    pub no_files: bool,
+
     /// Print only a one-line result (no iteration log, no table).
     #[arg(short, long, conflicts_with = "verbose")]
     pub quiet: bool,
 
-    /// Print the backend's own iteration log live (instead of the uniform log printed after
-    /// the solve), and derivative statistics.
+    /// Also print the backend's own iteration log, and derivative statistics.
     #[arg(short, long)]
     pub verbose: bool,
 

@@ -5,6 +5,7 @@
 //! 2 a solve that ended without converging (its summary is still printed).
 
 mod cli;
+mod files;
 mod output;
 mod redirect;
 mod run;

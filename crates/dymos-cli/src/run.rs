@@ -4,8 +4,10 @@ use crate::cli::{Hessian, RunArgs};
 use crate::output::{self, Out};
 use anyhow::{Context, Result, bail};
 use dymos_nlp::{HessianMode, NlpSettings};
-use dymos_problems::{BuiltinProblem, ProblemError, RunOptions};
+use dymos_problems::{BuiltinProblem, IterationCallback, ProblemError, RunOptions};
 use std::io::Write;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// How a command ended, as the process exit code.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -51,7 +53,8 @@ pub fn solvers() -> Result<Outcome> {
     Ok(Outcome::Success)
 }
 
-/// `dymos run`: validate the arguments, solve, print the log and summary, write JSON.
+/// `dymos run`: validate the arguments, solve while printing the iteration log, print the
+/// summary, write the timeseries CSV and the JSON.
 pub fn run(args: RunArgs) -> Result<Outcome> {
     let problem = dymos_problems::by_name(&args.problem)?;
     check_options(problem, &args)?;
@@ -62,6 +65,9 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
     }
     let json_stdout = args.json.as_deref().is_some_and(|p| p.as_os_str() == "-");
     let out = Out::new(json_stdout);
+    // Lines the live log printed (a backend that reports no live iterations gets its
+    // history printed after the solve instead).
+    let lines = Arc::new(AtomicUsize::new(0));
     let opts = RunOptions {
         solver: args.solver.clone(),
         deriv_mode: args.derivatives.mode(),
@@ -76,7 +82,11 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
             ..NlpSettings::default()
         },
         extra: args.extra.clone(),
+        on_iteration: (!args.quiet).then(|| live_log(out, lines.clone())),
     };
+    if !args.quiet {
+        out.write(&format!("{}: setting up and solving\n\n", problem.name()));
+    }
     let summary = {
         // Whatever a backend prints itself (IPOPT's banner, a verbose log) must not reach a
         // JSON stdout.
@@ -86,11 +96,26 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
     if args.quiet {
         output::print_one_line(&out, &summary);
     } else {
-        // With --verbose the backend has already printed its own log, live.
-        if !args.verbose {
+        if lines.load(Ordering::Relaxed) == 0 {
             output::print_history(&out, &summary.history);
+        } else {
+            out.write("\n");
         }
         output::print_table(&out, &summary, args.verbose);
+    }
+    if !args.no_files && !summary.timeseries.is_empty() {
+        let dir = args
+            .out
+            .clone()
+            .unwrap_or_else(|| crate::files::default_out_dir(problem.name()));
+        let path = crate::files::write_timeseries(&dir, &summary)?;
+        if !args.quiet {
+            out.write(&format!(
+                "csv           {} ({} columns)\n",
+                path.display(),
+                summary.timeseries.len()
+            ));
+        }
     }
     let json = output::to_json(&summary);
     match args.json.as_deref() {
@@ -109,6 +134,18 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
         Outcome::Success
     } else {
         Outcome::NotConverged
+    })
+}
+
+/// The live iteration log: its header before the first iteration, then one line per
+/// iteration as the solver reports it.
+fn live_log(out: Out, lines: Arc<AtomicUsize>) -> IterationCallback {
+    IterationCallback::new(move |stats| {
+        if lines.fetch_add(1, Ordering::Relaxed) == 0 {
+            out.write(&output::history_header());
+        }
+        out.write(&output::history_line(stats));
+        true
     })
 }
 

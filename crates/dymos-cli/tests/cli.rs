@@ -4,9 +4,14 @@
 use serde_json::Value;
 use std::process::{Command, Output};
 
+/// Run the binary in a scratch directory, so the files a run writes stay out of the source
+/// tree.
 fn dymos(args: &[&str]) -> Output {
+    let cwd = std::env::temp_dir().join(format!("dymos-cli-tests-{}", std::process::id()));
+    std::fs::create_dir_all(&cwd).expect("a scratch directory");
     Command::new(env!("CARGO_BIN_EXE_dymos"))
         .args(args)
+        .current_dir(&cwd)
         .output()
         .expect("the dymos binary runs")
 }

@@ -28,3 +28,40 @@ fn readme_example_matches_the_example_file() {
         "README.md's example and examples/paraboloid.rs differ"
     );
 }
+
+/// The README's main job is `run brachistochrone`, and every flag the README's `dymos`
+/// section lists is a flag of `dymos run`.
+#[test]
+fn readme_quick_start_and_flags_match_the_cli() {
+    let readme = include_str!("../../../README.md");
+    assert!(
+        readme.contains("```sh\ncargo run --release -- run brachistochrone\ncargo test --workspace --release\n```"),
+        "the quick start runs the brachistochrone and the tests"
+    );
+    let help = std::process::Command::new(env!("CARGO_BIN_EXE_dymos"))
+        .args(["run", "--help"])
+        .output()
+        .expect("dymos run --help");
+    let help = String::from_utf8_lossy(&help.stdout);
+    let section = readme
+        .split("run options:")
+        .nth(1)
+        .and_then(|rest| rest.split("```").next())
+        .expect("README.md lists the run options");
+    let mut checked = 0;
+    for line in section.lines() {
+        // The flags are in the left column (the descriptions start at column 35).
+        let left = line.get(..35).unwrap_or(line);
+        for flag in left.split_whitespace().map(|f| f.trim_end_matches(',')) {
+            if !flag.starts_with("--") || flag == "--<key>" {
+                continue;
+            }
+            assert!(
+                help.contains(flag),
+                "README lists {flag}, `dymos run --help` lacks it"
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 8, "only {checked} flags found in the README");
+}

@@ -21,7 +21,8 @@ pub mod sellar;
 pub mod trapezoid;
 
 pub use run::{
-    BuiltinProblem, ProblemError, RunOptions, RunSummary, Timings, solve_and_summarize, solve_oc,
+    BuiltinProblem, IterationCallback, ProblemError, RunOptions, RunSummary, Timings,
+    solve_and_summarize, solve_oc,
 };
 
 /// Every built-in problem, in listing order.

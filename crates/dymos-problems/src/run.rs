@@ -3,7 +3,38 @@
 use dymos_model::{DerivMode, DriverResult, HessianSource, ModelError, Problem};
 use dymos_nlp::{IterationStats, NlpSettings, Status};
 use std::collections::BTreeMap;
+use std::sync::{Arc, Mutex};
 use std::time::Instant;
+
+/// A function called after every solver iteration with its statistics, while the solve
+/// runs (the CLI's live iteration table, a recorder). Returning `false` asks the solver to
+/// stop (status `user_stop`). Cheap to clone: clones share the one function.
+#[derive(Clone)]
+pub struct IterationCallback(Arc<Mutex<IterationFn>>);
+
+/// The function behind an [`IterationCallback`].
+type IterationFn = dyn FnMut(&IterationStats) -> bool + Send;
+
+impl IterationCallback {
+    /// Wrap `f`.
+    pub fn new(f: impl FnMut(&IterationStats) -> bool + Send + 'static) -> Self {
+        IterationCallback(Arc::new(Mutex::new(f)))
+    }
+
+    /// Call the function (a poisoned lock, from an earlier panic inside it, stops the solve).
+    pub fn call(&self, stats: &IterationStats) -> bool {
+        match self.0.lock() {
+            Ok(mut f) => f(stats),
+            Err(_) => false,
+        }
+    }
+}
+
+impl std::fmt::Debug for IterationCallback {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("IterationCallback(..)")
+    }
+}
 
 /// How to run a built-in problem.
 #[derive(Debug, Clone)]
@@ -16,6 +47,8 @@ pub struct RunOptions {
     pub settings: NlpSettings,
     /// Problem-specific options by name (for example `segments = 10`).
     pub extra: BTreeMap<String, String>,
+    /// Called after every solver iteration, while the solve runs.
+    pub on_iteration: Option<IterationCallback>,
 }
 
 impl Default for RunOptions {
@@ -25,6 +58,7 @@ impl Default for RunOptions {
             deriv_mode: DerivMode::Auto,
             settings: NlpSettings::default(),
             extra: BTreeMap::new(),
+            on_iteration: None,
         }
     }
 }
@@ -87,6 +121,9 @@ pub struct RunSummary {
     /// Timeseries of optimal-control problems: `(column name, values at every node)`, the
     /// time column first; empty for plain NLPs.
     pub timeseries: Vec<(String, Vec<f64>)>,
+    /// The units of each timeseries column (same order as `timeseries`; `None` when the
+    /// variable has none or they are not known).
+    pub timeseries_units: Vec<Option<String>>,
     /// Total-Jacobian evaluations and their time.
     pub n_totals: usize,
     /// Seconds in total derivatives.
@@ -153,7 +190,40 @@ pub fn solve_oc(
     s.timeseries = oc
         .timeseries_table()
         .map_err(|e| ProblemError::Dymos(e.to_string()))?;
+    s.timeseries_units = s
+        .timeseries
+        .iter()
+        .map(|(col, _)| timeseries_units(oc.problem(), col))
+        .collect();
     Ok(s)
+}
+
+/// The units of a timeseries column `<phase>.<name>` (or `<phase>.<name>[k]`), looked up on
+/// the model variable the timeseries reads.
+///
+/// The optimal-control layer has no public "units of a timeseries variable" call yet, so
+/// this tries the model paths its timeseries reads from (time, states, controls, control
+/// rates, ODE outputs) and gives `None` when none of them is found.
+fn timeseries_units(p: &Problem, column: &str) -> Option<String> {
+    let (phase, name) = column.split_once('.')?;
+    let name = name.split('[').next().unwrap_or(name);
+    let mut candidates = if name == "time" {
+        vec![format!("{phase}.t")]
+    } else {
+        vec![
+            format!("{phase}.states:{name}"),
+            format!("{phase}.state_all.{name}"),
+            format!("{phase}.ci_{name}.u"),
+            format!("{phase}.rhs.{name}"),
+        ]
+    };
+    if let Some(control) = name.strip_suffix("_rate") {
+        candidates.push(format!("{phase}.ci_{control}.u_rate"));
+    }
+    candidates
+        .iter()
+        .find_map(|path| p.units_of(path).ok())
+        .flatten()
 }
 
 /// Run the driver on a set-up problem and fill the summary (without values).
@@ -165,7 +235,13 @@ fn drive(
 ) -> Result<RunSummary, ProblemError> {
     let setup = t_start.elapsed().as_secs_f64();
     let solver = dymos_nlp::solver_by_name(&opts.solver)?;
-    let r: DriverResult = problem.run_driver(&*solver, &opts.settings)?;
+    let r: DriverResult = match &opts.on_iteration {
+        Some(cb) => {
+            let mut f = |st: &IterationStats| cb.call(st);
+            problem.run_driver_with(&*solver, &opts.settings, Some(&mut f))?
+        }
+        None => problem.run_driver(&*solver, &opts.settings)?,
+    };
     let hessian = match &r.hessian {
         HessianSource::Exact => "exact".to_string(),
         HessianSource::LimitedMemory(why) => format!("limited-memory ({why})"),
@@ -189,6 +265,7 @@ fn drive(
         hessian,
         values: Vec::new(),
         timeseries: Vec::new(),
+        timeseries_units: Vec::new(),
         history: r.solution.history.clone(),
         n_totals: r.n_totals,
         totals_s: r.totals_s,
@@ -207,4 +284,35 @@ pub trait BuiltinProblem: Sync {
     }
     /// Build, solve and summarize.
     fn run(&self, opts: &RunOptions) -> Result<RunSummary, ProblemError>;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+
+    #[test]
+    fn the_iteration_callback_sees_every_iteration_and_can_stop() {
+        let seen = Arc::new(AtomicUsize::new(0));
+        let counter = seen.clone();
+        let opts = RunOptions {
+            on_iteration: Some(IterationCallback::new(move |_| {
+                counter.fetch_add(1, Ordering::Relaxed);
+                true
+            })),
+            ..RunOptions::default()
+        };
+        let s = crate::by_name("hs071").unwrap().run(&opts).unwrap();
+        assert!(s.status.is_success());
+        assert!(!s.history.is_empty());
+        assert_eq!(seen.load(Ordering::Relaxed), s.history.len());
+
+        let stop = RunOptions {
+            on_iteration: Some(IterationCallback::new(|st| st.iter < 2)),
+            ..RunOptions::default()
+        };
+        let s = crate::by_name("hs071").unwrap().run(&stop).unwrap();
+        assert_eq!(s.status, Status::UserStop, "{:?}", s.status);
+        assert!(s.iterations <= 3, "{} iterations", s.iterations);
+    }
 }
