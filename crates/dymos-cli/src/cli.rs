@@ -77,6 +77,11 @@ pub struct RunArgs {
     #[arg(long = "no-files", conflicts_with = "out")]
     pub no_files: bool,
 
+    /// Write a PNG and an SVG plot of every timeseries variable against time into DIR
+    /// (optimal-control problems).
+    #[arg(long, value_name = "DIR")]
+    pub plot: Option<PathBuf>,
+
     /// Print only a one-line result (no iteration log, no table).
     #[arg(short, long, conflicts_with = "verbose")]
     pub quiet: bool,

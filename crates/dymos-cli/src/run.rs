@@ -117,6 +117,9 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
             ));
         }
     }
+    if let Some(dir) = &args.plot {
+        write_plots(&out, dir, &summary, args.quiet)?;
+    }
     let json = output::to_json(&summary);
     match args.json.as_deref() {
         None => {}
@@ -147,6 +150,30 @@ fn live_log(out: Out, lines: Arc<AtomicUsize>) -> IterationCallback {
         out.write(&output::history_line(stats));
         true
     })
+}
+
+/// `--plot DIR`: the timeseries plots (an error for a problem without a timeseries).
+fn write_plots(
+    out: &Out,
+    dir: &std::path::Path,
+    summary: &dymos_problems::RunSummary,
+    quiet: bool,
+) -> Result<()> {
+    if summary.timeseries.is_empty() {
+        bail!(
+            "--plot: problem '{}' has no timeseries to plot (it is not an optimal-control problem)",
+            summary.problem
+        );
+    }
+    let files = dymos_plot::write_plots(&summary.timeseries, &summary.timeseries_units, dir)?;
+    if !quiet {
+        out.write(&format!(
+            "plots         {} ({} PNG and SVG files)\n",
+            dir.display(),
+            files.len()
+        ));
+    }
+    Ok(())
 }
 
 /// Reject problem options the problem does not declare, naming the ones it does.

@@ -176,3 +176,35 @@ fn out_and_no_files() {
     assert!(!dir.join("dymos_out").exists(), "--no-files writes nothing");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn plot_writes_png_and_svg_for_every_variable() {
+    let dir = scratch("plot");
+    let o = dymos_in(
+        &dir,
+        &["run", "brachistochrone", "--plot", "plots", "--no-files"],
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("plots"), "{}", text(&o.stdout));
+    for var in ["x", "y", "v", "theta"] {
+        let png = std::fs::read(dir.join(format!("plots/{var}.png"))).expect("a PNG");
+        assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "{var}.png");
+        assert!(png.len() > 10_000, "{var}.png: {} bytes", png.len());
+        let svg = std::fs::read_to_string(dir.join(format!("plots/{var}.svg"))).expect("an SVG");
+        assert!(svg.contains("<svg") && svg.contains("<circle"), "{var}.svg");
+    }
+    let x = std::fs::read_to_string(dir.join("plots/x.svg")).unwrap();
+    assert!(
+        x.contains("x [m]") && x.contains("time [s]"),
+        "units on the axes"
+    );
+    // --plot on a problem without a timeseries is misuse, named as such.
+    let o = dymos_in(&dir, &["run", "hs071", "--plot", "plots"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        text(&o.stderr).contains("no timeseries"),
+        "{}",
+        text(&o.stderr)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
