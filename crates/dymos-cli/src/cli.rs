@@ -82,6 +82,11 @@ pub struct RunArgs {
     #[arg(long, value_name = "DIR")]
     pub plot: Option<PathBuf>,
 
+    /// Write a self-contained HTML report (summary, time split, iteration history, the
+    /// timeseries plots as inline SVG) to FILE.
+    #[arg(long, value_name = "FILE")]
+    pub report: Option<PathBuf>,
+
     /// Print only a one-line result (no iteration log, no table).
     #[arg(short, long, conflicts_with = "verbose")]
     pub quiet: bool,

@@ -8,6 +8,7 @@ mod cli;
 mod files;
 mod output;
 mod redirect;
+mod report;
 mod run;
 
 use clap::Parser;

@@ -120,6 +120,12 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
     if let Some(dir) = &args.plot {
         write_plots(&out, dir, &summary, args.quiet)?;
     }
+    if let Some(path) = &args.report {
+        crate::report::write(path, &summary)?;
+        if !args.quiet {
+            out.write(&format!("report        {}\n", path.display()));
+        }
+    }
     let json = output::to_json(&summary);
     match args.json.as_deref() {
         None => {}

@@ -208,3 +208,40 @@ fn plot_writes_png_and_svg_for_every_variable() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn report_is_one_self_contained_html_file() {
+    let dir = scratch("report");
+    let o = dymos_in(
+        &dir,
+        &[
+            "run",
+            "brachistochrone",
+            "--report",
+            "out/report.html",
+            "--no-files",
+        ],
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let html = std::fs::read_to_string(dir.join("out/report.html")).expect("the report");
+    assert!(html.starts_with("<!DOCTYPE html>") && html.trim_end().ends_with("</html>"));
+    for part in [
+        "Summary",
+        "Time",
+        "Iterations",
+        "Timeseries",
+        "t_f",
+        "primal infeasibility",
+    ] {
+        assert!(html.contains(part), "the report lacks {part}");
+    }
+    // The convergence plot and one plot per timeseries variable (at least x, y, v, theta),
+    // inline.
+    let svgs = html.matches("<svg").count();
+    assert!(svgs >= 5, "{svgs} inline SVGs");
+    // Nothing to fetch: no scripts, no external files.
+    for external in ["<script", "src=", "<link", "url("] {
+        assert!(!html.contains(external), "the report refers to {external}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -19,8 +19,10 @@
 
 mod draw;
 mod figure;
+mod history;
 
 pub use figure::{Figure, Trace, figures};
+pub use history::{HistorySeries, history_svg};
 
 use std::path::{Path, PathBuf};
 
