@@ -91,7 +91,8 @@ pub struct RunArgs {
     #[arg(short, long, conflicts_with = "verbose")]
     pub quiet: bool,
 
-    /// Also print the backend's own iteration log, and derivative statistics.
+    /// Also print the backend's own iteration log (live; the uniform log then follows the
+    /// solve), and derivative statistics.
     #[arg(short, long)]
     pub verbose: bool,
 

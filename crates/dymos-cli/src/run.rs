@@ -82,7 +82,9 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
             ..NlpSettings::default()
         },
         extra: args.extra.clone(),
-        on_iteration: (!args.quiet).then(|| live_log(out, lines.clone())),
+        // With --verbose the backend prints its own log live; the uniform log follows the
+        // solve then, so that the two do not interleave.
+        on_iteration: (!args.quiet && !args.verbose).then(|| live_log(out, lines.clone())),
     };
     if !args.quiet {
         out.write(&format!("{}: setting up and solving\n\n", problem.name()));
