@@ -68,12 +68,31 @@ pub struct RunArgs {
     #[arg(long, value_name = "FILE|-")]
     pub json: Option<PathBuf>,
 
+    /// Directory for the files a run writes (for optimal-control problems the timeseries,
+    /// `timeseries.csv`); default `dymos_out/<problem>`.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+
+    /// Write no files (only the terminal output and `--json`).
+    #[arg(long = "no-files", conflicts_with = "out")]
+    pub no_files: bool,
+
+    /// Write a PNG and an SVG plot of every timeseries variable against time into DIR
+    /// (optimal-control problems).
+    #[arg(long, value_name = "DIR")]
+    pub plot: Option<PathBuf>,
+
+    /// Write a self-contained HTML report (summary, time split, iteration history, the
+    /// timeseries plots as inline SVG) to FILE.
+    #[arg(long, value_name = "FILE")]
+    pub report: Option<PathBuf>,
+
     /// Print only a one-line result (no iteration log, no table).
     #[arg(short, long, conflicts_with = "verbose")]
     pub quiet: bool,
 
-    /// Print the backend's own iteration log live (instead of the uniform log printed after
-    /// the solve), and derivative statistics.
+    /// Also print the backend's own iteration log (live; the uniform log then follows the
+    /// solve), and derivative statistics.
     #[arg(short, long)]
     pub verbose: bool,
 

@@ -5,8 +5,10 @@
 //! 2 a solve that ended without converging (its summary is still printed).
 
 mod cli;
+mod files;
 mod output;
 mod redirect;
+mod report;
 mod run;
 
 use clap::Parser;
