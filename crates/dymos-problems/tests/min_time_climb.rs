@@ -280,3 +280,30 @@ fn steady_flight_trim_by_newton_and_its_totals() {
         c.fd
     );
 }
+
+/// The registered built-in runs with its options and reports the named values.
+#[test]
+fn builtin_reports_the_named_values() {
+    let b = dymos_problems::by_name("min-time-climb").unwrap();
+    let mut opts = dymos_problems::RunOptions::default();
+    opts.extra.insert("transcription".into(), "radau".into());
+    opts.extra.insert("segments".into(), "20".into());
+    let s = b.run(&opts).unwrap();
+    assert_eq!(s.status, Status::Optimal);
+    let v = |k: &str| s.values.iter().find(|(n, _)| n == k).map(|x| x.1).unwrap();
+    assert!(
+        v("t_f") > T_F_RANGE.0 && v("t_f") < T_F_RANGE.1,
+        "{}",
+        v("t_f")
+    );
+    assert!((v("h_f") - 20_000.0).abs() < 1e-2 && (v("mach_f") - 1.0).abs() < 1e-6);
+    assert!(
+        v("m_f") < 19_030.468 && v("m_f") > 16_000.0,
+        "fuel burned: m_f = {}",
+        v("m_f")
+    );
+    assert!((s.objective - v("t_f")).abs() < 1e-9);
+    opts.extra
+        .insert("transcription".into(), "trapezoid".into());
+    assert!(b.run(&opts).is_err());
+}
