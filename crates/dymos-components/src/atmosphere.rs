@@ -2,6 +2,10 @@
 //! dynamic viscosity versus geometric altitude, in SI units, smooth for gradient-based
 //! optimization (Akima interpolation of the 1,000 ft table that Dymos' `USatm1976Comp` uses,
 //! -15,000 to 250,000 ft; `data/us1976_atmosphere_dymos.csv`, from NASA-TM-X-74335).
+//!
+//! As in Dymos, the speed of sound is `sqrt(gamma R T)` from the interpolated temperature
+//! (gamma = 1.4, R = 1716.49 ft lbf/(slug degR)), not an interpolation of the table's
+//! rounded speed-of-sound column.
 
 use crate::interp::{Interp1d, Method};
 use dymos_model::units::conversion;
@@ -37,7 +41,6 @@ pub struct UsAtmosphere1976 {
     temp: Interp1d,
     pres: Interp1d,
     rho: Interp1d,
-    sos: Interp1d,
     visc: Interp1d,
     /// SI factors of the table's units (degR, psi, slug/ft^3, ft/s, lbf s/ft^2).
     factors: [f64; 5],
@@ -64,7 +67,6 @@ impl UsAtmosphere1976 {
             temp: mk(1),
             pres: mk(2),
             rho: mk(3),
-            sos: mk(4),
             visc: mk(5),
             factors: [
                 f("degR", "K"),
@@ -89,11 +91,12 @@ impl UsAtmosphere1976 {
     pub fn eval<D: Scalar>(&self, h: D) -> AtmosphereState<D> {
         let h_ft = h / 0.3048;
         let f = &self.factors;
+        let temp_r = self.temp.eval(h_ft);
         AtmosphereState {
-            temp: self.temp.eval(h_ft) * f[0],
+            temp: temp_r * f[0],
             pres: self.pres.eval(h_ft) * f[1],
             rho: self.rho.eval(h_ft) * f[2],
-            sos: self.sos.eval(h_ft) * f[3],
+            sos: (temp_r * (1.4 * 1716.49)).sqrt() * f[3],
             viscosity: self.visc.eval(h_ft) * f[4],
         }
     }

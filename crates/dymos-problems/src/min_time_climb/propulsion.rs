@@ -1,7 +1,8 @@
 //! Propulsion: the maximum thrust of the two J79 engines from Dymos' thrust table (Bryson's
 //! polynomial fit on a 10 x 10 Mach-altitude grid, `data/min_time_climb/`), interpolated by
-//! a not-a-knot cubic spline with extrapolation as Dymos' `MetaModelStructuredComp` does, and
-//! the fuel flow from the specific impulse.
+//! a natural cubic spline (tensor product) with extrapolation, as Dymos'
+//! `MetaModelStructuredComp(method='cubic', extrapolate=True)` does (OpenMDAO's `cubic` is a
+//! natural spline), and the fuel flow from the specific impulse.
 
 use dymos_components::interp::{GridInterp, Method};
 use dymos_model::{AdFunction, AdSetup, AdVals, AdValsMut, Scalar};
@@ -35,7 +36,7 @@ pub fn thrust_table() -> Arc<GridInterp> {
         let vals: Vec<f64> = (0..mach.len())
             .flat_map(|j| rows.iter().map(move |r| r[j + 1]))
             .collect();
-        Arc::new(GridInterp::new(vec![mach, h], &vals, Method::Cubic).expect("valid table"))
+        Arc::new(GridInterp::new(vec![mach, h], &vals, Method::NaturalCubic).expect("valid table"))
     })
     .clone()
 }
