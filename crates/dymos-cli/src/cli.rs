@@ -87,6 +87,16 @@ pub struct RunArgs {
     #[arg(long, value_name = "FILE")]
     pub report: Option<PathBuf>,
 
+    /// Simulate the solved trajectory explicitly (adaptive Runge-Kutta) and report the worst
+    /// state mismatch as `sim_max_err`; the simulated states go to `simulation.csv`.
+    #[arg(long)]
+    pub simulate: bool,
+
+    /// Solve once per derivative mode and print the paper's Table 2 (colors, times, largest
+    /// difference between the modes' Jacobians).
+    #[arg(long = "compare-derivatives")]
+    pub compare_derivatives: bool,
+
     /// Print only a one-line result (no iteration log, no table).
     #[arg(short, long, conflicts_with = "verbose")]
     pub quiet: bool,

@@ -63,6 +63,21 @@ pub fn write_timeseries(dir: &Path, s: &RunSummary) -> Result<PathBuf> {
     Ok(path)
 }
 
+/// Write `simulation.csv` (the simulated states at the solution's nodes) into `dir`.
+pub fn write_simulation(dir: &Path, s: &RunSummary) -> Result<PathBuf> {
+    std::fs::create_dir_all(dir)
+        .with_context(|| format!("creating the output directory {}", dir.display()))?;
+    let sim = RunSummary {
+        timeseries: s.sim_timeseries.clone(),
+        timeseries_units: Vec::new(),
+        ..s.clone()
+    };
+    let path = dir.join("simulation.csv");
+    std::fs::write(&path, timeseries_csv(&sim))
+        .with_context(|| format!("writing {}", path.display()))?;
+    Ok(path)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

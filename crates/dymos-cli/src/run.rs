@@ -84,8 +84,13 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
         extra: args.extra.clone(),
         // With --verbose the backend prints its own log live; the uniform log follows the
         // solve then, so that the two do not interleave.
-        on_iteration: (!args.quiet && !args.verbose).then(|| live_log(out, lines.clone())),
+        on_iteration: (!args.quiet && !args.verbose && !args.compare_derivatives)
+            .then(|| live_log(out, lines.clone())),
+        simulate: args.simulate,
     };
+    if args.compare_derivatives {
+        return compare(problem, &opts, &out);
+    }
     if !args.quiet {
         out.write(&format!("{}: setting up and solving\n\n", problem.name()));
     }
@@ -119,6 +124,16 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
             ));
         }
     }
+    if !args.no_files && !summary.sim_timeseries.is_empty() {
+        let dir = args
+            .out
+            .clone()
+            .unwrap_or_else(|| crate::files::default_out_dir(problem.name()));
+        let path = crate::files::write_simulation(&dir, &summary)?;
+        if !args.quiet {
+            out.write(&format!("simulation    {}\n", path.display()));
+        }
+    }
     if let Some(dir) = &args.plot {
         write_plots(&out, dir, &summary, args.quiet)?;
     }
@@ -142,6 +157,27 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
         }
     }
     Ok(if summary.status.is_success() {
+        Outcome::Success
+    } else {
+        Outcome::NotConverged
+    })
+}
+
+/// `--compare-derivatives`: one solve per mode, as a table.
+fn compare(problem: &dyn BuiltinProblem, opts: &RunOptions, out: &Out) -> Result<Outcome> {
+    let rows = match problem.name() {
+        "length-constrained-brachistochrone" => dymos_problems::length_constrained::compare(opts)?,
+        "brachistochrone" => dymos_problems::brachistochrone::compare(opts)?,
+        other => bail!(
+            "--compare-derivatives is available for length-constrained-brachistochrone and brachistochrone, not '{other}'"
+        ),
+    };
+    out.write(&dymos_problems::compare::table(&rows));
+    let worst = rows.iter().map(|r| r.max_rel_diff).fold(0.0, f64::max);
+    out.write(&format!(
+        "largest difference between the modes' Jacobians: {worst:.1e} (relative to each row's largest entry)\n"
+    ));
+    Ok(if rows.iter().all(|r| r.status.is_success()) {
         Outcome::Success
     } else {
         Outcome::NotConverged

@@ -166,3 +166,15 @@ impl BuiltinProblem for BrachistochroneProblem {
         })
     }
 }
+
+/// Table 2 of the paper on the brachistochrone (see
+/// [`compare_derivatives`](crate::compare::compare_derivatives)).
+pub fn compare(opts: &RunOptions) -> Result<Vec<crate::compare::ModeRow>, ProblemError> {
+    let grid = grid_from(opts)?;
+    let build = move |mode: DerivMode| {
+        problem(grid.clone(), mode)
+            .map(OptimalControlProblem::into_problem)
+            .map_err(|e| ProblemError::Dymos(e.to_string()))
+    };
+    crate::compare::compare_derivatives(&BrachistochroneProblem, opts, &build)
+}

@@ -49,6 +49,9 @@ pub struct RunOptions {
     pub extra: BTreeMap<String, String>,
     /// Called after every solver iteration, while the solve runs.
     pub on_iteration: Option<IterationCallback>,
+    /// After an optimal-control solve, simulate the trajectory explicitly and report the
+    /// worst state mismatch as `values.sim_max_err` (and the simulated states).
+    pub simulate: bool,
 }
 
 impl Default for RunOptions {
@@ -58,6 +61,7 @@ impl Default for RunOptions {
             deriv_mode: DerivMode::Auto,
             settings: NlpSettings::default(),
             extra: BTreeMap::new(),
+            simulate: false,
             on_iteration: None,
         }
     }
@@ -121,6 +125,9 @@ pub struct RunSummary {
     /// Timeseries of optimal-control problems: `(column name, values at every node)`, the
     /// time column first; empty for plain NLPs.
     pub timeseries: Vec<(String, Vec<f64>)>,
+    /// The simulated states at the solution's nodes (`<phase>.time`, `<phase>.<state>`),
+    /// when the run asked for a simulation.
+    pub sim_timeseries: Vec<(String, Vec<f64>)>,
     /// The units of each timeseries column (same order as `timeseries`; `None` when the
     /// variable has none or they are not known).
     pub timeseries_units: Vec<Option<String>>,
@@ -190,40 +197,35 @@ pub fn solve_oc(
     s.timeseries = oc
         .timeseries_table()
         .map_err(|e| ProblemError::Dymos(e.to_string()))?;
-    s.timeseries_units = s
-        .timeseries
-        .iter()
-        .map(|(col, _)| timeseries_units(oc.problem(), col))
+    if opts.simulate {
+        let sim = oc
+            .simulate(&dymos::SimulateOptions::default())
+            .map_err(|e| ProblemError::Dymos(e.to_string()))?;
+        s.values.push(("sim_max_err".into(), sim.max_error()));
+        for ph in &sim.phases {
+            s.sim_timeseries
+                .push((format!("{}.time", ph.phase), ph.time.clone()));
+            for (name, v) in &ph.states {
+                let size = v.len() / ph.time.len().max(1);
+                for e in 0..size {
+                    let label = if size == 1 {
+                        format!("{}.{name}", ph.phase)
+                    } else {
+                        format!("{}.{name}[{e}]", ph.phase)
+                    };
+                    s.sim_timeseries
+                        .push((label, v.iter().skip(e).step_by(size).copied().collect()));
+                }
+            }
+        }
+    }
+    s.timeseries_units = oc
+        .timeseries_table_units()
+        .map_err(|e| ProblemError::Dymos(e.to_string()))?
+        .into_iter()
+        .map(|(_, u)| u)
         .collect();
     Ok(s)
-}
-
-/// The units of a timeseries column `<phase>.<name>` (or `<phase>.<name>[k]`), looked up on
-/// the model variable the timeseries reads.
-///
-/// The optimal-control layer has no public "units of a timeseries variable" call yet, so
-/// this tries the model paths its timeseries reads from (time, states, controls, control
-/// rates, ODE outputs) and gives `None` when none of them is found.
-fn timeseries_units(p: &Problem, column: &str) -> Option<String> {
-    let (phase, name) = column.split_once('.')?;
-    let name = name.split('[').next().unwrap_or(name);
-    let mut candidates = if name == "time" {
-        vec![format!("{phase}.t")]
-    } else {
-        vec![
-            format!("{phase}.states:{name}"),
-            format!("{phase}.state_all.{name}"),
-            format!("{phase}.ci_{name}.u"),
-            format!("{phase}.rhs.{name}"),
-        ]
-    };
-    if let Some(control) = name.strip_suffix("_rate") {
-        candidates.push(format!("{phase}.ci_{control}.u_rate"));
-    }
-    candidates
-        .iter()
-        .find_map(|path| p.units_of(path).ok())
-        .flatten()
 }
 
 /// Run the driver on a set-up problem and fill the summary (without values).
@@ -266,6 +268,7 @@ fn drive(
         values: Vec::new(),
         timeseries: Vec::new(),
         timeseries_units: Vec::new(),
+        sim_timeseries: Vec::new(),
         history: r.solution.history.clone(),
         n_totals: r.n_totals,
         totals_s: r.totals_s,
