@@ -237,10 +237,12 @@ fn with_options(mut s: NlpSettings, opts: &[(&str, &str)]) -> NlpSettings {
 
 /// Backend option sets on Radau 10x3 and 50x3: iterations, t_f and whole-solve time.
 fn settings_table(base: &NlpSettings) {
-    println!("\nbackend options (pounce), Radau, whole solve; ratio to the first row");
     println!(
-        "{:<44} {:>4} {:>9} {:>9} {:>7} {:>4} {:>9} {:>9} {:>7}",
-        "options", "it", "t_f", "10x3 s", "ratio", "it", "t_f", "50x3 s", "ratio"
+        "\nbackend options (pounce), Radau, whole solve (mean cpu s per solve); ratio to the first row"
+    );
+    println!(
+        "{:<60} {:>4} {:>9} {:>9} {:>7} {:>4} {:>9} {:>9} {:>7}",
+        "options", "it", "t_f", "10x3 cpu", "ratio", "it", "t_f", "50x3 cpu", "ratio"
     );
     let sets: &[&[(&str, &str)]] = &[
         &[],
@@ -259,9 +261,9 @@ fn settings_table(base: &NlpSettings) {
     let mut base_t: Option<(f64, f64)> = None;
     for opts in sets {
         let s = with_options(base.clone(), opts);
-        let a = measure(GridSpec::new(Transcription::Radau, 10, 3), &s, 11, true);
-        let b = measure(GridSpec::new(Transcription::Radau, 50, 3), &s, 5, true);
-        let (ba, bb) = *base_t.get_or_insert((a.total, b.total));
+        let a = measure(GridSpec::new(Transcription::Radau, 10, 3), &s, 31, true);
+        let b = measure(GridSpec::new(Transcription::Radau, 50, 3), &s, 11, true);
+        let (ba, bb) = *base_t.get_or_insert((a.cpu, b.cpu));
         let label = if opts.is_empty() {
             "(defaults)".to_string()
         } else {
@@ -271,16 +273,16 @@ fn settings_table(base: &NlpSettings) {
                 .join(" ")
         };
         println!(
-            "{:<44} {:>4} {:>9.6} {:>9.4} {:>7.2} {:>4} {:>9.6} {:>9.4} {:>7.2}",
+            "{:<60} {:>4} {:>9.6} {:>9.4} {:>7.2} {:>4} {:>9.6} {:>9.4} {:>7.2}",
             label,
             a.iterations,
             a.t_f,
-            a.total,
-            a.total / ba,
+            a.cpu,
+            a.cpu / ba,
             b.iterations,
             b.t_f,
-            b.total,
-            b.total / bb
+            b.cpu,
+            b.cpu / bb
         );
     }
 }
@@ -414,7 +416,23 @@ fn main() {
         "total: median wall of a whole solve; min: fastest repeat; cpu: mean CPU time per solve (all threads; the load-independent figure); ratios peer/us by wall and by cpu"
     );
     let default = NlpSettings::default();
-    if std::env::args().any(|a| a == "--options") {
+    let args: Vec<String> = std::env::args().collect();
+    if let Some(k) = args.iter().position(|a| a == "--profile") {
+        // One solve for a profiler: `--profile radau|gl SEGMENTS [option=value ...]`.
+        let t = match args.get(k + 1).map(String::as_str) {
+            Some("gl") => Transcription::GaussLobatto,
+            _ => Transcription::Radau,
+        };
+        let segments = args.get(k + 2).and_then(|s| s.parse().ok()).unwrap_or(10);
+        let opts: Vec<(&str, &str)> = args[(k + 3).min(args.len())..]
+            .iter()
+            .filter_map(|a| a.split_once('='))
+            .collect();
+        let r = run_once(GridSpec::new(t, segments, 3), &with_options(default, &opts));
+        println!("{r:?}");
+        return;
+    }
+    if args.iter().any(|a| a == "--options") {
         settings_table(&default);
         return;
     }

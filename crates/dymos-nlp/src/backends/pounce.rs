@@ -92,11 +92,46 @@ fn configure(
     Ok(())
 }
 
+/// Below this KKT dimension (`n + m`) FERAL factorizes and solves on the calling thread.
+///
+/// FERAL's default runs every factorization and back-solve inside its own rayon pool
+/// (`pool.install`), even when the flop gate then keeps the work sequential; each call is a
+/// hand-off to a worker thread and back. On the small and medium KKT systems of dymos
+/// problems that hand-off is pure latency (and on a loaded machine a scheduling wait), while
+/// the two drivers are bit-exact equal (FERAL's documentation), so only the wall time changes.
+const PARALLEL_KKT_MIN: usize = 50_000;
+
+/// Make a FERAL configuration sequential when asked to (unless the environment already
+/// chose). A macro because pounce does not re-export the configuration's type.
+macro_rules! sequential_feral {
+    ($cfg:ident, $sequential:expr) => {
+        if $sequential && $cfg.parallel.is_none() {
+            $cfg.parallel = Some(false);
+        }
+    };
+}
+
+/// The main solve's linear-solver factory: pounce's default one, with the FERAL
+/// configuration made sequential. Left to pounce when parallel. (A factory set this way
+/// does not feed pounce's linear-solver summary statistics, which nothing here reads.)
+fn install_linear_solver(app: &mut IpoptApplication, sequential: bool) {
+    use pounce_rs::pounce_algorithm::application::{
+        default_backend_factory, feral_config_from_options, ma57_config_from_options,
+    };
+    if !sequential {
+        return;
+    }
+    let mut cfg = feral_config_from_options(app.options());
+    sequential_feral!(cfg, true);
+    let ma57 = ma57_config_from_options(app.options(), "");
+    app.set_linear_backend_factory(default_backend_factory(cfg, ma57));
+}
+
 /// Wire pounce's restoration phase into the application, the way its CLI and Python
 /// frontends do: a bare `IpoptApplication` has none and reports `Restoration_Failed` as
 /// soon as the line search would enter restoration. Built after the options are set, so
 /// the restoration sub-IPM sees them.
-fn install_restoration(app: &mut IpoptApplication) {
+fn install_restoration(app: &mut IpoptApplication, sequential: bool) {
     use pounce_rs::pounce_algorithm::application::{
         Ma57Config, default_backend_factory, feral_config_from_options,
     };
@@ -104,7 +139,8 @@ fn install_restoration(app: &mut IpoptApplication) {
     use pounce_rs::pounce_restoration::resto_inner_solver::{
         InnerBackendFactoryFactory, make_default_restoration_factory_provider,
     };
-    let feral_cfg = feral_config_from_options(app.options());
+    let mut feral_cfg = feral_config_from_options(app.options());
+    sequential_feral!(feral_cfg, sequential);
     let bff_mint = move || -> InnerBackendFactoryFactory {
         let feral_cfg = feral_cfg.clone();
         Box::new(move || default_backend_factory(feral_cfg.clone(), Ma57Config::default()))
@@ -127,7 +163,9 @@ fn solve_with_pounce(
     app.initialize()
         .map_err(|e| invalid_setting("(initialize)", e.message))?;
     configure(&mut app, settings, exact)?;
-    install_restoration(&mut app);
+    let sequential = data.n + data.m < PARALLEL_KKT_MIN;
+    install_linear_solver(&mut app, sequential);
+    install_restoration(&mut app, sequential);
 
     let mut ev = Evaluator::new(nlp);
     // pounce wants `Rc<RefCell<dyn TNLP + 'static>>`, but the evaluator borrows the
