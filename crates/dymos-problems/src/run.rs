@@ -192,7 +192,8 @@ pub fn solve_oc(
     t_start: Instant,
     values: impl Fn(&dymos::OptimalControlProblem) -> Result<Vec<(String, f64)>, dymos::DymosError>,
 ) -> Result<RunSummary, ProblemError> {
-    let mut s = drive(name, oc.problem_mut(), opts, t_start)?;
+    let tuned = transcription_settings(opts);
+    let mut s = drive(name, oc.problem_mut(), &tuned, t_start)?;
     s.values = values(&oc).map_err(|e| ProblemError::Dymos(e.to_string()))?;
     s.timeseries = oc
         .timeseries_table()
@@ -226,6 +227,29 @@ pub fn solve_oc(
         .map(|(_, u)| u)
         .collect();
     Ok(s)
+}
+
+/// The interior-point options that suit collocation problems, unless the caller chose
+/// them: the adaptive barrier update (`mu_strategy = adaptive`) and no iterative refinement
+/// in the KKT solves (`feral_refine = no`). Measured over the built-in optimal-control
+/// problems (BENCHMARKS.md): the same optima with fewer iterations on 9 of 10 (the
+/// length-constrained brachistochrone 18 -> 10, Gauss-Lobatto 50x3 15 -> 11,
+/// min-time-climb GL 15x3 28 -> 21), more on one (min-time-climb Radau 50x3, 23 -> 30).
+/// Only for the pounce backend (the default), whose option names these are.
+pub fn transcription_settings(opts: &RunOptions) -> RunOptions {
+    let mut o = opts.clone();
+    let backend = dymos_nlp::solver_by_name(&opts.solver).map(|s| s.name().to_string());
+    if backend.as_deref() != Ok("pounce") {
+        return o;
+    }
+    for (k, v) in [("mu_strategy", "adaptive"), ("feral_refine", "no")] {
+        if !o.settings.options.iter().any(|(n, _)| n == k) {
+            o.settings
+                .options
+                .push((k.into(), dymos_nlp::OptionValue::Str(v.into())));
+        }
+    }
+    o
 }
 
 /// Run the driver on a set-up problem and fill the summary (without values).
