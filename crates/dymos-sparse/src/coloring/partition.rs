@@ -95,7 +95,21 @@ impl Coloring {
     /// The total `n_fwd + n_rev` is never more than that of [`Coloring::forward`] or
     /// [`Coloring::reverse`]. [`Coloring::is_direct`] tells which recovery was kept.
     pub fn bidirectional(p: &Pattern) -> Coloring {
-        Coloring::bidirectional_substitution(p)
+        let b = Coloring::bidirectional_substitution(p);
+        // A one-sided coloring is also a bidirectional one (all forward, or all reverse);
+        // keep it when the split search did worse.
+        let (f, r) = (Coloring::forward(p), Coloring::reverse(p));
+        let best_one_sided = if r.n_total() < f.n_total() { r } else { f };
+        match best_one_sided {
+            c if c.n_total() < b.n_total() => Coloring::assemble(
+                ColoringMode::Bidirectional,
+                p.clone(),
+                c.col_color.clone(),
+                c.row_color.clone(),
+                c.fwd_entry.clone(),
+            ),
+            _ => b,
+        }
     }
 
     /// Bidirectional partition with direct recovery: each nonzero is read from its column's
