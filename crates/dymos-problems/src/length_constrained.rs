@@ -36,10 +36,15 @@ impl WireLength {
         let w = (1.0 + c * c).sqrt();
         (w, -c * w, w * (w * w + c * c))
     }
-    /// `D_j` and the two `(node, coefficient)` pairs it is made of.
-    fn d(&self, x: &[f64], j: usize) -> (f64, [(usize, f64); 2]) {
-        let (hi, lo) = ((j + 1).min(self.n - 1), j.saturating_sub(1));
-        (0.5 * (x[hi] - x[lo]), [(hi, 0.5), (lo, -0.5)])
+    /// The nodes `D_j` differences, `[lo, hi]` (one-sided at the ends; `lo < hi` for
+    /// `n >= 2`).
+    fn neighbours(&self, j: usize) -> [usize; 2] {
+        [j.saturating_sub(1), (j + 1).min(self.n - 1)]
+    }
+    /// `D_j = (x_hi - x_lo) / 2`.
+    fn d(&self, x: &[f64], j: usize) -> f64 {
+        let [lo, hi] = self.neighbours(j);
+        0.5 * (x[hi] - x[lo])
     }
 }
 
@@ -54,12 +59,8 @@ impl ExplicitComponent for WireLength {
         // Over (x, theta): theta_j with its neighbours' x, and theta_j with itself.
         let mut h = Vec::new();
         for j in 0..n {
-            let (_, pairs) = self.d(&vec![0.0; n], j);
-            let mut cols: Vec<usize> = pairs.iter().map(|p| p.0).collect();
-            cols.sort_unstable();
-            cols.dedup();
-            h.extend(cols.into_iter().map(|i| (n + j, i)));
-            h.push((n + j, n + j));
+            let [lo, hi] = self.neighbours(j);
+            h.extend([(n + j, lo), (n + j, hi), (n + j, n + j)]);
         }
         s.declare_hessian(h);
     }
@@ -95,31 +96,20 @@ impl ExplicitComponent for WireLength {
                 left - right
             })
             .collect();
-        let dth: Vec<f64> = (0..n).map(|j| w[j].1 * self.d(x, j).0).collect();
+        let dth: Vec<f64> = (0..n).map(|j| w[j].1 * self.d(x, j)).collect();
         p.set("S", "x", &dx);
         p.set("S", "theta", &dth);
         Ok(())
     }
     fn compute_hessian(&mut self, i: &Vals, wt: &Vals, h: &mut [f64]) -> Result<(), EvalError> {
         let (x, th, ws) = (&i["x"], &i["theta"], wt["S"][0]);
-        let mut k = 0;
         for (j, &t) in th.iter().enumerate() {
             let (_, w1, w2) = Self::w(t);
-            let (dj, pairs) = self.d(x, j);
-            let mut cols: Vec<(usize, f64)> = Vec::new();
-            for (node, coef) in pairs {
-                match cols.iter_mut().find(|c| c.0 == node) {
-                    Some(c) => c.1 += coef,
-                    None => cols.push((node, coef)),
-                }
-            }
-            cols.sort_by_key(|c| c.0);
-            for (_, coef) in cols {
-                h[k] = ws * w1 * coef;
-                k += 1;
-            }
-            h[k] = ws * w2 * dj;
-            k += 1;
+            let dj = self.d(x, j);
+            // Declared order: (theta_j, x_lo), (theta_j, x_hi), (theta_j, theta_j).
+            h[3 * j] = -0.5 * ws * w1;
+            h[3 * j + 1] = 0.5 * ws * w1;
+            h[3 * j + 2] = ws * w2 * dj;
         }
         Ok(())
     }

@@ -7,7 +7,7 @@
 
 use dymos::grid::{GridSpec, Transcription};
 use dymos::{
-    Bound, ControlOptions, LinkageConstraint, Loc, OptimalControlProblem, ParameterOptions, Phase,
+    ControlOptions, LinkageConstraint, Loc, OptimalControlProblem, ParameterOptions, Phase,
     StateOptions, TimeOptions, Trajectory,
 };
 use dymos_model::DerivMode;
@@ -162,7 +162,6 @@ fn bad_linkages_are_clear_errors() {
     t.add_parameter("mass", ParameterOptions::new(&[1.0]));
     let e = err(t);
     assert!(e.contains("'mass'") && e.contains("no phase"), "{e}");
-    let _ = Bound::equals(0.0);
 }
 
 #[test]

@@ -420,10 +420,10 @@ pub(crate) fn add_trajectory_systems(
             let (path, idx) = l
                 .locate(var, Some(node))
                 .ok_or_else(|| bad(phase, var, "has no value at that node".into()))?;
-            Ok::<_, DymosError>((l, format!("{phase}.{path}"), idx, size, node))
+            Ok::<_, DymosError>((l, format!("{phase}.{path}"), idx, size))
         };
-        let (la, pa, ia, sa, _) = side(&c.phase_a, &c.var_a, c.loc_a)?;
-        let (lb, pb, ib, sb, _) = side(&c.phase_b, &c.var_b, c.loc_b)?;
+        let (la, pa, ia, sa) = side(&c.phase_a, &c.var_a, c.loc_a)?;
+        let (lb, pb, ib, sb) = side(&c.phase_b, &c.var_b, c.loc_b)?;
         if sa != sb {
             return Err(bad(
                 &c.phase_b,

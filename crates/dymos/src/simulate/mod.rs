@@ -112,30 +112,31 @@ impl SegmentRhs<'_> {
     /// the segment's nodes.
     fn control(&self, c: usize, order: u8, size: usize, t: f64) -> Result<Vec<f64>, String> {
         let nodes: Vec<f64> = self.seg.clone().map(|k| self.data.time[k]).collect();
-        let vals = &self.data.controls[c];
-        let m = match order {
-            0 => interpolation_matrix(&nodes, &[t]),
-            1 => differentiation_matrix(&nodes, &[t]),
+        let err = |e: crate::GridError| e.to_string();
+        // Weights of the node values at t: L, D, or D D (the first derivative is a polynomial
+        // of lower degree, represented exactly by its values at the nodes).
+        let w: Vec<f64> = match order {
+            0 => interpolation_matrix(&nodes, &[t])
+                .map_err(err)?
+                .row(0)
+                .to_vec(),
+            1 => differentiation_matrix(&nodes, &[t])
+                .map_err(err)?
+                .row(0)
+                .to_vec(),
             _ => {
-                let d1 = differentiation_matrix(&nodes, &nodes).map_err(|e| e.to_string())?;
-                let d = differentiation_matrix(&nodes, &[t]).map_err(|e| e.to_string())?;
-                let row: Vec<f64> = (0..nodes.len())
+                let d1 = differentiation_matrix(&nodes, &nodes).map_err(err)?;
+                let d = differentiation_matrix(&nodes, &[t]).map_err(err)?;
+                (0..nodes.len())
                     .map(|j| (0..nodes.len()).map(|i| d.row(0)[i] * d1.row(i)[j]).sum())
-                    .collect();
-                let mut out = vec![0.0; size];
-                for (j, w) in row.iter().enumerate() {
-                    for (e, o) in out.iter_mut().enumerate() {
-                        *o += w * vals[(self.seg.start + j) * size + e];
-                    }
-                }
-                return Ok(out);
+                    .collect()
             }
-        }
-        .map_err(|e| e.to_string())?;
+        };
+        let vals = &self.data.controls[c];
         let mut out = vec![0.0; size];
-        for (j, w) in m.row(0).iter().enumerate() {
+        for (j, wj) in w.iter().enumerate() {
             for (e, o) in out.iter_mut().enumerate() {
-                *o += w * vals[(self.seg.start + j) * size + e];
+                *o += wj * vals[(self.seg.start + j) * size + e];
             }
         }
         Ok(out)
@@ -206,7 +207,6 @@ pub(crate) fn simulate_phase(
     data: &PhaseData,
     opts: &SimulateOptions,
 ) -> PhaseSimulation {
-    let n_y: usize = model.states.iter().map(|s| s.1).sum();
     let names: Vec<(String, usize, usize)> = model
         .states
         .iter()
@@ -296,7 +296,6 @@ pub(crate) fn simulate_phase(
         states.push((name.clone(), sim));
         max_error.push((name.clone(), err));
     }
-    let _ = n_y;
     PhaseSimulation {
         phase: data.name.clone(),
         time,
