@@ -226,6 +226,12 @@ pub fn solve_oc(
         .into_iter()
         .map(|(_, u)| u)
         .collect();
+    // Costate estimates from the defect multipliers (objective units per state units),
+    // when the solver returned multipliers.
+    if let Ok(costates) = oc.costate_table() {
+        s.timeseries_units.extend(costates.iter().map(|_| None));
+        s.timeseries.extend(costates);
+    }
     Ok(s)
 }
 

@@ -28,6 +28,7 @@
 //! ```
 
 mod builder;
+pub mod costate;
 pub mod error;
 pub mod grid;
 mod ode;

@@ -82,6 +82,24 @@ impl OptimalControlProblem {
         Ok(Simulation { phases: out })
     }
 
+    /// The layout and grid of a phase.
+    pub(crate) fn phase_grid(
+        &self,
+        phase: &str,
+    ) -> Result<(&PhaseLayout, &crate::grid::GridSpec), DymosError> {
+        let i = self
+            .layouts
+            .iter()
+            .position(|l| l.name == phase)
+            .ok_or_else(|| DymosError::UnknownPhase(phase.into()))?;
+        Ok((&self.layouts[i], self.phases[i].grid_spec()))
+    }
+
+    /// The names of the phases, in order.
+    pub fn phase_names(&self) -> Vec<String> {
+        self.layouts.iter().map(|l| l.name.clone()).collect()
+    }
+
     fn layout(&self, phase: &str) -> Result<&PhaseLayout, DymosError> {
         self.layouts
             .iter()

@@ -20,6 +20,8 @@ pub trait AnyPhase {
     fn sim_model(&self) -> Result<crate::simulate::SimModel, DymosError>;
     #[doc(hidden)]
     fn connect_initial(&mut self, var: &str) -> Result<(), String>;
+    /// The phase's grid.
+    fn grid_spec(&self) -> &crate::grid::GridSpec;
 }
 
 /// A transcribed phase (opaque).
@@ -37,6 +39,9 @@ impl<O: OdeSystem> AnyPhase for Phase<O> {
     }
     fn state_names(&self) -> Vec<String> {
         self.states.iter().map(|s| s.0.clone()).collect()
+    }
+    fn grid_spec(&self) -> &crate::grid::GridSpec {
+        &self.grid
     }
     fn sim_model(&self) -> Result<crate::simulate::SimModel, DymosError> {
         Phase::sim_model(self)

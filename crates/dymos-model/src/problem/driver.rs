@@ -111,6 +111,7 @@ impl Problem {
             sol
         };
         let solve_s = t0.elapsed().as_secs_f64();
+        self.record_multipliers(&solution.lambda);
         let layout = self.layout.as_ref().ok_or(ModelError::NotSetUp)?;
         let model = self.model.as_ref().ok_or(ModelError::NotSetUp)?;
         Ok(DriverResult {

@@ -2,12 +2,14 @@
 
 mod check;
 mod driver;
+mod multipliers;
 mod nlp;
 mod options;
 mod setup;
 
 pub use check::{HessianCheck, PartialsCheck, PartialsRow, TotalsCheck};
 pub use driver::{DriverResult, HessianSource};
+pub use multipliers::ConstraintMultiplier;
 pub use options::{Constraint, DesignVar, Objective, Scaling};
 
 use crate::derivatives::DerivMode;
@@ -51,6 +53,8 @@ pub struct Problem {
     mode: DerivMode,
     pub(crate) layout: Option<Layout>,
     setup_time_s: f64,
+    /// The scaled constraint multipliers of the last solve.
+    last_lambda: Option<Vec<f64>>,
 }
 
 impl Problem {
@@ -65,6 +69,7 @@ impl Problem {
             mode: DerivMode::Auto,
             layout: None,
             setup_time_s: 0.0,
+            last_lambda: None,
         }
     }
 
