@@ -208,7 +208,11 @@ fn brachistochrone_hamiltonian_is_minus_one_everywhere() {
         }
         println!("{tr:?} 20x3: largest |H + 1| = {worst:.2e}");
         // Order-3 Gauss-Lobatto (Hermite-Simpson) costates are second-order accurate.
-        let tol = if tr == Transcription::Radau { 1e-4 } else { 1e-3 };
+        let tol = if tr == Transcription::Radau {
+            1e-4
+        } else {
+            1e-3
+        };
         assert!(worst < tol, "{tr:?}: |H + 1| up to {worst:.3e}");
     }
 }

@@ -47,5 +47,5 @@ pub use phase::{
     Bound, ControlOptions, Loc, ParameterOptions, Phase, PhaseLayout, StateOptions, TimeOptions,
 };
 pub use problem::OptimalControlProblem;
-pub use simulate::{PhaseSimulation, SimStatus, SimulateOptions, Simulation};
+pub use simulate::{PhaseSimulation, SimMethod, SimStatus, SimulateOptions, Simulation};
 pub use trajectory::{AnyPhase, LinkageConstraint, Trajectory, TranscribedPhase};

@@ -2,12 +2,14 @@
 //! its controls interpolated from the solution (the segment polynomials through the
 //! control values at the nodes) and its parameters, by an adaptive Runge-Kutta method
 //! (Dormand-Prince 5(4), `ode_solvers::Dopri5`), node to node, and compare with the
-//! collocation solution.
+//! collocation solution. For stiff ODEs choose [`SimMethod::Bdf`], the implicit
+//! variable-order backward differentiation formulas (`differential-equations`' BDF).
 //!
 //! The crate's DOP853 was tried first: on the brachistochrone it took over 300 steps for an
 //! interval of 0.06 s at rtol = 1e-10 (Dopri5: 3) and then reported stiffness, and its dense
 //! output returned wrong values; Dopri5 with sparse output is used instead.
 
+mod implicit;
 mod model;
 
 pub use model::SimModel;
@@ -18,6 +20,18 @@ use ode_solvers::dop_shared::OutputType;
 use ode_solvers::{DVector, Dopri5, System};
 use std::cell::RefCell;
 
+/// The integration method of a simulation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SimMethod {
+    /// Dormand-Prince 5(4), explicit and adaptive: the default, for non-stiff ODEs.
+    #[default]
+    Dopri5,
+    /// Backward differentiation formulas of orders 1-5, implicit and adaptive in step and
+    /// order, with a finite-difference Jacobian: for stiff ODEs, where an explicit method's
+    /// steps are limited by stability rather than accuracy.
+    Bdf,
+}
+
 /// Options of a simulation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SimulateOptions {
@@ -25,6 +39,8 @@ pub struct SimulateOptions {
     pub rtol: f64,
     /// Absolute tolerance of the integrator.
     pub atol: f64,
+    /// The integrator.
+    pub method: SimMethod,
 }
 
 impl Default for SimulateOptions {
@@ -32,6 +48,7 @@ impl Default for SimulateOptions {
         SimulateOptions {
             rtol: 1e-10,
             atol: 1e-10,
+            method: SimMethod::Dopri5,
         }
     }
 }
@@ -60,6 +77,8 @@ pub struct PhaseSimulation {
     pub max_error: Vec<(String, f64)>,
     /// How it ended.
     pub status: SimStatus,
+    /// Number of evaluations of the ODE's right-hand side.
+    pub evaluations: usize,
 }
 
 /// A simulated trajectory.
@@ -105,6 +124,7 @@ struct SegmentRhs<'a> {
     data: &'a PhaseData,
     seg: std::ops::Range<usize>,
     failure: &'a RefCell<Option<String>>,
+    evaluations: &'a std::cell::Cell<usize>,
 }
 
 impl SegmentRhs<'_> {
@@ -143,6 +163,7 @@ impl SegmentRhs<'_> {
     }
 
     fn eval(&self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
+        self.evaluations.set(self.evaluations.get() + 1);
         let mut m = self.model.borrow_mut();
         for k in 0..m.inputs.len() {
             let (name, size, src) = m.inputs[k].clone();
@@ -214,6 +235,7 @@ pub(crate) fn simulate_phase(
         .collect();
     let model = RefCell::new(model);
     let failure = RefCell::new(None);
+    let evaluations = std::cell::Cell::new(0);
     let mut y: Vec<f64> = names
         .iter()
         .flat_map(|(_, size, _)| (0..*size).map(|_| 0.0))
@@ -236,41 +258,20 @@ pub(crate) fn simulate_phase(
                     data,
                     seg: seg.clone(),
                     failure: &failure,
+                    evaluations: &evaluations,
                 };
-                // Sparse output (every accepted step); the last is at t1.
-                let mut solver = Dopri5::from_param(
-                    rhs,
-                    t0,
-                    t1,
-                    t1 - t0,
-                    DVector::from_vec(y.clone()),
-                    opts.rtol,
-                    opts.atol,
-                    0.9,
-                    0.04,
-                    0.2,
-                    10.0,
-                    t1 - t0,
-                    0.0,
-                    100_000,
-                    1000,
-                    OutputType::Sparse,
-                );
-                let r = solver.integrate();
+                let r = match opts.method {
+                    SimMethod::Dopri5 => dopri5(rhs, t0, t1, y.clone(), opts),
+                    SimMethod::Bdf => implicit::bdf(&rhs, t0, t1, y.clone(), opts.rtol, opts.atol),
+                };
                 if let Some(e) = failure.borrow().clone() {
                     status = SimStatus::Failed(e);
                     break 'segments;
                 }
                 match r {
-                    Ok(_) => match solver.y_out().last() {
-                        Some(v) => y = v.as_slice().to_vec(),
-                        None => {
-                            status = SimStatus::Failed("the integrator returned no output".into());
-                            break 'segments;
-                        }
-                    },
+                    Ok(v) => y = v,
                     Err(e) => {
-                        status = SimStatus::Failed(format!("{e:?} between t = {t0} and {t1}"));
+                        status = SimStatus::Failed(e);
                         break 'segments;
                     }
                 }
@@ -302,5 +303,43 @@ pub(crate) fn simulate_phase(
         states,
         max_error,
         status,
+        evaluations: evaluations.get(),
+    }
+}
+
+/// Integrate from `(t0, y)` to `t1` with Dormand-Prince 5(4), sparse output; the state at
+/// `t1`.
+fn dopri5(
+    rhs: SegmentRhs<'_>,
+    t0: f64,
+    t1: f64,
+    y: Vec<f64>,
+    opts: &SimulateOptions,
+) -> Result<Vec<f64>, String> {
+    let mut solver = Dopri5::from_param(
+        rhs,
+        t0,
+        t1,
+        t1 - t0,
+        DVector::from_vec(y),
+        opts.rtol,
+        opts.atol,
+        0.9,
+        0.04,
+        0.2,
+        10.0,
+        t1 - t0,
+        0.0,
+        100_000,
+        1000,
+        OutputType::Sparse,
+    );
+    match solver.integrate() {
+        Ok(_) => solver
+            .y_out()
+            .last()
+            .map(|v| v.as_slice().to_vec())
+            .ok_or_else(|| "the integrator returned no output".to_string()),
+        Err(e) => Err(format!("{e:?} between t = {t0} and {t1}")),
     }
 }
