@@ -14,12 +14,14 @@
 //! | `cannonball-matrix` | t_f = 2.03873598 s | known-answers.md (Dymos' matrix-state test) |
 //! | `length-constrained-brachistochrone` | t_f = 1.8768 s, S = 11.4 m | known-answers.md (paper Example 3) |
 //! | `min-time-climb` | t_f = 318-327 s (paper about 321 s) | paper III.A, known-answers.md |
+//! | `energy-climb` | t_f within 2% of 278.6 s | paper III.B (energy-state approximation) |
 
 pub mod brachistochrone;
 pub mod brachistochrone_vector;
 pub mod cannonball;
 pub mod compare;
 pub mod double_integrator;
+pub mod energy_climb;
 pub mod hs071;
 pub mod length_constrained;
 pub mod min_time_climb;
@@ -47,6 +49,7 @@ pub fn all() -> Vec<&'static dyn BuiltinProblem> {
         &cannonball::CannonballProblem,
         &cannonball::MatrixCannonballProblem,
         &min_time_climb::MinTimeClimbProblem,
+        &energy_climb::EnergyClimbProblem,
     ]
 }
 

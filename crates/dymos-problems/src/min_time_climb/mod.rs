@@ -17,4 +17,4 @@ pub mod propulsion;
 pub mod steady_flight;
 
 pub use ode::{MinTimeClimbOde, xdsm_group};
-pub use problem::{MinTimeClimbProblem, grid_from, phase, problem};
+pub use problem::{MinTimeClimbProblem, grid_from, grid_with, phase, problem};

@@ -75,10 +75,20 @@ pub fn problem(grid: GridSpec, mode: DerivMode) -> Result<OptimalControlProblem,
 /// The grid from CLI options: `transcription` (gauss-lobatto), `segments` (15), `order` (3),
 /// `compressed` (true): the paper's grid by default.
 pub fn grid_from(opts: &RunOptions) -> Result<GridSpec, ProblemError> {
-    let t = match opts
-        .get("transcription", "gauss-lobatto".to_string())?
-        .as_str()
-    {
+    grid_with(opts, Transcription::GaussLobatto, 15)
+}
+
+/// [`grid_from`] with another default transcription and number of segments.
+pub fn grid_with(
+    opts: &RunOptions,
+    transcription: Transcription,
+    segments: usize,
+) -> Result<GridSpec, ProblemError> {
+    let default = match transcription {
+        Transcription::Radau => "radau",
+        Transcription::GaussLobatto => "gauss-lobatto",
+    };
+    let t = match opts.get("transcription", default.to_string())?.as_str() {
         "radau" => Transcription::Radau,
         "gauss-lobatto" => Transcription::GaussLobatto,
         other => {
@@ -88,7 +98,7 @@ pub fn grid_from(opts: &RunOptions) -> Result<GridSpec, ProblemError> {
             });
         }
     };
-    let segments: usize = opts.get("segments", 15)?;
+    let segments: usize = opts.get("segments", segments)?;
     let order: usize = opts.get("order", 3)?;
     let compressed: bool = opts.get("compressed", true)?;
     Ok(GridSpec::new(t, segments, order).with_compressed(compressed))

@@ -4,15 +4,15 @@
 //! through the solver come from the unified derivative equations (the implicit function
 //! theorem), never from differencing across it.
 //!
-//! Built and tested at the model level; hooking it into a phase needs an ODE given as a
-//! model group rather than an [`dymos::Ode`].
+//! The phase's ODE built on it is `crate::energy_climb`.
 
 use super::aero::AeroComp;
 use super::ode::MachComp;
 use super::propulsion::G0;
 use dymos_components::atmosphere::AtmosphereComp;
 use dymos_model::{
-    ComponentSetup, EvalError, Group, ImplicitComponent, NonlinearSolver, Vals, ValsMut,
+    ComponentSetup, EvalError, Group, ImplicitComponent, NewtonOptions, NonlinearSolver, Vals,
+    ValsMut,
 };
 
 /// The lift balance over `n` nodes: inputs `f_lift` (N), `m` (kg); implicit output `alpha`
@@ -58,12 +58,21 @@ impl ImplicitComponent for LiftBalanceComp {
 
 /// Atmosphere, Mach, aerodynamics and the lift balance over `n` nodes, converged by Newton:
 /// from `h`, `v`, `m` to the trimmed `alpha` and the drag `f_drag` of steady level flight.
+///
+/// The residuals are forces of order 1e5 N, so their round-off floor is about 1e-10 N: the
+/// absolute tolerance is 1e-7 N (1e-12 of the weight). With the default 1e-10, a warm start
+/// already within round-off of the solution could never meet either tolerance, and the
+/// optimizer saw a failed evaluation near its optimum (measured: `energy-climb` ended in
+/// restoration failure one iteration after reaching inf_pr 1e-7).
 pub fn steady_flight_group(n: usize) -> Group {
     let mut g = Group::new();
     g.add_ad("atmos", AtmosphereComp::new(n), &["*"])
         .add_ad("mach_comp", MachComp { n }, &["*"])
         .add_ad("aero", AeroComp { n }, &["*"])
         .add_implicit("balance", LiftBalanceComp { n }, &["*"]);
-    g.nonlinear_solver(NonlinearSolver::newton());
+    g.nonlinear_solver(NonlinearSolver::Newton(NewtonOptions {
+        atol: 1e-7,
+        ..Default::default()
+    }));
     g
 }
