@@ -1,8 +1,9 @@
 //! The supersonic minimum time to climb (paper III.A): solved on the paper's grid (GL 15x3)
 //! and on Radau 50x3, the final conditions, an independent RK4 integration of the ODE with
-//! the optimal control, and the disciplines' partials (the XDSM of the paper's Figure 4).
+//! the optimal control and the library's explicit simulation, and the disciplines' partials (the XDSM of the paper's Figure 4).
 
 use dymos::grid::{GridSpec, Transcription};
+use dymos::{SimStatus, SimulateOptions};
 use dymos_components::atmosphere::UsAtmosphere1976;
 use dymos_model::{DerivMode, DesignVar, Objective, Problem};
 use dymos_nlp::{NlpSettings, Status, default_solver};
@@ -55,6 +56,34 @@ fn check(t: Transcription, segments: usize) {
         assert!((100.0 - 1e-3..=20_000.0 + 1e-3).contains(&h), "h {h}");
     }
     simulate_and_compare(&oc, segments);
+    explicit_simulation_reproduces_final_states(&oc);
+}
+
+/// `OptimalControlProblem::simulate` (adaptive Dormand-Prince through the phase's own ODE
+/// model and control interpolation) lands on the collocation's final states within the
+/// tolerances of the RK4 check above, for the same reason: the transcription's
+/// discretization error, amplified over 320 s by the lightly damped exchange between h, v
+/// and gamma.
+fn explicit_simulation_reproduces_final_states(oc: &dymos::OptimalControlProblem) {
+    let sim = oc.simulate(&SimulateOptions::default()).unwrap();
+    let ph = &sim.phases[0];
+    assert_eq!(ph.status, SimStatus::Completed, "{:?}", ph.status);
+    let last = |n: &str| {
+        *ph.states
+            .iter()
+            .find(|s| s.0 == n)
+            .unwrap()
+            .1
+            .last()
+            .unwrap()
+    };
+    for (n, rel) in [("r", 5e-3), ("h", 1e-3), ("v", 2e-3), ("m", 5e-4)] {
+        let (y, c) = (last(n), final_of(oc, n));
+        println!("simulate {n}: {y} vs collocation {c}");
+        assert!((y - c).abs() <= rel * c.abs(), "{n}: simulated {y} vs {c}");
+    }
+    let (y, c) = (last("gam"), final_of(oc, "gam"));
+    assert!((y - c).abs() < 0.02, "gam: simulated {y} vs {c}");
 }
 
 #[test]
