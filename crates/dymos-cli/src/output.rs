@@ -1,7 +1,7 @@
 //! What `dymos run` prints: the iteration log, the summary table, the JSON summary.
 
 use dymos_nlp::IterationStats;
-use dymos_problems::RunSummary;
+use dymos_problems::{RunSummary, SetupInfo};
 use serde_json::{Map, Value, json};
 use std::io::Write;
 
@@ -53,6 +53,19 @@ pub fn num(v: f64) -> String {
     } else {
         sci(v, 10)
     }
+}
+
+/// A progress line on stderr (the human output's progress, never on a JSON stdout).
+pub fn progress(text: &str) {
+    let _ = std::io::stderr().lock().write_all(text.as_bytes());
+}
+
+/// The progress line when setup (with coloring) is done.
+pub fn setup_done_line(i: &SetupInfo) -> String {
+    format!(
+        "set up in {:.3} s ({} variables, {} constraints; sparsity and coloring {:.3} s: {} forward, {} reverse colors); solving\n",
+        i.setup_s, i.n_vars, i.n_cons, i.coloring_s, i.colors.0, i.colors.1
+    )
 }
 
 /// The header of the iteration log.
@@ -129,6 +142,43 @@ pub fn print_table(out: &Out, s: &RunSummary, verbose: bool) {
         rows.push((
             "totals".into(),
             format!("{} evaluations, {:.4} s", s.n_totals, s.totals_s),
+        ));
+        let pct = |x: f64| 100.0 * x / t.total.max(1e-12);
+        let derivs = s.totals_s.min(t.solve);
+        rows.push((
+            "time split".into(),
+            format!(
+                "setup {:.1}%, coloring {:.1}%, derivatives {:.1}%, solver {:.1}%, other {:.1}%",
+                pct((t.setup - t.coloring).max(0.0)),
+                pct(t.coloring),
+                pct(derivs),
+                pct(t.solve - derivs),
+                pct((t.total - t.setup - t.solve).max(0.0))
+            ),
+        ));
+        for p in &s.phases {
+            rows.push((
+                "phase".into(),
+                format!(
+                    "{}: {}, {} segments of order {}, {} nodes",
+                    p.phase,
+                    p.transcription,
+                    p.segments,
+                    p.orders
+                        .iter()
+                        .map(|o| o.to_string())
+                        .collect::<Vec<_>>()
+                        .join("/"),
+                    p.nodes
+                ),
+            ));
+        }
+        rows.push((
+            "active".into(),
+            format!(
+                "{} inequality rows on their limits",
+                s.active_constraints.len()
+            ),
         ));
     }
     let mut text = String::new();
@@ -224,6 +274,22 @@ mod tests {
         assert_eq!(line.split_whitespace().count(), 7);
         assert!(line.contains("-2.0"));
         assert!(line.contains("1.70000000e+01") && line.contains("2.00e-04"));
+    }
+
+    #[test]
+    fn the_setup_line_names_sizes_and_times() {
+        let l = setup_done_line(&SetupInfo {
+            n_vars: 120,
+            n_cons: 100,
+            colors: (7, 0),
+            setup_s: 0.25,
+            coloring_s: 0.05,
+        });
+        assert!(l.contains("0.250 s") && l.contains("120 variables"), "{l}");
+        assert!(
+            l.contains("100 constraints") && l.contains("7 forward"),
+            "{l}"
+        );
     }
 
     #[test]

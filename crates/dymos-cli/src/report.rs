@@ -23,16 +23,127 @@ fn table(rows: &[(String, String)]) -> String {
     h + "</table>\n"
 }
 
+/// The limits of every timeseries column as the plots take them: `(column, [(label,
+/// value)])` with labels `lower bound`, `upper path constraint`, `path constraint` (an
+/// equality).
+pub fn plot_limits(s: &RunSummary) -> Vec<(String, Vec<(String, f64)>)> {
+    s.timeseries_limits
+        .iter()
+        .map(|c| {
+            let mut lines = Vec::new();
+            for l in &c.limits {
+                let kind = l.kind.as_str();
+                if l.lower == l.upper {
+                    lines.push((format!("{kind} (equals)"), l.lower));
+                    continue;
+                }
+                if l.lower.is_finite() {
+                    lines.push((format!("lower {kind}"), l.lower));
+                }
+                if l.upper.is_finite() {
+                    lines.push((format!("upper {kind}"), l.upper));
+                }
+            }
+            (c.column.clone(), lines)
+        })
+        .collect()
+}
+
+/// The figures of a run: timeseries with limits and simulation.
+pub fn figures(s: &RunSummary) -> Result<Vec<dymos_plot::Figure>> {
+    let limits = plot_limits(s);
+    let data = dymos_plot::PlotData {
+        columns: &s.timeseries,
+        units: &s.timeseries_units,
+        limits: &limits,
+        simulation: &s.sim_timeseries,
+    };
+    Ok(data.figures()?)
+}
+
+/// The phases as a table: transcription, segments and orders, nodes, variables.
+fn phases_table(s: &RunSummary) -> String {
+    let mut h = String::from(
+        "<table class=\"grid\"><tr><th>phase</th><th>transcription</th><th>segments</th><th>orders</th><th>nodes</th><th>states</th><th>controls</th><th>parameters</th></tr>\n",
+    );
+    for p in &s.phases {
+        let orders = if p.orders.iter().all(|o| Some(o) == p.orders.first()) {
+            p.orders.first().map_or(String::new(), |o| o.to_string())
+        } else {
+            p.orders
+                .iter()
+                .map(|o| o.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        h += &format!(
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            esc(&p.phase),
+            esc(&p.transcription),
+            p.segments,
+            esc(&orders),
+            p.nodes,
+            esc(&p.states.join(", ")),
+            esc(&p.controls.join(", ")),
+            esc(&p.parameters.join(", "))
+        );
+    }
+    h + "</table>\n"
+}
+
+/// Rows of the active-constraints table at most (the rest are counted).
+const MAX_ACTIVE_ROWS: usize = 60;
+
+/// The constraints and variable bounds on their limits.
+fn active_table(s: &RunSummary) -> String {
+    use dymos_problems::active::ActiveKind;
+    let rows = &s.active_constraints;
+    if rows.is_empty() {
+        return "<p>No inequality constraint or variable bound is on its limit (equality constraints, such as the collocation defects, always are and are not listed).</p>\n".into();
+    }
+    let mut h = format!(
+        "<p>{} rows on their limits (equality constraints, such as the collocation defects, are not listed). The multiplier is the objective's sensitivity to moving the limit outwards, with the sign flipped (the Lagrangian's convention), in the model's units.</p>\n",
+        rows.len()
+    );
+    h += "<table class=\"log\"><tr><th>kind</th><th>name</th><th>index</th><th>side</th><th>value</th><th>bound</th><th>multiplier</th></tr>\n";
+    for r in rows.iter().take(MAX_ACTIVE_ROWS) {
+        let kind = match r.kind {
+            ActiveKind::Constraint => "constraint",
+            ActiveKind::VariableBound => "variable bound",
+        };
+        h += &format!(
+            "<tr><td>{kind}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            esc(&r.name),
+            r.index,
+            r.side.as_str(),
+            sci(r.value, 6),
+            sci(r.bound, 6),
+            sci(r.multiplier, 3)
+        );
+    }
+    h += "</table>\n";
+    if rows.len() > MAX_ACTIVE_ROWS {
+        h += &format!("<p>... and {} more.</p>\n", rows.len() - MAX_ACTIVE_ROWS);
+    }
+    h
+}
+
 /// The time split as a bar of proportional segments, with the numbers.
 fn time_split(s: &RunSummary) -> String {
     let t = &s.time;
     let other = (t.total - t.setup - t.solve).max(0.0);
     let setup_only = (t.setup - t.coloring).max(0.0);
+    let derivs = s.totals_s.min(t.solve);
     let parts = [
         ("setup", setup_only, "#1f77b4"),
         ("sparsity and coloring", t.coloring, "#ff7f0e"),
-        ("solve", t.solve, "#2ca02c"),
-        ("other", other, "#999999"),
+        ("total derivatives (in the solve)", derivs, "#d62728"),
+        (
+            "solver and function evaluations",
+            t.solve - derivs,
+            "#2ca02c",
+        ),
+        ("other (results, simulation)", other, "#999999"),
     ];
     let total = parts.iter().map(|p| p.1).sum::<f64>().max(1e-12);
     let mut bar = String::from("<div class=\"bar\">");
@@ -74,17 +185,40 @@ pub fn html(s: &RunSummary) -> Result<String> {
         rows.push(("timeseries nodes".into(), first.len().to_string()));
     }
     body += &table(&rows);
+    if !s.phases.is_empty() {
+        body += "<h2>Phases</h2>\n";
+        body += &phases_table(s);
+    }
     if !s.values.is_empty() {
         body += "<h2>Results</h2>\n";
         let vals: Vec<(String, String)> =
             s.values.iter().map(|(n, v)| (n.clone(), num(*v))).collect();
         body += &table(&vals);
     }
+    body += "<h2>Active constraints</h2>\n";
+    body += &active_table(s);
     body += "<h2>Time</h2>\n";
     body += &time_split(s);
     if !s.history.is_empty() {
         body += "<h2>Iterations</h2>\n";
+        let objective: Vec<f64> = s.history.iter().map(|h| h.objective).collect();
+        let lo = objective
+            .iter()
+            .copied()
+            .filter(|v| v.is_finite())
+            .fold(f64::INFINITY, f64::min);
+        let obj_title = if lo > 0.0 {
+            "objective"
+        } else {
+            "objective - min + 1"
+        };
+        let obj_plot: Vec<f64> = if lo > 0.0 {
+            objective.clone()
+        } else {
+            objective.iter().map(|v| v - lo + 1.0).collect()
+        };
         let series = vec![
+            (obj_title.to_string(), obj_plot),
             (
                 "primal infeasibility".to_string(),
                 s.history.iter().map(|h| h.inf_pr).collect(),
@@ -98,7 +232,7 @@ pub fn html(s: &RunSummary) -> Result<String> {
                 s.history.iter().map(|h| h.mu).collect(),
             ),
         ];
-        body += &dymos_plot::history_svg("convergence", &series)?;
+        body += &dymos_plot::history_svg("objective and infeasibilities (log10)", &series)?;
         body += "\n<table class=\"log\"><tr><th>iter</th><th>objective</th><th>inf_pr</th><th>inf_du</th><th>mu</th><th>alpha_pr</th><th>elapsed (s)</th></tr>\n";
         for h in &s.history {
             body += &format!(
@@ -116,7 +250,10 @@ pub fn html(s: &RunSummary) -> Result<String> {
     }
     if !s.timeseries.is_empty() {
         body += "<h2>Timeseries</h2>\n";
-        for f in dymos_plot::figures(&s.timeseries, &s.timeseries_units)? {
+        if !s.sim_timeseries.is_empty() {
+            body += "<p>Markers: the solution at its nodes; lines: the explicit simulation; dashed: bounds and path-constraint limits.</p>\n";
+        }
+        for f in figures(s)? {
             body += "<figure>";
             body += &dymos_plot::svg_string(&f)?;
             body += "</figure>\n";
@@ -134,7 +271,7 @@ table{border-collapse:collapse;margin:0.5em 0}th,td{padding:2px 10px;text-align:
 table.log td{font-family:monospace;text-align:right}tr:nth-child(even){background:#f3f3f3}\
 .bar{display:flex;height:24px;width:100%;border:1px solid #444}.bar span{display:block}\
 ul{list-style:none;padding:0}.key{display:inline-block;width:12px;height:12px;margin-right:6px}\
-figure{margin:1em 0}";
+figure{margin:1em 0}table.grid td{border:1px solid #ccc}";
 
 /// Write the report to `path`.
 pub fn write(path: &Path, s: &RunSummary) -> Result<()> {

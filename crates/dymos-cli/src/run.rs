@@ -86,13 +86,16 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
         // solve then, so that the two do not interleave.
         on_iteration: (!args.quiet && !args.verbose && !args.compare_derivatives)
             .then(|| live_log(out, lines.clone())),
+        on_setup: (!args.quiet).then(|| {
+            dymos_problems::SetupCallback::new(|i| output::progress(&output::setup_done_line(i)))
+        }),
         simulate: args.simulate,
     };
     if args.compare_derivatives {
         return compare(problem, &opts, &out);
     }
     if !args.quiet {
-        out.write(&format!("{}: setting up and solving\n\n", problem.name()));
+        output::progress(&format!("{}: setting up ...\n", problem.name()));
     }
     let summary = {
         // Whatever a backend prints itself (IPOPT's banner, a verbose log) must not reach a
@@ -209,7 +212,7 @@ fn write_plots(
             summary.problem
         );
     }
-    let files = dymos_plot::write_plots(&summary.timeseries, &summary.timeseries_units, dir)?;
+    let files = dymos_plot::write_figures(&crate::report::figures(summary)?, dir)?;
     if !quiet {
         out.write(&format!(
             "plots         {} ({} PNG and SVG files)\n",

@@ -1,4 +1,4 @@
-//! The solver's iteration history as a plot: log10 of objective-free measures
+//! The solver's iteration history as a plot: log10 of the objective and of the measures
 //! (infeasibilities, barrier parameter) against the iteration number.
 
 use crate::PlotError;

@@ -1,6 +1,7 @@
 //! Plots of dymos-rs timeseries: one figure per timeseries variable against time, every
 //! phase that has the variable in its own color, the solution nodes as markers, units on the
-//! axes. PNG and SVG, drawn by `plotters` in pure Rust with a vendored font (DejaVu Sans,
+//! axes, bounds and path-constraint limits as dashed lines, a simulation as a line
+//! ([`PlotData`]). PNG and SVG, drawn by `plotters` in pure Rust with a vendored font (DejaVu Sans,
 //! registered through `ab_glyph`), so no system library (fontconfig, freetype) is needed.
 //!
 //! The input is the timeseries table of an optimal-control run (columns named
@@ -21,7 +22,7 @@ mod draw;
 mod figure;
 mod history;
 
-pub use figure::{Figure, Trace, figures};
+pub use figure::{ColumnLimits, Figure, LimitLine, Trace, add_limits, add_simulation, figures};
 pub use history::{HistorySeries, history_svg};
 
 use std::path::{Path, PathBuf};
@@ -82,13 +83,47 @@ pub fn write_plots(
     units: &[Option<String>],
     dir: &Path,
 ) -> Result<Vec<PathBuf>, PlotError> {
-    let figs = figures(columns, units)?;
+    write_figures(&figures(columns, units)?, dir)
+}
+
+/// Everything a run's plots show: the timeseries with its units, the limits of its
+/// columns, and the simulation (columns like the timeseries; empty when there is none).
+#[derive(Debug, Clone, Copy)]
+pub struct PlotData<'a> {
+    /// Timeseries columns `<phase>.<variable>`, each phase with `<phase>.time`.
+    pub columns: &'a [(String, Vec<f64>)],
+    /// Units of each column (or empty).
+    pub units: &'a [Option<String>],
+    /// Bounds and path-constraint limits per column.
+    pub limits: &'a ColumnLimits,
+    /// The simulation's columns.
+    pub simulation: &'a [(String, Vec<f64>)],
+}
+
+impl PlotData<'_> {
+    /// One figure per variable, with its limits and simulation.
+    pub fn figures(&self) -> Result<Vec<Figure>, PlotError> {
+        let mut figs = figures(self.columns, self.units)?;
+        add_limits(&mut figs, self.limits);
+        add_simulation(&mut figs, self.simulation)?;
+        Ok(figs)
+    }
+
+    /// Write every figure as PNG and SVG into `dir`, like [`write_plots`].
+    pub fn write(&self, dir: &Path) -> Result<Vec<PathBuf>, PlotError> {
+        write_figures(&self.figures()?, dir)
+    }
+}
+
+/// Write `<variable>.png` and `<variable>.svg` for every figure into `dir` (created if
+/// needed); returns the files written, PNG then SVG for each figure.
+pub fn write_figures(figs: &[Figure], dir: &Path) -> Result<Vec<PathBuf>, PlotError> {
     std::fs::create_dir_all(dir).map_err(|source| PlotError::Io {
         path: dir.to_path_buf(),
         source,
     })?;
     let mut written = Vec::new();
-    for f in &figs {
+    for f in figs {
         let stem = file_stem(&f.variable);
         let png = dir.join(format!("{stem}.png"));
         draw::png(f, &png)?;

@@ -77,11 +77,55 @@ fn png_and_svg_per_variable() {
         "units on the axes"
     );
     assert!(
-        x_svg.contains("a (nodes)") && x_svg.contains("b (nodes)"),
+        x_svg.contains("a (solution nodes)") && x_svg.contains("b (solution nodes)"),
         "a legend per phase"
     );
     // 21 nodes in phase a and 21 in b, plus the legend's two markers.
     assert_eq!(x_svg.matches("<circle").count(), 44);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn limits_are_dashed_lines_and_the_simulation_a_line() {
+    let (cols, units) = table();
+    // y = sin t on [0, 2]: a lower limit of -0.5 is near the data, an upper one of 50 is not.
+    let limits = vec![(
+        "a.y".to_string(),
+        vec![
+            ("lower path constraint".to_string(), -0.5),
+            ("upper bound".to_string(), 50.0),
+        ],
+    )];
+    let ts: Vec<f64> = (0..=200).map(|k| 0.01 * k as f64).collect();
+    let sim = vec![
+        ("a.time".to_string(), ts.clone()),
+        ("a.y".to_string(), ts.iter().map(|v| v.sin()).collect()),
+    ];
+    let data = dymos_plot::PlotData {
+        columns: &cols,
+        units: &units,
+        limits: &limits,
+        simulation: &sim,
+    };
+    let figs = data.figures().unwrap();
+    let y = figs.iter().find(|f| f.variable == "y").unwrap();
+    assert_eq!(y.limits.len(), 2);
+    assert_eq!(y.traces[0].sim_time.len(), 201);
+    let svg = dymos_plot::svg_string(y).unwrap();
+    assert!(
+        svg.contains("lower path constraint = -0.5"),
+        "labelled limit"
+    );
+    assert!(
+        svg.contains("upper bound = 50 (off scale)"),
+        "far limit listed"
+    );
+    assert!(svg.contains("a (simulation)"), "simulation in the legend");
+    // The simulation is one polyline of its 201 points (plus the legend's sample).
+    assert!(svg.matches("<polyline").count() >= 2, "simulation line");
+    let dir = scratch("limits");
+    let files = data.write(&dir).unwrap();
+    assert_eq!(files.len(), 4);
     let _ = std::fs::remove_dir_all(&dir);
 }
 

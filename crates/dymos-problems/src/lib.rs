@@ -15,6 +15,7 @@
 //! | `length-constrained-brachistochrone` | t_f = 1.8768 s, S = 11.4 m | known-answers.md (paper Example 3) |
 //! | `min-time-climb` | t_f = 318-327 s (paper about 321 s) | paper III.A, known-answers.md |
 
+pub mod active;
 pub mod brachistochrone;
 pub mod brachistochrone_vector;
 pub mod cannonball;
@@ -29,8 +30,8 @@ pub mod sellar;
 pub mod trapezoid;
 
 pub use run::{
-    BuiltinProblem, IterationCallback, ProblemError, RunOptions, RunSummary, Timings,
-    solve_and_summarize, solve_oc,
+    BuiltinProblem, IterationCallback, ProblemError, RunOptions, RunSummary, SetupCallback,
+    SetupInfo, Timings, solve_and_summarize, solve_oc,
 };
 
 /// Every built-in problem, in listing order.

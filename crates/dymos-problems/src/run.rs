@@ -30,6 +30,44 @@ impl IterationCallback {
     }
 }
 
+/// What setup produced, reported once it is done and before the solve starts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SetupInfo {
+    /// Number of NLP variables.
+    pub n_vars: usize,
+    /// Number of NLP constraints.
+    pub n_cons: usize,
+    /// Forward and reverse colors.
+    pub colors: (usize, usize),
+    /// Seconds since building the problem began (including coloring).
+    pub setup_s: f64,
+    /// Seconds in sparsity and coloring.
+    pub coloring_s: f64,
+}
+
+/// A function called once setup (with coloring) is done, before the solve (the CLI's
+/// progress line). Cheap to clone.
+#[derive(Clone)]
+pub struct SetupCallback(Arc<dyn Fn(&SetupInfo) + Send + Sync>);
+
+impl SetupCallback {
+    /// Wrap `f`.
+    pub fn new(f: impl Fn(&SetupInfo) + Send + Sync + 'static) -> Self {
+        SetupCallback(Arc::new(f))
+    }
+
+    /// Call the function.
+    pub fn call(&self, info: &SetupInfo) {
+        (self.0)(info)
+    }
+}
+
+impl std::fmt::Debug for SetupCallback {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("SetupCallback(..)")
+    }
+}
+
 impl std::fmt::Debug for IterationCallback {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str("IterationCallback(..)")
@@ -49,6 +87,8 @@ pub struct RunOptions {
     pub extra: BTreeMap<String, String>,
     /// Called after every solver iteration, while the solve runs.
     pub on_iteration: Option<IterationCallback>,
+    /// Called once setup is done, before the solve.
+    pub on_setup: Option<SetupCallback>,
     /// After an optimal-control solve, simulate the trajectory explicitly and report the
     /// worst state mismatch as `values.sim_max_err` (and the simulated states).
     pub simulate: bool,
@@ -63,6 +103,7 @@ impl Default for RunOptions {
             extra: BTreeMap::new(),
             simulate: false,
             on_iteration: None,
+            on_setup: None,
         }
     }
 }
@@ -131,6 +172,13 @@ pub struct RunSummary {
     /// The units of each timeseries column (same order as `timeseries`; `None` when the
     /// variable has none or they are not known).
     pub timeseries_units: Vec<Option<String>>,
+    /// The limits of each timeseries column (same order as `timeseries`): state and control
+    /// bounds and path-constraint limits; empty for plain NLPs.
+    pub timeseries_limits: Vec<dymos::ColumnLimits>,
+    /// The phases' transcriptions and grids; empty for plain NLPs.
+    pub phases: Vec<dymos::PhaseSummary>,
+    /// The inequality constraints and variable bounds on their limits at the solution.
+    pub active_constraints: Vec<crate::active::ActiveConstraint>,
     /// Total-Jacobian evaluations and their time.
     pub n_totals: usize,
     /// Seconds in total derivatives.
@@ -226,6 +274,10 @@ pub fn solve_oc(
         .into_iter()
         .map(|(_, u)| u)
         .collect();
+    s.timeseries_limits = oc
+        .timeseries_limits()
+        .map_err(|e| ProblemError::Dymos(e.to_string()))?;
+    s.phases = oc.phase_summaries();
     Ok(s)
 }
 
@@ -261,6 +313,16 @@ fn drive(
 ) -> Result<RunSummary, ProblemError> {
     let setup = t_start.elapsed().as_secs_f64();
     let solver = dymos_nlp::solver_by_name(&opts.solver)?;
+    if let Some(cb) = &opts.on_setup {
+        let (n_vars, n_cons) = problem.nlp_size().unwrap_or((0, 0));
+        cb.call(&SetupInfo {
+            n_vars,
+            n_cons,
+            colors: problem.colors().unwrap_or((0, 0)),
+            setup_s: setup,
+            coloring_s: problem.coloring_time_s(),
+        });
+    }
     let r: DriverResult = match &opts.on_iteration {
         Some(cb) => {
             let mut f = |st: &IterationStats| cb.call(st);
@@ -272,6 +334,7 @@ fn drive(
         HessianSource::Exact => "exact".to_string(),
         HessianSource::LimitedMemory(why) => format!("limited-memory ({why})"),
     };
+    let active_constraints = crate::active::active_constraints(problem, &r.solution);
     Ok(RunSummary {
         problem: name.to_string(),
         status: r.solution.status,
@@ -293,6 +356,9 @@ fn drive(
         timeseries: Vec::new(),
         timeseries_units: Vec::new(),
         sim_timeseries: Vec::new(),
+        timeseries_limits: Vec::new(),
+        phases: Vec::new(),
+        active_constraints,
         history: r.solution.history.clone(),
         n_totals: r.n_totals,
         totals_s: r.totals_s,

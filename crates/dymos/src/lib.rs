@@ -30,6 +30,7 @@
 mod builder;
 pub mod error;
 pub mod grid;
+mod limits;
 mod ode;
 mod ode_system;
 mod phase;
@@ -40,6 +41,7 @@ mod transcription;
 
 pub use builder::ProblemBuilder;
 pub use error::{DymosError, GridError};
+pub use limits::{ColumnLimits, Limit, LimitKind, PhaseLimits, PhaseSummary};
 pub use ode::Ode;
 pub use ode_system::{OdeModel, OdeSignature, OdeSystem, OdeVar};
 pub use phase::{

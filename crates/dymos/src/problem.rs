@@ -10,8 +10,8 @@ use dymos_nlp::{NlpSettings, NlpSolver};
 /// An optimal-control problem: the trajectory transcribed into a [`Problem`].
 pub struct OptimalControlProblem {
     problem: Problem,
-    layouts: Vec<PhaseLayout>,
-    phases: Vec<Box<dyn AnyPhase>>,
+    pub(crate) layouts: Vec<PhaseLayout>,
+    pub(crate) phases: Vec<Box<dyn AnyPhase>>,
 }
 
 impl OptimalControlProblem {

@@ -20,6 +20,8 @@ pub trait AnyPhase {
     fn sim_model(&self) -> Result<crate::simulate::SimModel, DymosError>;
     #[doc(hidden)]
     fn connect_initial(&mut self, var: &str) -> Result<(), String>;
+    /// The bounds and path-constraint limits the phase declares, and its grid.
+    fn limits(&self) -> crate::limits::PhaseLimits;
 }
 
 /// A transcribed phase (opaque).
@@ -40,6 +42,9 @@ impl<O: OdeSystem> AnyPhase for Phase<O> {
     }
     fn sim_model(&self) -> Result<crate::simulate::SimModel, DymosError> {
         Phase::sim_model(self)
+    }
+    fn limits(&self) -> crate::limits::PhaseLimits {
+        self.declared_limits()
     }
     fn connect_initial(&mut self, var: &str) -> Result<(), String> {
         if var == "time" {

@@ -352,4 +352,19 @@ impl Problem {
             .as_ref()
             .map(|l| (l.x_names.as_slice(), l.g_names.as_slice()))
     }
+
+    /// The design variables as added, `(name, definition)`, in the order added.
+    pub fn design_vars(&self) -> &[(String, DesignVar)] {
+        &self.dvs
+    }
+
+    /// The constraints as added, `(name, definition)`, in the order added.
+    pub fn constraints(&self) -> &[(String, Constraint)] {
+        &self.cons
+    }
+
+    /// The objective as added, `(name, definition)`.
+    pub fn objective(&self) -> Option<&(String, Objective)> {
+        self.objective.as_ref()
+    }
 }
