@@ -164,3 +164,46 @@ fn the_brachistochrone_report_renders_in_headless_chromium() {
     // theta_rate, check, at least).
     assert!(svgs >= 6, "{svgs} inline SVG plots in the rendered DOM");
 }
+
+/// The length-constrained brachistochrone (paper Example 3) ends on its wire-length limit
+/// S <= 11.4 m: the report lists that constraint as active on its upper side, with a
+/// positive multiplier (KKT: relaxing the limit can only shorten the optimal time).
+#[test]
+fn the_report_lists_the_active_length_constraint() {
+    let dir = scratch("length");
+    let report = dir.join("report.html");
+    let o = Command::new(env!("CARGO_BIN_EXE_dymos"))
+        .args([
+            "run",
+            "length-constrained-brachistochrone",
+            "-q",
+            "--no-files",
+        ])
+        .arg("--report")
+        .arg(&report)
+        .output()
+        .expect("the dymos binary runs");
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let html = std::fs::read_to_string(&report).expect("the report is written");
+    let section = html
+        .split("<h2>Active constraints</h2>")
+        .nth(1)
+        .and_then(|s| s.split("<h2>").next())
+        .expect("an active-constraints section");
+    let row = section
+        .lines()
+        .find(|l| l.contains("<td>length.S</td>"))
+        .unwrap_or_else(|| panic!("length.S is not listed as active:\n{section}"));
+    let cells: Vec<&str> = row
+        .split("<td>")
+        .skip(1)
+        .map(|c| c.trim_end_matches("</tr>").trim_end_matches("</td>"))
+        .collect();
+    assert_eq!(cells[3], "upper", "{row}");
+    let value: f64 = cells[4].parse().unwrap();
+    let bound: f64 = cells[5].parse().unwrap();
+    let multiplier: f64 = cells[6].parse().unwrap();
+    assert!((bound - 11.4).abs() < 1e-12, "{row}");
+    assert!((value - 11.4).abs() < 1e-5, "{row}");
+    assert!(multiplier > 0.0, "{row}");
+}
