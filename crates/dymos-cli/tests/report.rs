@@ -90,6 +90,22 @@ fn the_brachistochrone_report_renders_in_headless_chromium() {
             assert!(len > 5_000, "{} is {len} bytes", f.display());
         }
     }
+    // theta's bounds as the problem declares them (0.01 and 179.9 deg, Dymos' example), and
+    // the simulated states as lines.
+    let theta = std::fs::read_to_string(plots.join("theta.svg")).expect("theta.svg");
+    assert!(
+        theta.contains("lower bound = 0.01"),
+        "theta's lower bound drawn"
+    );
+    assert!(
+        theta.contains("upper bound = 179.9"),
+        "theta's upper bound listed"
+    );
+    let x = std::fs::read_to_string(plots.join("x.svg")).expect("x.svg");
+    assert!(
+        x.contains("phase0 (simulation)") && x.contains("x [m]"),
+        "x.svg"
+    );
     let html = std::fs::read_to_string(&report).expect("the report is written");
     // Self-contained: nothing loaded from elsewhere (the SVG namespace URI is a name, not a
     // fetch).
