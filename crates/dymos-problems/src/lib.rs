@@ -16,6 +16,7 @@
 //! | `min-time-climb` | t_f = 318-327 s (paper about 321 s) | paper III.A, known-answers.md |
 //! | `energy-climb` | t_f within 2% of 278.6 s | paper III.B (energy-state approximation) |
 
+pub mod active;
 pub mod brachistochrone;
 pub mod brachistochrone_vector;
 pub mod cannonball;
@@ -31,8 +32,8 @@ pub mod sellar;
 pub mod trapezoid;
 
 pub use run::{
-    BuiltinProblem, IterationCallback, ProblemError, RunOptions, RunSummary, Timings,
-    solve_and_summarize, solve_oc,
+    BuiltinProblem, IterationCallback, ProblemError, RunOptions, RunSummary, SetupCallback,
+    SetupInfo, Timings, solve_and_summarize, solve_oc,
 };
 
 /// Every built-in problem, in listing order.

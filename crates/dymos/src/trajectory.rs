@@ -22,6 +22,8 @@ pub trait AnyPhase {
     fn connect_initial(&mut self, var: &str) -> Result<(), String>;
     /// The phase's grid.
     fn grid_spec(&self) -> &crate::grid::GridSpec;
+    /// The bounds and path-constraint limits the phase declares, and its grid.
+    fn limits(&self) -> crate::limits::PhaseLimits;
 }
 
 /// A transcribed phase (opaque).
@@ -45,6 +47,9 @@ impl<O: OdeSystem> AnyPhase for Phase<O> {
     }
     fn sim_model(&self) -> Result<crate::simulate::SimModel, DymosError> {
         Phase::sim_model(self)
+    }
+    fn limits(&self) -> crate::limits::PhaseLimits {
+        self.declared_limits()
     }
     fn connect_initial(&mut self, var: &str) -> Result<(), String> {
         if var == "time" {
