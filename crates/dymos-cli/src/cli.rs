@@ -35,6 +35,50 @@ pub enum Command {
     Run(RunArgs),
     /// List the compiled-in solver backends and the default.
     Solvers,
+    /// Set up a built-in problem without solving it and show its total-Jacobian sparsity
+    /// and coloring (sizes, colors, times; `--plot` draws the paper's Figure 9a).
+    #[command(after_help = COLORING_AFTER_HELP)]
+    Coloring(ColoringArgs),
+}
+
+/// Text shown after `dymos coloring --help`.
+const COLORING_AFTER_HELP: &str = "\
+Problem options (`--KEY VALUE`) are passed to the problem as with `dymos run`, for example:
+  dymos coloring length-constrained-brachistochrone --segments 20 --plot lcb.png
+
+The coloring is cached in the output directory (coloring-<hash>.json) and reused while the
+sparsity pattern does not change; a cache file that does not fit is ignored with a warning.";
+
+/// Arguments of `dymos coloring`.
+#[derive(Debug, Args)]
+pub struct ColoringArgs {
+    /// The built-in problem (see `dymos list`).
+    pub problem: String,
+
+    /// The coloring to compute.
+    #[arg(long = "derivatives", value_enum, default_value_t = Derivatives::Bidirectional)]
+    pub derivatives: Derivatives,
+
+    /// Draw the colored sparsity pattern to FILE (`.png` or `.svg`).
+    #[arg(long, value_name = "FILE")]
+    pub plot: Option<PathBuf>,
+
+    /// Also write the result as JSON to this file (`-` for stdout; the text then goes to
+    /// stderr).
+    #[arg(long, value_name = "FILE|-")]
+    pub json: Option<PathBuf>,
+
+    /// Directory of the coloring cache; default `dymos_out/<problem>`.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+
+    /// Compute the coloring even if a cached one fits, and write no cache file.
+    #[arg(long = "no-coloring-cache")]
+    pub no_coloring_cache: bool,
+
+    /// Problem-specific options (`--KEY VALUE`), filled by [`split_problem_options`].
+    #[arg(skip)]
+    pub extra: BTreeMap<String, String>,
 }
 
 /// Arguments of `dymos run`.
@@ -76,6 +120,12 @@ pub struct RunArgs {
     /// Write no files (only the terminal output and `--json`).
     #[arg(long = "no-files", conflicts_with = "out")]
     pub no_files: bool,
+
+    /// Compute the total-Jacobian coloring even if a cached one fits (by default it is kept
+    /// in the output directory as `coloring-<hash>.json` and reused while the sparsity
+    /// pattern does not change).
+    #[arg(long = "no-coloring-cache")]
+    pub no_coloring_cache: bool,
 
     /// Write a PNG and an SVG plot of every timeseries variable against time into DIR
     /// (optimal-control problems).
@@ -184,13 +234,14 @@ pub fn split_problem_options(
     else {
         return Ok((args, extra));
     };
-    if args[run_at] != "run" {
+    let sub = args[run_at].to_string_lossy().into_owned();
+    if sub != "run" && sub != "coloring" {
         return Ok((args, extra));
     }
     let cmd = Cli::command();
     let run = cmd
-        .find_subcommand("run")
-        .expect("the run subcommand exists");
+        .find_subcommand(&sub)
+        .expect("the run and coloring subcommands exist");
     let known = |name: &str| -> Option<bool> {
         if name == "help" || name == "version" {
             return Some(false);

@@ -5,6 +5,7 @@
 //! 2 a solve that ended without converging (its summary is still printed).
 
 mod cli;
+mod coloring;
 mod files;
 mod output;
 mod redirect;
@@ -41,6 +42,10 @@ fn real_main() -> anyhow::Result<run::Outcome> {
         cli::Command::Run(mut args) => {
             args.extra = extra;
             run::run(args)
+        }
+        cli::Command::Coloring(mut args) => {
+            args.extra = extra;
+            coloring::coloring(args)
         }
     }
 }

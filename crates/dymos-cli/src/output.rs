@@ -95,7 +95,7 @@ pub fn print_history(out: &Out, history: &[IterationStats]) {
     out.write(&text);
 }
 
-/// The summary table; `verbose` adds the total-derivative statistics.
+/// The summary table; `verbose` adds the number of linear solves in total derivatives.
 pub fn print_table(out: &Out, s: &RunSummary, verbose: bool) {
     let t = &s.time;
     let mut rows: Vec<(String, String)> = vec![
@@ -107,7 +107,12 @@ pub fn print_table(out: &Out, s: &RunSummary, verbose: bool) {
         ("constraints".into(), s.n_cons.to_string()),
         (
             "colors".into(),
-            format!("{} fwd, {} rev", s.colors.0, s.colors.1),
+            format!(
+                "{} fwd + {} rev = {} solves per Jacobian",
+                s.colors.0,
+                s.colors.1,
+                s.colors.0 + s.colors.1
+            ),
         ),
         ("derivatives".into(), s.deriv_mode.as_str().into()),
         ("hessian".into(), s.hessian.clone()),
@@ -115,8 +120,17 @@ pub fn print_table(out: &Out, s: &RunSummary, verbose: bool) {
         (
             "time (s)".into(),
             format!(
-                "setup {:.4}, coloring {:.4}, solve {:.4}, total {:.4}",
-                t.setup, t.coloring, t.solve, t.total
+                "setup {:.4} (sparsity {:.4}, coloring {:.4} {}), solve {:.4}, total {:.4}",
+                t.setup, t.sparsity, t.coloring, s.coloring_source, t.solve, t.total
+            ),
+        ),
+        (
+            "jacobians".into(),
+            format!(
+                "{} in {:.4} s ({:.6} s each)",
+                s.n_totals,
+                s.totals_s,
+                per_jacobian(s)
             ),
         ),
     ];
@@ -127,8 +141,11 @@ pub fn print_table(out: &Out, s: &RunSummary, verbose: bool) {
     }
     if verbose {
         rows.push((
-            "totals".into(),
-            format!("{} evaluations, {:.4} s", s.n_totals, s.totals_s),
+            "linear solves".into(),
+            format!(
+                "{} for the total Jacobians",
+                s.n_totals * (s.colors.0 + s.colors.1)
+            ),
         ));
     }
     let mut text = String::new();
@@ -163,9 +180,19 @@ pub fn print_one_line(out: &Out, s: &RunSummary) {
     ));
 }
 
+/// Seconds per total Jacobian (0 when none was computed).
+pub fn per_jacobian(s: &RunSummary) -> f64 {
+    if s.n_totals == 0 {
+        0.0
+    } else {
+        s.totals_s / s.n_totals as f64
+    }
+}
+
 /// The JSON summary. Keys: `problem`, `status`, `objective`, `iterations`, `n_vars`,
-/// `n_cons`, `colors {fwd, rev}`, `time_s {setup, coloring, solve, total}`, `solver`,
-/// `derivatives`, `hessian`, `values {name: number}`, `totals {evaluations, time_s}`, and
+/// `n_cons`, `colors {fwd, rev, total}`, `time_s {setup, sparsity, coloring, solve, total}`,
+/// `coloring_source`, `solver`, `derivatives`, `hessian`, `values {name: number}`,
+/// `totals {evaluations, time_s, per_jacobian_s}`, and
 /// for optimal-control problems `timeseries {column: [value at each node]}`. Non-finite
 /// numbers become `null`.
 pub fn to_json(s: &RunSummary) -> Value {
@@ -181,9 +208,10 @@ pub fn to_json(s: &RunSummary) -> Value {
         "iterations": s.iterations,
         "n_vars": s.n_vars,
         "n_cons": s.n_cons,
-        "colors": { "fwd": s.colors.0, "rev": s.colors.1 },
+        "colors": { "fwd": s.colors.0, "rev": s.colors.1, "total": s.colors.0 + s.colors.1 },
         "time_s": {
             "setup": s.time.setup,
+            "sparsity": s.time.sparsity,
             "coloring": s.time.coloring,
             "solve": s.time.solve,
             "total": s.time.total,
@@ -192,7 +220,12 @@ pub fn to_json(s: &RunSummary) -> Value {
         "derivatives": s.deriv_mode.as_str(),
         "hessian": s.hessian,
         "values": values,
-        "totals": { "evaluations": s.n_totals, "time_s": s.totals_s },
+        "coloring_source": s.coloring_source,
+        "totals": {
+            "evaluations": s.n_totals,
+            "time_s": s.totals_s,
+            "per_jacobian_s": per_jacobian(s),
+        },
     });
     if !s.timeseries.is_empty() {
         let ts: Map<String, Value> = s

@@ -87,7 +87,14 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
         on_iteration: (!args.quiet && !args.verbose && !args.compare_derivatives)
             .then(|| live_log(out, lines.clone())),
         simulate: args.simulate,
+        setup_only: false,
     };
+    crate::coloring::configure_cache(
+        problem.name(),
+        args.out.as_deref(),
+        !args.no_files,
+        !args.no_coloring_cache,
+    );
     if args.compare_derivatives {
         return compare(problem, &opts, &out);
     }
@@ -100,6 +107,9 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
         let _guard = json_stdout.then(crate::redirect::StdoutToStderr::new);
         problem.run(&opts).map_err(|e| explain(problem, e))?
     };
+    if let Some(w) = &summary.coloring_warning {
+        eprintln!("warning: {w}");
+    }
     if args.quiet {
         output::print_one_line(&out, &summary);
     } else {

@@ -38,8 +38,9 @@ pub use component::{
     ImplicitComponent, IndepVarComp, PartialDecl, PartialMethod, Partials, Scalar, Vals, ValsMut,
     VarLayout,
 };
-pub use derivatives::DerivMode;
+pub use derivatives::{COLORING_FORMAT, ColoringCache, ColoringSource, DerivMode};
 pub use dymos_nlp::EvalError;
+pub use dymos_sparse::{Coloring, ColoringMode, Direction, Pattern};
 pub use error::ModelError;
 pub use graph::{Group, System};
 pub use problem::{

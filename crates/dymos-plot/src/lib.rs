@@ -20,9 +20,11 @@
 mod draw;
 mod figure;
 mod history;
+mod sparsity;
 
 pub use figure::{Figure, Trace, figures};
 pub use history::{HistorySeries, history_svg};
+pub use sparsity::{Recovered, SparsityPicture, group_color, write_sparsity};
 
 use std::path::{Path, PathBuf};
 

@@ -31,8 +31,13 @@ pub struct ModeRow {
     pub iterations: usize,
     /// Whole solve, s (setup, coloring and the optimization).
     pub solve_s: f64,
-    /// Time to compute the sparsity and the coloring, s.
+    /// Time to compute the total-Jacobian sparsity, s.
+    pub sparsity_s: f64,
+    /// Time to compute the coloring, s (the first setup in this mode; the solve after it
+    /// reuses the coloring from the in-process cache).
     pub coloring_s: f64,
+    /// Where the coloring of the first setup came from (`computed`, or a cache file).
+    pub coloring_source: String,
     /// Total Jacobians computed during the solve, and the time spent in them, s.
     pub n_totals: usize,
     /// Total time in total derivatives, s.
@@ -58,6 +63,11 @@ pub fn compare_derivatives(
     let mut rows = Vec::new();
     for mode in MODES {
         let mut p = build(mode)?;
+        let (sparsity_s, coloring_s) = (p.sparsity_time_s(), p.coloring_time_s());
+        let coloring_source = p
+            .coloring_source()
+            .map(|(s, _)| s.to_string())
+            .unwrap_or_default();
         p.run_model()?;
         let t0 = Instant::now();
         let t = p.compute_totals_sparse()?;
@@ -83,7 +93,9 @@ pub fn compare_derivatives(
             objective: s.objective,
             iterations: s.iterations,
             solve_s: s.time.total,
-            coloring_s: s.time.coloring,
+            sparsity_s,
+            coloring_s,
+            coloring_source,
             n_totals: s.n_totals,
             totals_s: s.totals_s,
             jacobian_s,
@@ -104,16 +116,18 @@ fn max_rel_diff(a: &[Vec<f64>], b: &[Vec<f64>]) -> f64 {
     worst
 }
 
-/// The comparison as a table like the paper's Table 2.
+/// The comparison as a table like the paper's Table 2 (a `*` after the coloring time: read
+/// from a cache file).
 pub fn table(rows: &[ModeRow]) -> String {
     let mut s = format!(
-        "{:<16} {:>6} {:>6} {:>9} {:>5} {:>10} {:>10} {:>12} {:>12} {:>10}\n",
+        "{:<16} {:>6} {:>6} {:>9} {:>5} {:>10} {:>10} {:>11} {:>12} {:>12} {:>10}\n",
         "mode",
         "fwd",
         "rev",
         "status",
         "iter",
         "solve s",
+        "sparsity s",
         "coloring s",
         "jacobian s",
         "derivs s",
@@ -121,14 +135,16 @@ pub fn table(rows: &[ModeRow]) -> String {
     );
     for r in rows {
         s.push_str(&format!(
-            "{:<16} {:>6} {:>6} {:>9} {:>5} {:>10.4} {:>10.4} {:>12.6} {:>12.4} {:>10.1e}\n",
+            "{:<16} {:>6} {:>6} {:>9} {:>5} {:>10.4} {:>10.4} {:>10.4}{} {:>12.6} {:>12.4} {:>10.1e}\n",
             r.mode.as_str(),
             r.colors.0,
             r.colors.1,
             r.status.to_string(),
             r.iterations,
             r.solve_s,
+            r.sparsity_s,
             r.coloring_s,
+            if r.coloring_source.starts_with("cached") { "*" } else { " " },
             r.jacobian_s,
             r.totals_s,
             r.max_rel_diff

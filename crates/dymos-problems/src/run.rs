@@ -52,6 +52,10 @@ pub struct RunOptions {
     /// After an optimal-control solve, simulate the trajectory explicitly and report the
     /// worst state mismatch as `values.sim_max_err` (and the simulated states).
     pub simulate: bool,
+    /// Build and set up the problem (sparsity and coloring) but do not solve it: the
+    /// summary then has status `user_stop`, no iterations, and the total-Jacobian
+    /// coloring in [`RunSummary::coloring`] (what `dymos coloring` shows).
+    pub setup_only: bool,
 }
 
 impl Default for RunOptions {
@@ -63,6 +67,7 @@ impl Default for RunOptions {
             extra: BTreeMap::new(),
             simulate: false,
             on_iteration: None,
+            setup_only: false,
         }
     }
 }
@@ -85,8 +90,10 @@ impl RunOptions {
 pub struct Timings {
     /// Building and setting up the model (including coloring).
     pub setup: f64,
-    /// Sparsity and coloring (part of setup).
+    /// The total-Jacobian coloring, or reading it from the cache (part of setup).
     pub coloring: f64,
+    /// The total-Jacobian sparsity pattern (part of setup).
+    pub sparsity: f64,
     /// The solve.
     pub solve: f64,
     /// Everything.
@@ -135,6 +142,13 @@ pub struct RunSummary {
     pub n_totals: usize,
     /// Seconds in total derivatives.
     pub totals_s: f64,
+    /// Where the coloring came from: `computed`, `cached (memory)` or `cached (<file>)`.
+    pub coloring_source: String,
+    /// Why a coloring cache file was not used (or written), when it was not.
+    pub coloring_warning: Option<String>,
+    /// The total-Jacobian coloring (with its pattern), filled by a
+    /// [`RunOptions::setup_only`] run.
+    pub coloring: Option<dymos_model::Coloring>,
 }
 
 /// Errors of the problems crate: bad options or a model error.
@@ -180,6 +194,9 @@ pub fn solve_and_summarize(
     problem.set_deriv_mode(opts.deriv_mode)?;
     problem.setup()?;
     let mut s = drive(name, &mut problem, opts, t_start)?;
+    if opts.setup_only {
+        return Ok(s);
+    }
     s.values = values(&problem)?;
     Ok(s)
 }
@@ -194,6 +211,9 @@ pub fn solve_oc(
 ) -> Result<RunSummary, ProblemError> {
     let tuned = transcription_settings(opts);
     let mut s = drive(name, oc.problem_mut(), &tuned, t_start)?;
+    if opts.setup_only {
+        return Ok(s);
+    }
     s.values = values(&oc).map_err(|e| ProblemError::Dymos(e.to_string()))?;
     s.timeseries = oc
         .timeseries_table()
@@ -261,6 +281,21 @@ fn drive(
 ) -> Result<RunSummary, ProblemError> {
     let setup = t_start.elapsed().as_secs_f64();
     let solver = dymos_nlp::solver_by_name(&opts.solver)?;
+    let (source, warning) = problem
+        .coloring_source()
+        .map(|(s, w)| (s.to_string(), w.map(str::to_string)))
+        .unwrap_or_default();
+    if opts.setup_only {
+        return Ok(setup_summary(
+            name,
+            problem,
+            solver.name(),
+            setup,
+            t_start,
+            source,
+            warning,
+        ));
+    }
     let r: DriverResult = match &opts.on_iteration {
         Some(cb) => {
             let mut f = |st: &IterationStats| cb.call(st);
@@ -283,6 +318,7 @@ fn drive(
         time: Timings {
             setup,
             coloring: r.coloring_s,
+            sparsity: r.sparsity_s,
             solve: r.solve_s,
             total: t_start.elapsed().as_secs_f64(),
         },
@@ -296,7 +332,52 @@ fn drive(
         history: r.solution.history.clone(),
         n_totals: r.n_totals,
         totals_s: r.totals_s,
+        coloring_source: source,
+        coloring_warning: warning,
+        coloring: None,
     })
+}
+
+/// The summary of a set-up problem that is not solved ([`RunOptions::setup_only`]).
+fn setup_summary(
+    name: &str,
+    problem: &Problem,
+    solver: &str,
+    setup: f64,
+    t_start: Instant,
+    coloring_source: String,
+    coloring_warning: Option<String>,
+) -> RunSummary {
+    let (n_vars, n_cons) = problem.nlp_size().unwrap_or((0, 0));
+    RunSummary {
+        problem: name.to_string(),
+        status: Status::UserStop,
+        objective: f64::NAN,
+        iterations: 0,
+        n_vars,
+        n_cons,
+        colors: problem.colors().unwrap_or((0, 0)),
+        time: Timings {
+            setup,
+            coloring: problem.coloring_time_s(),
+            sparsity: problem.sparsity_time_s(),
+            solve: 0.0,
+            total: t_start.elapsed().as_secs_f64(),
+        },
+        solver: solver.to_string(),
+        deriv_mode: problem.deriv_mode(),
+        hessian: String::new(),
+        values: Vec::new(),
+        history: Vec::new(),
+        timeseries: Vec::new(),
+        sim_timeseries: Vec::new(),
+        timeseries_units: Vec::new(),
+        n_totals: 0,
+        totals_s: 0.0,
+        coloring_source,
+        coloring_warning,
+        coloring: problem.total_coloring().cloned(),
+    }
 }
 
 /// A built-in problem, runnable from the CLI, tests and benchmarks.

@@ -5,6 +5,7 @@
 //! color gives `w^T J`. The total Jacobian's sparsity is propagated structurally from the
 //! declared partials (reachability in the graph of `dR/du`), computed once per setup.
 
+use super::coloring_cache::{ColoringCache, ColoringSource};
 use super::jacobian::Assembler;
 use super::partials::linearize_comp;
 use crate::model::Model;
@@ -68,8 +69,14 @@ pub(crate) struct TotalJac {
     pub values: Vec<f64>,
     pub asm: Assembler,
     pub lu: LinearSolver,
-    /// Seconds spent on structure and coloring.
+    /// Seconds spent on the structure (the pattern of `dR/du` and the reachability).
+    pub sparsity_time_s: f64,
+    /// Seconds spent on the coloring (or on reading it from the cache).
     pub coloring_time_s: f64,
+    /// Where the coloring came from.
+    pub coloring_source: ColoringSource,
+    /// Why a coloring cache file was not used, if one was not.
+    pub coloring_warning: Option<String>,
     /// Linear solves in the last evaluation.
     pub n_solves: usize,
 }
@@ -121,10 +128,15 @@ impl TotalJac {
             }
         }
         let pattern = Pattern::new(of_u.len(), wrt_u.len(), entries).expect("in range");
-        let coloring = match coloring_mode(mode) {
+        let sparsity_time_s = t0.elapsed().as_secs_f64();
+        let t1 = Instant::now();
+        let m = coloring_mode(mode);
+        let cached = ColoringCache::get_or_compute(&pattern, m, || match m {
             Some(m) => Coloring::compute(&pattern, m),
             None => Coloring::best(&pattern),
-        };
+        });
+        let coloring_time_s = t1.elapsed().as_secs_f64();
+        let coloring = cached.coloring;
         let lu = LinearSolver::new(a);
         let values = vec![0.0; pattern.nnz()];
         TotalJac {
@@ -135,7 +147,10 @@ impl TotalJac {
             values,
             asm,
             lu,
-            coloring_time_s: t0.elapsed().as_secs_f64(),
+            sparsity_time_s,
+            coloring_time_s,
+            coloring_source: cached.source,
+            coloring_warning: cached.warning,
             n_solves: 0,
         }
     }

@@ -32,7 +32,9 @@ pub struct DriverResult {
     pub hessian: HessianSource,
     /// Seconds in setup (before this call).
     pub setup_s: f64,
-    /// Seconds in sparsity and coloring (part of setup).
+    /// Seconds computing the total-Jacobian sparsity (part of setup).
+    pub sparsity_s: f64,
+    /// Seconds in the coloring, or reading it from the cache (part of setup).
     pub coloring_s: f64,
     /// Seconds in the solve.
     pub solve_s: f64,
@@ -75,6 +77,7 @@ impl Problem {
         let (n_vars, n_cons) = self.nlp_size().ok_or(ModelError::NotSetUp)?;
         let colors = self.colors().unwrap_or((0, 0));
         let coloring_s = self.coloring_time_s();
+        let sparsity_s = self.sparsity_time_s();
         let hess_err = self
             .layout
             .as_ref()
@@ -120,6 +123,7 @@ impl Problem {
             colors,
             hessian,
             setup_s,
+            sparsity_s,
             coloring_s,
             solve_s,
             totals_s: layout.totals_time_s,

@@ -255,9 +255,30 @@ impl Problem {
         self.setup_time_s
     }
 
-    /// Seconds spent computing the total sparsity and coloring.
+    /// Seconds spent computing the total-Jacobian coloring (or reading it from the
+    /// [`crate::ColoringCache`]), after the sparsity.
     pub fn coloring_time_s(&self) -> f64 {
         self.layout.as_ref().map_or(0.0, |l| l.tj.coloring_time_s)
+    }
+
+    /// Seconds spent computing the total-Jacobian sparsity pattern (part of setup).
+    pub fn sparsity_time_s(&self) -> f64 {
+        self.layout.as_ref().map_or(0.0, |l| l.tj.sparsity_time_s)
+    }
+
+    /// The coloring of the total Jacobian (after setup); its
+    /// [`pattern`](crate::Coloring::pattern) is the total-Jacobian sparsity, rows the
+    /// objective then the constraint entries, columns the design-variable entries.
+    pub fn total_coloring(&self) -> Option<&crate::Coloring> {
+        self.layout.as_ref().map(|l| &l.tj.coloring)
+    }
+
+    /// Where the total-Jacobian coloring came from (computed or cached), and why a cache
+    /// file was not used when one was not (after setup).
+    pub fn coloring_source(&self) -> Option<(&crate::ColoringSource, Option<&str>)> {
+        self.layout
+            .as_ref()
+            .map(|l| (&l.tj.coloring_source, l.tj.coloring_warning.as_deref()))
     }
 
     /// The total Jacobian (rows: objective then constraint entries; columns: design

@@ -9,6 +9,7 @@
 //! - `substitution`: recovery orders that subtract already recovered nonzeros
 //! - `subst_search`: class elimination under substitution recovery
 //! - `recover`: recovery and validation
+//! - `restore`: a coloring rebuilt from its colors alone (cached colorings)
 
 mod bidirectional;
 mod greedy;
@@ -17,6 +18,7 @@ mod mode;
 mod ordering;
 mod partition;
 mod recover;
+mod restore;
 mod side_graph;
 mod subst_search;
 mod substitution;

@@ -95,10 +95,16 @@ impl Coloring {
     /// The total `n_fwd + n_rev` is never more than that of [`Coloring::forward`] or
     /// [`Coloring::reverse`]. [`Coloring::is_direct`] tells which recovery was kept.
     pub fn bidirectional(p: &Pattern) -> Coloring {
+        let (f, r) = (Coloring::forward(p), Coloring::reverse(p));
+        Coloring::bidirectional_given(p, &f, &r)
+    }
+
+    /// [`Coloring::bidirectional`] given the forward and reverse colorings of `p` (so that
+    /// [`Coloring::best`] computes each only once).
+    fn bidirectional_given(p: &Pattern, f: &Coloring, r: &Coloring) -> Coloring {
         let b = Coloring::bidirectional_substitution(p);
         // A one-sided coloring is also a bidirectional one (all forward, or all reverse);
         // keep it when the split search did worse.
-        let (f, r) = (Coloring::forward(p), Coloring::reverse(p));
         let best_one_sided = if r.n_total() < f.n_total() { r } else { f };
         match best_one_sided {
             c if c.n_total() < b.n_total() => Coloring::assemble(
@@ -178,20 +184,23 @@ impl Coloring {
     /// The colored mode (forward, reverse or bidirectional) with the fewest total solves;
     /// ties prefer forward, then reverse.
     pub fn best(p: &Pattern) -> Coloring {
-        let bi = Coloring::bidirectional(p);
+        // The one-sided colorings are computed once and shared with the bidirectional
+        // search (which starts from them); the choice is the same as comparing the three.
+        let (fwd, rev) = (Coloring::forward(p), Coloring::reverse(p));
+        let bi = Coloring::bidirectional_given(p, &fwd, &rev);
         let mut best_total = bi.n_total();
         let mut best = bi;
         // Allow a tie with the bidirectional result, but reverse must beat forward.
-        if let Some(fwd) = Coloring::one_sided(p, Side::Columns, best_total + 1) {
+        if fwd.n_total() <= best_total {
             best_total = fwd.n_total();
             best = fwd;
         }
-        let rev_limit = if best.mode == ColoringMode::Forward {
-            best_total
+        let rev_beats = if best.mode == ColoringMode::Forward {
+            rev.n_total() < best_total
         } else {
-            best_total + 1
+            rev.n_total() <= best_total
         };
-        if let Some(rev) = Coloring::one_sided(p, Side::Rows, rev_limit) {
+        if rev_beats {
             best = rev;
         }
         best
@@ -244,7 +253,7 @@ impl Coloring {
     }
 
     /// Builds the groups from the colors (no checks).
-    fn assemble(
+    pub(crate) fn assemble(
         mode: ColoringMode,
         pattern: Pattern,
         col_color: Vec<Option<usize>>,
