@@ -95,19 +95,32 @@ impl Coloring {
     /// The total `n_fwd + n_rev` is never more than that of [`Coloring::forward`] or
     /// [`Coloring::reverse`]. [`Coloring::is_direct`] tells which recovery was kept.
     pub fn bidirectional(p: &Pattern) -> Coloring {
-        let (f, r) = (Coloring::forward(p), Coloring::reverse(p));
-        Coloring::bidirectional_given(p, &f, &r)
+        let b = Coloring::bidirectional_substitution(p);
+        let limit = b.n_total();
+        let (f, r) = (
+            Coloring::one_sided_below(p, Side::Columns, limit),
+            Coloring::one_sided_below(p, Side::Rows, limit),
+        );
+        Coloring::bidirectional_given(p, b, f.as_ref(), r.as_ref())
     }
 
-    /// [`Coloring::bidirectional`] given the forward and reverse colorings of `p` (so that
-    /// [`Coloring::best`] computes each only once).
-    fn bidirectional_given(p: &Pattern, f: &Coloring, r: &Coloring) -> Coloring {
-        let b = Coloring::bidirectional_substitution(p);
-        // A one-sided coloring is also a bidirectional one (all forward, or all reverse);
-        // keep it when the split search did worse.
-        let best_one_sided = if r.n_total() < f.n_total() { r } else { f };
+    /// The bidirectional coloring given the split search's result `b` and those one-sided
+    /// colorings of `p` that might beat it: a one-sided coloring is also a bidirectional
+    /// one (all forward, or all reverse), kept when it needs fewer solves than `b`. The
+    /// one-sided searches are skipped when the clique bound (the densest row or column)
+    /// rules them out, as a dense row and a dense column do.
+    fn bidirectional_given(
+        p: &Pattern,
+        b: Coloring,
+        f: Option<&Coloring>,
+        r: Option<&Coloring>,
+    ) -> Coloring {
+        let best_one_sided = match (f, r) {
+            (Some(f), Some(r)) => Some(if r.n_total() < f.n_total() { r } else { f }),
+            (f, r) => f.or(r),
+        };
         match best_one_sided {
-            c if c.n_total() < b.n_total() => Coloring::assemble(
+            Some(c) if c.n_total() < b.n_total() => Coloring::assemble(
                 ColoringMode::Bidirectional,
                 p.clone(),
                 c.col_color.clone(),
@@ -184,23 +197,27 @@ impl Coloring {
     /// The colored mode (forward, reverse or bidirectional) with the fewest total solves;
     /// ties prefer forward, then reverse.
     pub fn best(p: &Pattern) -> Coloring {
-        // The one-sided colorings are computed once and shared with the bidirectional
-        // search (which starts from them); the choice is the same as comparing the three.
-        let (fwd, rev) = (Coloring::forward(p), Coloring::reverse(p));
-        let bi = Coloring::bidirectional_given(p, &fwd, &rev);
+        // The one-sided colorings are searched once, only when their clique bound does not
+        // exceed the split search's count (none that needs more can be chosen), and shared
+        // with the bidirectional choice.
+        let b = Coloring::bidirectional_substitution(p);
+        let limit = b.n_total() + 1;
+        let fwd = Coloring::one_sided_below(p, Side::Columns, limit);
+        let rev = Coloring::one_sided_below(p, Side::Rows, limit);
+        let bi = Coloring::bidirectional_given(p, b, fwd.as_ref(), rev.as_ref());
         let mut best_total = bi.n_total();
         let mut best = bi;
         // Allow a tie with the bidirectional result, but reverse must beat forward.
-        if fwd.n_total() <= best_total {
+        if let Some(fwd) = fwd.filter(|f| f.n_total() <= best_total) {
             best_total = fwd.n_total();
             best = fwd;
         }
-        let rev_beats = if best.mode == ColoringMode::Forward {
-            rev.n_total() < best_total
+        let rev_limit = if best.mode == ColoringMode::Forward {
+            best_total
         } else {
-            rev.n_total() <= best_total
+            best_total + 1
         };
-        if rev_beats {
+        if let Some(rev) = rev.filter(|r| r.n_total() < rev_limit) {
             best = rev;
         }
         best
@@ -228,6 +245,20 @@ impl Coloring {
         let c = Coloring::assemble(mode, pattern, col_colors, row_colors, fwd_entry);
         c.validate()?;
         Ok(c)
+    }
+
+    /// The forward (reverse) coloring if it needs fewer than `limit` colors; `None` at once
+    /// when the densest row (column) already needs `limit` or more. Otherwise the coloring
+    /// is the unbounded one (polishing can bring a greedy count above `limit` below it).
+    fn one_sided_below(p: &Pattern, side: Side, limit: usize) -> Option<Coloring> {
+        let counts = match side {
+            Side::Columns => p.row_counts(),
+            Side::Rows => p.col_counts(),
+        };
+        if counts.into_iter().max().unwrap_or(0) >= limit {
+            return None;
+        }
+        Coloring::one_sided(p, side, usize::MAX).filter(|c| c.n_total() < limit)
     }
 
     /// The forward or reverse coloring if it needs fewer than `limit` colors.
