@@ -284,3 +284,51 @@ fn load(path: &Path, p: &Pattern, requested: Option<ColoringMode>) -> Result<Col
     let rows = colors_from(field("row_colors")?, "row_colors")?;
     Coloring::from_colors(mode, p.clone(), cols, rows).map_err(|e| e.to_string())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A pattern no other test colors (a tridiagonal of an unusual size).
+    fn pattern() -> Pattern {
+        let n: usize = 1013;
+        let e = (0..n).flat_map(|i| [(i, i), (i, i.saturating_sub(1)), (i, (i + 1).min(n - 1))]);
+        Pattern::new(n, n, e).unwrap()
+    }
+
+    #[test]
+    fn a_second_lookup_reuses_the_coloring_and_a_file_is_validated() {
+        let p = pattern();
+        let mode = Some(ColoringMode::Forward);
+        let first = ColoringCache::get_or_compute(&p, mode, || Coloring::forward(&p));
+        let mut called = false;
+        let second = ColoringCache::get_or_compute(&p, mode, || {
+            called = true;
+            Coloring::forward(&p)
+        });
+        if state().enabled {
+            assert!(!called);
+            assert_eq!(second.source, ColoringSource::Memory);
+        }
+        assert_eq!(second.coloring.n_fwd(), first.coloring.n_fwd());
+        assert_eq!(first.coloring.n_fwd(), 3);
+
+        // The file format round-trips, and a file for another pattern is refused.
+        let dir = std::env::temp_dir().join(format!("dymos-cache-unit-{}", std::process::id()));
+        let path = dir.join(ColoringCache::file_name(ColoringCache::key(&p, mode)));
+        save(&path, &first.coloring, mode).unwrap();
+        let back = load(&path, &p, mode).unwrap();
+        assert_eq!(back.col_colors(), first.coloring.col_colors());
+        // Same shape and nonzero count, one nonzero moved.
+        let moved = p.entries().map(|e| if e == (0, 0) { (0, 5) } else { e });
+        let other = Pattern::new(1013, 1013, moved).unwrap();
+        assert_eq!(other.nnz(), p.nnz());
+        let why = load(&path, &other, mode).unwrap_err();
+        assert!(why.contains("another sparsity"), "{why}");
+        let diagonal = Pattern::new(1013, 1013, (0..1013).map(|i| (i, i))).unwrap();
+        let why = load(&path, &diagonal, mode).unwrap_err();
+        assert!(why.contains("nonzeros"), "{why}");
+        assert!(load(&path, &p, None).unwrap_err().contains("mode"));
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
