@@ -21,9 +21,11 @@
 mod draw;
 mod figure;
 mod history;
+mod sparsity;
 
 pub use figure::{ColumnLimits, Figure, LimitLine, Trace, add_limits, add_simulation, figures};
 pub use history::{HistorySeries, history_svg};
+pub use sparsity::{Recovered, SparsityPicture, group_color, write_sparsity};
 
 use std::path::{Path, PathBuf};
 
