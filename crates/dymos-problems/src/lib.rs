@@ -14,6 +14,7 @@
 //! | `cannonball-matrix` | t_f = 2.03873598 s | known-answers.md (Dymos' matrix-state test) |
 //! | `length-constrained-brachistochrone` | t_f = 1.8768 s, S = 11.4 m | known-answers.md (paper Example 3) |
 //! | `min-time-climb` | t_f = 318-327 s (paper about 321 s) | paper III.A, known-answers.md |
+//! | `hyper-sensitive` | J = 1.67309, u(0) = -0.62132, u(10) = 2.41421 (with `--refine`) | closed form (x'' = 2x) |
 
 pub mod brachistochrone;
 pub mod brachistochrone_vector;
@@ -21,6 +22,7 @@ pub mod cannonball;
 pub mod compare;
 pub mod double_integrator;
 pub mod hs071;
+pub mod hyper_sensitive;
 pub mod length_constrained;
 pub mod min_time_climb;
 pub mod paraboloid;
@@ -47,6 +49,7 @@ pub fn all() -> Vec<&'static dyn BuiltinProblem> {
         &cannonball::CannonballProblem,
         &cannonball::MatrixCannonballProblem,
         &min_time_climb::MinTimeClimbProblem,
+        &hyper_sensitive::HyperSensitiveProblem,
     ]
 }
 

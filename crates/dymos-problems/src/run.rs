@@ -52,6 +52,11 @@ pub struct RunOptions {
     /// After an optimal-control solve, simulate the trajectory explicitly and report the
     /// worst state mismatch as `values.sim_max_err` (and the simulated states).
     pub simulate: bool,
+    /// Refine the grid of an optimal-control problem (see [`dymos::refine`]): solve,
+    /// estimate the segment errors, re-transcribe and re-solve until the tolerance is met
+    /// or a limit is hit; reported as `values.refine_max_err`, `values.refine_passes` and
+    /// [`RunSummary::refine`].
+    pub refine: Option<dymos::refine::RefineOptions>,
 }
 
 impl Default for RunOptions {
@@ -63,6 +68,7 @@ impl Default for RunOptions {
             extra: BTreeMap::new(),
             simulate: false,
             on_iteration: None,
+            refine: None,
         }
     }
 }
@@ -135,6 +141,9 @@ pub struct RunSummary {
     pub n_totals: usize,
     /// Seconds in total derivatives.
     pub totals_s: f64,
+    /// The grid refinement's passes and outcome, when the run refined (the rest of the
+    /// summary is the kept pass's).
+    pub refine: Option<dymos::refine::RefineReport>,
 }
 
 /// Errors of the problems crate: bad options or a model error.
@@ -193,8 +202,21 @@ pub fn solve_oc(
     values: impl Fn(&dymos::OptimalControlProblem) -> Result<Vec<(String, f64)>, dymos::DymosError>,
 ) -> Result<RunSummary, ProblemError> {
     let tuned = transcription_settings(opts);
-    let mut s = drive(name, oc.problem_mut(), &tuned, t_start)?;
+    let mut s = match &opts.refine {
+        None => drive(name, oc.problem_mut(), &tuned, t_start)?,
+        Some(ro) => refine_oc(name, &mut oc, &tuned, ro, t_start)?,
+    };
+    let mut refined = Vec::new();
+    if let Some(r) = &s.refine {
+        let kept = r
+            .passes
+            .get(r.best_pass)
+            .map_or(f64::INFINITY, |p| p.max_error);
+        refined.push(("refine_max_err".to_string(), kept));
+        refined.push(("refine_passes".to_string(), r.passes.len() as f64));
+    }
     s.values = values(&oc).map_err(|e| ProblemError::Dymos(e.to_string()))?;
+    s.values.extend(refined);
     s.timeseries = oc
         .timeseries_table()
         .map_err(|e| ProblemError::Dymos(e.to_string()))?;
@@ -226,6 +248,56 @@ pub fn solve_oc(
         .into_iter()
         .map(|(_, u)| u)
         .collect();
+    Ok(s)
+}
+
+/// Refine `oc` (the refinement hook of [`solve_oc`]): every pass is driven like a plain
+/// solve; the summary is the kept pass's, with the report attached.
+fn refine_oc(
+    name: &str,
+    oc: &mut dymos::OptimalControlProblem,
+    opts: &RunOptions,
+    ro: &dymos::refine::RefineOptions,
+    t_start: Instant,
+) -> Result<RunSummary, ProblemError> {
+    let mut sums: Vec<RunSummary> = Vec::new();
+    let mut failure: Option<ProblemError> = None;
+    let report = dymos::refine::refine(
+        oc,
+        |p| match drive(name, p.problem_mut(), opts, t_start) {
+            Ok(s) => {
+                let info = dymos::refine::SolveInfo {
+                    success: s.status.is_success(),
+                    iterations: s.iterations,
+                    status: s.status.as_str().to_string(),
+                };
+                sums.push(s);
+                Ok(info)
+            }
+            Err(e) => {
+                let msg = e.to_string();
+                failure = Some(e);
+                Err(dymos::DymosError::Phase {
+                    phase: "(refinement)".into(),
+                    variable: "solve".into(),
+                    reason: msg,
+                })
+            }
+        },
+        ro,
+    );
+    let report = match (report, failure) {
+        (Ok(r), _) => r,
+        (Err(_), Some(e)) => return Err(e),
+        (Err(e), None) => return Err(ProblemError::Dymos(e.to_string())),
+    };
+    let k = report.best_pass.min(sums.len().saturating_sub(1));
+    let mut s = sums
+        .into_iter()
+        .nth(k)
+        .ok_or_else(|| ProblemError::Dymos("the refinement ran no solve".into()))?;
+    s.time.total = t_start.elapsed().as_secs_f64();
+    s.refine = Some(report);
     Ok(s)
 }
 
@@ -296,6 +368,7 @@ fn drive(
         history: r.solution.history.clone(),
         n_totals: r.n_totals,
         totals_s: r.totals_s,
+        refine: None,
     })
 }
 

@@ -7,6 +7,7 @@ use crate::problem::OptimalControlProblem;
 use crate::trajectory::{Trajectory, TranscribedPhase, add_trajectory_systems};
 use dymos_model::{Constraint, DerivMode, DesignVar, Group, Objective, Problem};
 
+#[derive(Clone)]
 enum Conn {
     Plain(String, String, Option<Vec<usize>>),
     Timeseries {
@@ -121,8 +122,27 @@ impl ProblemBuilder {
         self
     }
 
+    /// A copy of the builder, when it holds no systems (groups cannot be copied): what
+    /// grid refinement re-transcribes from.
+    pub(crate) fn try_clone(&self) -> Option<ProblemBuilder> {
+        self.systems.is_empty().then(|| ProblemBuilder {
+            traj: self.traj.clone(),
+            systems: Vec::new(),
+            conns: self.conns.clone(),
+            dvs: self.dvs.clone(),
+            cons: self.cons.clone(),
+            objective: self.objective.clone(),
+        })
+    }
+
+    /// The trajectory being built.
+    pub(crate) fn trajectory_mut(&mut self) -> &mut Trajectory {
+        &mut self.traj
+    }
+
     /// Transcribe the phases, assemble the model and set it up.
     pub fn build(mut self, mode: DerivMode) -> Result<OptimalControlProblem, DymosError> {
+        let source = self.try_clone();
         if self.traj.phases.is_empty() {
             return Err(DymosError::UnknownPhase(
                 "(the trajectory has no phases; add one with Trajectory::add_phase)".into(),
@@ -210,11 +230,13 @@ impl ProblemBuilder {
                 ),
             });
         }
-        Ok(OptimalControlProblem::from_parts(
+        let mut oc = OptimalControlProblem::from_parts(
             problem,
             layouts,
             std::mem::take(&mut self.traj.phases),
-        ))
+        );
+        oc.set_source(source);
+        Ok(oc)
     }
 
     fn connect_one(

@@ -34,6 +34,7 @@ mod ode;
 mod ode_system;
 mod phase;
 mod problem;
+pub mod refine;
 pub mod simulate;
 mod trajectory;
 mod transcription;

@@ -39,7 +39,7 @@ impl OdeSignature {
 }
 
 /// An ODE as a phase uses it. Implemented for every [`Ode`] and for [`OdeModel`].
-pub trait OdeSystem: Send + Sync + 'static {
+pub trait OdeSystem: Clone + Send + Sync + 'static {
     /// The per-node inputs and outputs.
     fn ode_signature(&self) -> OdeSignature;
     /// Add the ODE evaluated at `n` nodes to `g` as the subsystem `name`; its inputs and

@@ -12,6 +12,9 @@ pub struct OptimalControlProblem {
     problem: Problem,
     layouts: Vec<PhaseLayout>,
     phases: Vec<Box<dyn AnyPhase>>,
+    /// What the problem was built from, to re-transcribe on new grids (`None` when it holds
+    /// systems beside the trajectory).
+    source: Option<crate::builder::ProblemBuilder>,
 }
 
 impl OptimalControlProblem {
@@ -30,7 +33,24 @@ impl OptimalControlProblem {
             problem,
             layouts,
             phases,
+            source: None,
         }
+    }
+
+    pub(crate) fn set_source(&mut self, source: Option<crate::builder::ProblemBuilder>) {
+        self.source = source;
+    }
+
+    pub(crate) fn source(&self) -> Option<&crate::builder::ProblemBuilder> {
+        self.source.as_ref()
+    }
+
+    pub(crate) fn layouts(&self) -> &[PhaseLayout] {
+        &self.layouts
+    }
+
+    pub(crate) fn phases(&self) -> &[Box<dyn AnyPhase>] {
+        &self.phases
     }
 
     /// Integrate every phase's ODE explicitly from its solved initial states, with its

@@ -20,6 +20,12 @@ pub trait AnyPhase {
     fn sim_model(&self) -> Result<crate::simulate::SimModel, DymosError>;
     #[doc(hidden)]
     fn connect_initial(&mut self, var: &str) -> Result<(), String>;
+    #[doc(hidden)]
+    fn clone_phase(&self) -> Box<dyn AnyPhase>;
+    #[doc(hidden)]
+    fn grid_spec(&self) -> &crate::grid::GridSpec;
+    #[doc(hidden)]
+    fn set_grid_spec(&mut self, grid: crate::grid::GridSpec);
 }
 
 /// A transcribed phase (opaque).
@@ -40,6 +46,15 @@ impl<O: OdeSystem> AnyPhase for Phase<O> {
     }
     fn sim_model(&self) -> Result<crate::simulate::SimModel, DymosError> {
         Phase::sim_model(self)
+    }
+    fn clone_phase(&self) -> Box<dyn AnyPhase> {
+        Box::new(self.clone())
+    }
+    fn grid_spec(&self) -> &crate::grid::GridSpec {
+        &self.grid
+    }
+    fn set_grid_spec(&mut self, grid: crate::grid::GridSpec) {
+        self.grid = grid;
     }
     fn connect_initial(&mut self, var: &str) -> Result<(), String> {
         if var == "time" {
@@ -119,6 +134,7 @@ impl LinkageConstraint {
 }
 
 /// A parameter of the trajectory, fanned out to every phase that uses it.
+#[derive(Clone)]
 pub(crate) struct TrajParameter {
     pub name: String,
     pub opts: ParameterOptions,
@@ -134,6 +150,20 @@ pub struct Trajectory {
     /// `(phase_a, phase_b, var)` carried by connection (the end of `a` is the start of `b`).
     pub(crate) connected: Vec<(String, String, String)>,
     pub(crate) params: Vec<TrajParameter>,
+}
+
+impl Clone for Trajectory {
+    /// A copy with every phase's definition (its ODE, grid, variables and constraints),
+    /// linkages and parameters: what re-transcription on a new grid starts from.
+    fn clone(&self) -> Self {
+        Trajectory {
+            phases: self.phases.iter().map(|p| p.clone_phase()).collect(),
+            linkages: self.linkages.clone(),
+            links: self.links.clone(),
+            connected: self.connected.clone(),
+            params: self.params.clone(),
+        }
+    }
 }
 
 impl Trajectory {

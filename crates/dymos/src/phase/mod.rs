@@ -41,6 +41,7 @@ pub(crate) struct BoundaryCon {
 /// p.add_control("u", ControlOptions::new().bounds(-1.0, 1.0));
 /// p.add_objective("x", Loc::Final, -1.0);
 /// ```
+#[derive(Clone)]
 pub struct Phase<O: OdeSystem> {
     pub(crate) name: String,
     pub(crate) ode: O,
@@ -144,6 +145,15 @@ impl<O: OdeSystem> Phase<O> {
     /// The phase's name.
     pub fn name(&self) -> &str {
         &self.name
+    }
+    /// The phase's grid.
+    pub fn grid(&self) -> &GridSpec {
+        &self.grid
+    }
+    /// Replace the phase's grid (takes effect at the next transcription).
+    pub fn set_grid(&mut self, grid: GridSpec) -> &mut Self {
+        self.grid = grid;
+        self
     }
 
     /// Take a trajectory parameter: connect the phase's parameter of that name, or declare

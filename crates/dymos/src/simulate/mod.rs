@@ -99,12 +99,13 @@ pub(crate) struct PhaseData {
     pub states: Vec<Vec<f64>>,
 }
 
-/// The right-hand side within one segment.
-struct SegmentRhs<'a> {
-    model: &'a RefCell<SimModel>,
-    data: &'a PhaseData,
-    seg: std::ops::Range<usize>,
-    failure: &'a RefCell<Option<String>>,
+/// The right-hand side within one segment (also what grid refinement's error estimate
+/// evaluates).
+pub(crate) struct SegmentRhs<'a> {
+    pub(crate) model: &'a RefCell<SimModel>,
+    pub(crate) data: &'a PhaseData,
+    pub(crate) seg: std::ops::Range<usize>,
+    pub(crate) failure: &'a RefCell<Option<String>>,
 }
 
 impl SegmentRhs<'_> {
@@ -142,7 +143,7 @@ impl SegmentRhs<'_> {
         Ok(out)
     }
 
-    fn eval(&self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
+    pub(crate) fn eval(&self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
         let mut m = self.model.borrow_mut();
         for k in 0..m.inputs.len() {
             let (name, size, src) = m.inputs[k].clone();
