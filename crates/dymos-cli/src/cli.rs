@@ -26,6 +26,8 @@ pub struct Cli {
 }
 
 /// The subcommands.
+// Parsed once per process: the size of `RunArgs` does not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// List the built-in problems, with their options.
@@ -91,6 +93,40 @@ pub struct RunArgs {
     /// state mismatch as `sim_max_err`; the simulated states go to `simulation.csv`.
     #[arg(long)]
     pub simulate: bool,
+
+    /// Refine the grid (optimal-control problems): solve, estimate each segment's error,
+    /// re-transcribe where it exceeds the tolerance, warm-start and re-solve; prints the
+    /// table of passes and reports `refine_max_err` and `refine_passes`.
+    #[arg(long)]
+    pub refine: bool,
+
+    /// The refinement's tolerance on the relative segment error.
+    #[arg(
+        long = "refine-tol",
+        value_name = "TOL",
+        default_value_t = 1e-6,
+        requires = "refine"
+    )]
+    pub refine_tol: f64,
+
+    /// The refinement strategy: hp (Liu-Hager-Rao, also merges and lowers), ph or h (split
+    /// where the order would pass the maximum), p (orders only).
+    #[arg(
+        long = "refine-method",
+        value_name = "METHOD",
+        default_value = "hp",
+        requires = "refine"
+    )]
+    pub refine_method: String,
+
+    /// The largest number of refinement passes after the first solve.
+    #[arg(
+        long = "refine-max-passes",
+        value_name = "N",
+        default_value_t = 10,
+        requires = "refine"
+    )]
+    pub refine_max_passes: usize,
 
     /// Solve once per derivative mode and print the paper's Table 2 (colors, times, largest
     /// difference between the modes' Jacobians).

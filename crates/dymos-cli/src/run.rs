@@ -87,6 +87,7 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
         on_iteration: (!args.quiet && !args.verbose && !args.compare_derivatives)
             .then(|| live_log(out, lines.clone())),
         simulate: args.simulate,
+        refine: refine_options(&args)?,
     };
     if args.compare_derivatives {
         return compare(problem, &opts, &out);
@@ -109,6 +110,9 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
             out.write("\n");
         }
         output::print_table(&out, &summary, args.verbose);
+        if let Some(r) = &summary.refine {
+            out.write(&format!("\ngrid refinement\n{}", r.table()));
+        }
     }
     if !args.no_files && !summary.timeseries.is_empty() {
         let dir = args
@@ -161,6 +165,29 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
     } else {
         Outcome::NotConverged
     })
+}
+
+/// The `--refine` options (`None` without `--refine`).
+fn refine_options(args: &RunArgs) -> Result<Option<dymos::refine::RefineOptions>> {
+    if !args.refine {
+        return Ok(None);
+    }
+    if !(args.refine_tol.is_finite() && args.refine_tol > 0.0) {
+        bail!(
+            "--refine-tol must be a positive number, got {}",
+            args.refine_tol
+        );
+    }
+    let method = args
+        .refine_method
+        .parse()
+        .map_err(|e: String| anyhow::anyhow!("--refine-method: {e}"))?;
+    Ok(Some(dymos::refine::RefineOptions {
+        tol: args.refine_tol,
+        method,
+        max_passes: args.refine_max_passes,
+        ..Default::default()
+    }))
 }
 
 /// `--compare-derivatives`: one solve per mode, as a table.

@@ -291,3 +291,30 @@ fn brachistochrone_takes_generic_problem_options() {
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(stderr(&o).contains("segments"), "{}", stderr(&o));
 }
+
+#[test]
+fn refine_meets_the_tolerance_on_hyper_sensitive_and_brachistochrone() {
+    // The published optimum (the closed form of x'' = 2x; tests/refine.rs of
+    // dymos-problems derives it).
+    let v = run_json(&["hyper-sensitive", "--refine", "--no-files"]);
+    assert!((objective(&v) - 1.67309).abs() < 1e-4, "{v}");
+    assert!(v["values"]["refine_max_err"].as_f64().unwrap() <= 1e-6, "{v}");
+    assert!(v["values"]["refine_passes"].as_f64().unwrap() >= 2.0, "{v}");
+    let v = run_json(&[
+        "brachistochrone",
+        "--refine",
+        "--refine-tol",
+        "1e-5",
+        "--refine-method",
+        "ph",
+        "--no-files",
+    ]);
+    assert!((objective(&v) - 1.8016).abs() < 1e-3, "{v}");
+    assert!(v["values"]["refine_max_err"].as_f64().unwrap() <= 1e-5, "{v}");
+    // The human output has the table of passes.
+    let o = dymos(&["run", "hyper-sensitive", "--refine", "--no-files"]);
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(out.contains("grid refinement") && out.contains("Converged"), "{out}");
+    let o = dymos(&["run", "hyper-sensitive", "--refine", "--refine-method", "x"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+}
