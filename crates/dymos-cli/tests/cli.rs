@@ -298,7 +298,10 @@ fn refine_meets_the_tolerance_on_hyper_sensitive_and_brachistochrone() {
     // dymos-problems derives it).
     let v = run_json(&["hyper-sensitive", "--refine", "--no-files"]);
     assert!((objective(&v) - 1.67309).abs() < 1e-4, "{v}");
-    assert!(v["values"]["refine_max_err"].as_f64().unwrap() <= 1e-6, "{v}");
+    assert!(
+        v["values"]["refine_max_err"].as_f64().unwrap() <= 1e-6,
+        "{v}"
+    );
     assert!(v["values"]["refine_passes"].as_f64().unwrap() >= 2.0, "{v}");
     let v = run_json(&[
         "brachistochrone",
@@ -310,11 +313,17 @@ fn refine_meets_the_tolerance_on_hyper_sensitive_and_brachistochrone() {
         "--no-files",
     ]);
     assert!((objective(&v) - 1.8016).abs() < 1e-3, "{v}");
-    assert!(v["values"]["refine_max_err"].as_f64().unwrap() <= 1e-5, "{v}");
+    assert!(
+        v["values"]["refine_max_err"].as_f64().unwrap() <= 1e-5,
+        "{v}"
+    );
     // The human output has the table of passes.
     let o = dymos(&["run", "hyper-sensitive", "--refine", "--no-files"]);
     let out = String::from_utf8_lossy(&o.stdout);
-    assert!(out.contains("grid refinement") && out.contains("Converged"), "{out}");
+    assert!(
+        out.contains("grid refinement") && out.contains("Converged"),
+        "{out}"
+    );
     let o = dymos(&["run", "hyper-sensitive", "--refine", "--refine-method", "x"]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
 }

@@ -224,3 +224,26 @@ fn a_problem_with_systems_beside_the_trajectory_cannot_be_regridded() {
     .unwrap_err();
     assert!(err.to_string().contains("add_system"), "{err}");
 }
+
+#[test]
+fn gauss_lobatto_brachistochrone_is_regridded_and_warm_started() {
+    let opts = RefineOptions {
+        tol: 1e-5,
+        method: "ph".parse().unwrap(),
+        ..RefineOptions::default()
+    };
+    let s = run(
+        "brachistochrone",
+        Some(opts),
+        &[("transcription", "gauss-lobatto"), ("segments", "4")],
+    );
+    let r = s.refine.as_ref().unwrap();
+    println!("{}", r.table());
+    assert_eq!(r.status, RefineStatus::Converged, "{}", r.table());
+    assert!(r.passes.len() >= 2, "{}", r.table());
+    assert!(
+        (value(&s, "t_f") - 1.8016).abs() < 1e-3,
+        "t_f = {}",
+        value(&s, "t_f")
+    );
+}
