@@ -15,6 +15,7 @@
 //! | `length-constrained-brachistochrone` | t_f = 1.8768 s, S = 11.4 m | known-answers.md (paper Example 3) |
 //! | `min-time-climb` | t_f = 318-327 s (paper about 321 s) | paper III.A, known-answers.md |
 //! | `energy-climb` | t_f within 2% of 278.6 s | paper III.B (energy-state approximation) |
+//! | `hyper-sensitive` | J = 1.67309, u(0) = -0.62132, u(10) = 2.41421 (with `--refine`) | closed form (x'' = 2x) |
 
 pub mod active;
 pub mod brachistochrone;
@@ -24,6 +25,7 @@ pub mod compare;
 pub mod double_integrator;
 pub mod energy_climb;
 pub mod hs071;
+pub mod hyper_sensitive;
 pub mod length_constrained;
 pub mod min_time_climb;
 pub mod paraboloid;
@@ -51,6 +53,7 @@ pub fn all() -> Vec<&'static dyn BuiltinProblem> {
         &cannonball::MatrixCannonballProblem,
         &min_time_climb::MinTimeClimbProblem,
         &energy_climb::EnergyClimbProblem,
+        &hyper_sensitive::HyperSensitiveProblem,
     ]
 }
 

@@ -96,6 +96,11 @@ pub struct RunOptions {
     /// summary then has status `user_stop`, no iterations, and the total-Jacobian
     /// coloring in [`RunSummary::coloring`] (what `dymos coloring` shows).
     pub setup_only: bool,
+    /// Refine the grid of an optimal-control problem (see [`dymos::refine`]): solve,
+    /// estimate the segment errors, re-transcribe and re-solve until the tolerance is met
+    /// or a limit is hit; reported as `values.refine_max_err`, `values.refine_passes` and
+    /// [`RunSummary::refine`].
+    pub refine: Option<dymos::refine::RefineOptions>,
 }
 
 impl Default for RunOptions {
@@ -109,6 +114,7 @@ impl Default for RunOptions {
             on_iteration: None,
             on_setup: None,
             setup_only: false,
+            refine: None,
         }
     }
 }
@@ -197,6 +203,9 @@ pub struct RunSummary {
     /// The total-Jacobian coloring (with its pattern), filled by a
     /// [`RunOptions::setup_only`] run.
     pub coloring: Option<dymos_model::Coloring>,
+    /// The grid refinement's passes and outcome, when the run refined (the rest of the
+    /// summary is the kept pass's).
+    pub refine: Option<dymos::refine::RefineReport>,
 }
 
 /// Errors of the problems crate: bad options or a model error.
@@ -258,11 +267,24 @@ pub fn solve_oc(
     values: impl Fn(&dymos::OptimalControlProblem) -> Result<Vec<(String, f64)>, dymos::DymosError>,
 ) -> Result<RunSummary, ProblemError> {
     let tuned = transcription_settings(opts);
-    let mut s = drive(name, oc.problem_mut(), &tuned, t_start)?;
     if opts.setup_only {
-        return Ok(s);
+        return drive(name, oc.problem_mut(), &tuned, t_start);
+    }
+    let mut s = match &opts.refine {
+        None => drive(name, oc.problem_mut(), &tuned, t_start)?,
+        Some(ro) => refine_oc(name, &mut oc, &tuned, ro, t_start)?,
+    };
+    let mut refined = Vec::new();
+    if let Some(r) = &s.refine {
+        let kept = r
+            .passes
+            .get(r.best_pass)
+            .map_or(f64::INFINITY, |p| p.max_error);
+        refined.push(("refine_max_err".to_string(), kept));
+        refined.push(("refine_passes".to_string(), r.passes.len() as f64));
     }
     s.values = values(&oc).map_err(|e| ProblemError::Dymos(e.to_string()))?;
+    s.values.extend(refined);
     s.timeseries = oc
         .timeseries_table()
         .map_err(|e| ProblemError::Dymos(e.to_string()))?;
@@ -309,6 +331,56 @@ pub fn solve_oc(
             }));
         s.timeseries.extend(costates);
     }
+    Ok(s)
+}
+
+/// Refine `oc` (the refinement hook of [`solve_oc`]): every pass is driven like a plain
+/// solve; the summary is the kept pass's, with the report attached.
+fn refine_oc(
+    name: &str,
+    oc: &mut dymos::OptimalControlProblem,
+    opts: &RunOptions,
+    ro: &dymos::refine::RefineOptions,
+    t_start: Instant,
+) -> Result<RunSummary, ProblemError> {
+    let mut sums: Vec<RunSummary> = Vec::new();
+    let mut failure: Option<ProblemError> = None;
+    let report = dymos::refine::refine(
+        oc,
+        |p| match drive(name, p.problem_mut(), opts, t_start) {
+            Ok(s) => {
+                let info = dymos::refine::SolveInfo {
+                    success: s.status.is_success(),
+                    iterations: s.iterations,
+                    status: s.status.as_str().to_string(),
+                };
+                sums.push(s);
+                Ok(info)
+            }
+            Err(e) => {
+                let msg = e.to_string();
+                failure = Some(e);
+                Err(dymos::DymosError::Phase {
+                    phase: "(refinement)".into(),
+                    variable: "solve".into(),
+                    reason: msg,
+                })
+            }
+        },
+        ro,
+    );
+    let report = match (report, failure) {
+        (Ok(r), _) => r,
+        (Err(_), Some(e)) => return Err(e),
+        (Err(e), None) => return Err(ProblemError::Dymos(e.to_string())),
+    };
+    let k = report.best_pass.min(sums.len().saturating_sub(1));
+    let mut s = sums
+        .into_iter()
+        .nth(k)
+        .ok_or_else(|| ProblemError::Dymos("the refinement ran no solve".into()))?;
+    s.time.total = t_start.elapsed().as_secs_f64();
+    s.refine = Some(report);
     Ok(s)
 }
 
@@ -412,6 +484,7 @@ fn drive(
         coloring_source: source,
         coloring_warning: warning,
         coloring: None,
+        refine: None,
     })
 }
 
@@ -457,6 +530,7 @@ fn setup_summary(
         timeseries_limits: Vec::new(),
         phases: Vec::new(),
         active_constraints: Vec::new(),
+        refine: None,
     }
 }
 

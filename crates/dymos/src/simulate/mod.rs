@@ -118,13 +118,14 @@ pub(crate) struct PhaseData {
     pub states: Vec<Vec<f64>>,
 }
 
-/// The right-hand side within one segment.
-struct SegmentRhs<'a> {
-    model: &'a RefCell<SimModel>,
-    data: &'a PhaseData,
-    seg: std::ops::Range<usize>,
-    failure: &'a RefCell<Option<String>>,
-    evaluations: &'a std::cell::Cell<usize>,
+/// The right-hand side within one segment (also what grid refinement's error estimate
+/// evaluates).
+pub(crate) struct SegmentRhs<'a> {
+    pub(crate) model: &'a RefCell<SimModel>,
+    pub(crate) data: &'a PhaseData,
+    pub(crate) seg: std::ops::Range<usize>,
+    pub(crate) failure: &'a RefCell<Option<String>>,
+    pub(crate) evaluations: &'a std::cell::Cell<usize>,
 }
 
 impl SegmentRhs<'_> {
@@ -162,7 +163,7 @@ impl SegmentRhs<'_> {
         Ok(out)
     }
 
-    fn eval(&self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
+    pub(crate) fn eval(&self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
         self.evaluations.set(self.evaluations.get() + 1);
         let mut m = self.model.borrow_mut();
         for k in 0..m.inputs.len() {
