@@ -43,8 +43,8 @@ pub use dymos_nlp::EvalError;
 pub use error::ModelError;
 pub use graph::{Group, System};
 pub use problem::{
-    Constraint, DesignVar, DriverResult, HessianCheck, HessianSource, Objective, PartialsCheck,
-    PartialsRow, Problem, Scaling, SparseTotals, TotalsCheck,
+    Constraint, DesignVar, DriverResult, HessianCheck, HessianSource, Iterate, Objective,
+    ObserverFn, PartialsCheck, PartialsRow, Problem, Scaling, SparseTotals, TotalsCheck,
 };
 pub use solvers::{NewtonOptions, NlbgsOptions, NonlinearSolver};
 pub use vars::{Shape, VarSpec};

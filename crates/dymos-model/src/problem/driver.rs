@@ -15,6 +15,26 @@ pub enum HessianSource {
     LimitedMemory(String),
 }
 
+/// The current iterate, in model units, handed to a [`Problem::run_driver_observed`]
+/// callback at every solver iteration.
+#[derive(Debug, Clone, Copy)]
+pub struct Iterate<'a> {
+    /// The design variables (unscaled, in NLP order; see [`Problem::nlp_names`]).
+    pub x: &'a [f64],
+    /// The constraint values (unscaled, in NLP order).
+    pub g: &'a [f64],
+    /// Whether the model has been run at a solver point yet (`false` only before the
+    /// first evaluation, when `x` is the initial guess and `g` not computed).
+    pub evaluated: bool,
+    /// The name and flat index of each entry of `x` (as [`Problem::nlp_names`]).
+    pub x_names: &'a [(String, usize)],
+    /// The name and flat index of each entry of `g`.
+    pub g_names: &'a [(String, usize)],
+}
+
+/// A callback that sees each iteration's statistics and iterate; `false` stops the solve.
+pub type ObserverFn<'a> = dyn FnMut(&IterationStats, &Iterate<'_>) -> bool + 'a;
+
 /// The outcome of [`Problem::run_driver`]: the solver's solution plus the model's figures.
 #[derive(Debug, Clone)]
 pub struct DriverResult {
@@ -70,6 +90,24 @@ impl Problem {
         solver: &dyn NlpSolver,
         settings: &NlpSettings,
         callback: Option<&mut dyn FnMut(&IterationStats) -> bool>,
+    ) -> Result<DriverResult, ModelError> {
+        match callback {
+            Some(cb) => {
+                let mut f = |st: &IterationStats, _: &Iterate<'_>| cb(st);
+                self.run_driver_observed(solver, settings, Some(&mut f))
+            }
+            None => self.run_driver_observed(solver, settings, None),
+        }
+    }
+
+    /// [`Problem::run_driver_with`] whose callback also sees the current iterate: the
+    /// unscaled design variables and constraints at the point the solver last evaluated,
+    /// which at an iteration's report is the accepted iterate (what a case recorder stores).
+    pub fn run_driver_observed(
+        &mut self,
+        solver: &dyn NlpSolver,
+        settings: &NlpSettings,
+        callback: Option<&mut ObserverFn<'_>>,
     ) -> Result<DriverResult, ModelError> {
         let setup_s = self.setup_time_s();
         let (n_vars, n_cons) = self.nlp_size().ok_or(ModelError::NotSetUp)?;

@@ -7,7 +7,7 @@ mod options;
 mod setup;
 
 pub use check::{HessianCheck, PartialsCheck, PartialsRow, TotalsCheck};
-pub use driver::{DriverResult, HessianSource};
+pub use driver::{DriverResult, HessianSource, Iterate, ObserverFn};
 pub use options::{Constraint, DesignVar, Objective, Scaling};
 
 use crate::derivatives::DerivMode;

@@ -1,20 +1,21 @@
 //! The Problem seen as an NLP of the nlp layer (scaled variables and responses).
 
 use super::Problem;
+use super::driver::Iterate;
 use super::setup::Layout;
 use crate::model::Model;
 use dymos_nlp::{EvalError, IterationStats, Nlp};
 use std::time::Instant;
 
 /// A borrowed problem that implements [`Nlp`].
-pub(crate) struct ProblemNlp<'a, 'c> {
+pub(crate) struct ProblemNlp<'a, 'c, 'f> {
     pub model: &'a mut Model,
     pub layout: &'a mut Layout,
     pub history: Vec<IterationStats>,
-    pub callback: Option<&'c mut dyn FnMut(&IterationStats) -> bool>,
+    pub callback: Option<&'c mut super::driver::ObserverFn<'f>>,
 }
 
-impl<'a, 'c> ProblemNlp<'a, 'c> {
+impl<'a, 'c, 'f> ProblemNlp<'a, 'c, 'f> {
     pub fn new(p: &'a mut Problem) -> Result<Self, crate::ModelError> {
         let (model, layout) = p.parts()?;
         Ok(ProblemNlp {
@@ -54,7 +55,7 @@ impl<'a, 'c> ProblemNlp<'a, 'c> {
     }
 }
 
-impl Nlp for ProblemNlp<'_, '_> {
+impl Nlp for ProblemNlp<'_, '_, '_> {
     fn n_vars(&self) -> usize {
         self.layout.n_x()
     }
@@ -148,9 +149,21 @@ impl Nlp for ProblemNlp<'_, '_> {
     }
     fn intermediate(&mut self, stats: &IterationStats) -> bool {
         self.history.push(stats.clone());
-        match self.callback.as_mut() {
-            Some(cb) => cb(stats),
-            None => true,
-        }
+        let Some(cb) = self.callback.as_mut() else {
+            return true;
+        };
+        // The model holds the last point the solver evaluated: at an interior-point
+        // iteration's report that is the accepted iterate (its derivatives were just taken).
+        let l = &*self.layout;
+        let x: Vec<f64> = l.x_u.iter().map(|&u| self.model.u[u]).collect();
+        let g: Vec<f64> = l.g_u.iter().map(|&u| self.model.u[u]).collect();
+        let at = Iterate {
+            x: &x,
+            g: &g,
+            evaluated: l.last_run.is_some(),
+            x_names: &l.x_names,
+            g_names: &l.g_names,
+        };
+        cb(stats, &at)
     }
 }
