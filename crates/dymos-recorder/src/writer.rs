@@ -1,0 +1,192 @@
+//! Writing a recording: one committed transaction per call.
+
+use crate::error::{RecorderError, Result};
+use crate::schema::{CREATE, FORMAT, SCHEMA_VERSION, encode};
+use crate::types::{Column, FinalCase, IterationCase, RunInfo};
+use rusqlite::{Connection, params};
+use std::path::Path;
+
+/// Writes a run into an SQLite file, as it happens.
+///
+/// The file is in WAL mode and every `record_*` call is one committed transaction, so a
+/// process killed at any moment leaves a file holding every call that returned (SQLite
+/// recovers the write-ahead log on the next open). `synchronous = NORMAL`: a killed process
+/// loses nothing committed; only a power cut may lose the last commits.
+#[derive(Debug)]
+pub struct CaseRecorder {
+    conn: Connection,
+    path: String,
+}
+
+impl CaseRecorder {
+    /// Create a new recording at `path`, replacing any file there (and its `-wal`/`-shm`).
+    pub fn create(path: impl AsRef<Path>) -> Result<Self> {
+        let p = path.as_ref();
+        let name = p.display().to_string();
+        for suffix in ["", "-wal", "-shm"] {
+            let f = format!("{}{suffix}", p.display());
+            match std::fs::remove_file(&f) {
+                Ok(()) => {}
+                Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+                Err(e) => {
+                    return Err(RecorderError::Invalid {
+                        path: name,
+                        reason: format!("cannot replace the existing file {f}: {e}"),
+                    });
+                }
+            }
+        }
+        let conn = Connection::open(p).map_err(|source| RecorderError::Open {
+            path: name.clone(),
+            source,
+        })?;
+        let sql = |what: &'static str| {
+            let path = name.clone();
+            move |source| RecorderError::Sqlite { path, what, source }
+        };
+        conn.pragma_update(None, "journal_mode", "WAL")
+            .map_err(sql("setting WAL mode"))?;
+        conn.pragma_update(None, "synchronous", "NORMAL")
+            .map_err(sql("setting synchronous mode"))?;
+        conn.execute_batch(&format!(
+            "BEGIN; {CREATE} INSERT INTO meta (format, version) VALUES ('{FORMAT}', {SCHEMA_VERSION}); COMMIT;"
+        ))
+        .map_err(sql("creating the tables"))?;
+        Ok(CaseRecorder { conn, path: name })
+    }
+
+    /// The file being written.
+    pub fn path(&self) -> &str {
+        &self.path
+    }
+
+    fn sql(&self, what: &'static str) -> impl Fn(rusqlite::Error) -> RecorderError + '_ {
+        move |source| RecorderError::Sqlite {
+            path: self.path.clone(),
+            what,
+            source,
+        }
+    }
+
+    /// Record what the run is (once, before the iterations; a second call replaces it).
+    pub fn record_run(&mut self, run: &RunInfo) -> Result<()> {
+        let path = self.path.clone();
+        let err = move |what: &'static str| {
+            let path = path.clone();
+            move |source| RecorderError::Sqlite { path, what, source }
+        };
+        let tx = self
+            .conn
+            .transaction()
+            .map_err(err("starting a transaction"))?;
+        tx.execute_batch("DELETE FROM run; DELETE FROM run_options; DELETE FROM nlp_names;")
+            .map_err(err("clearing the run"))?;
+        tx.execute(
+            "INSERT INTO run (id, problem, solver, deriv_mode, dymos_version, started_unix_s) VALUES (1, ?1, ?2, ?3, ?4, ?5)",
+            params![run.problem, run.solver, run.deriv_mode, run.dymos_version, run.started_unix_s],
+        )
+        .map_err(err("recording the run"))?;
+        for (k, v) in &run.options {
+            tx.execute(
+                "INSERT OR REPLACE INTO run_options (name, value) VALUES (?1, ?2)",
+                params![k, v],
+            )
+            .map_err(err("recording the options"))?;
+        }
+        for (kind, names) in [("x", &run.x_names), ("g", &run.g_names)] {
+            let mut st = tx
+                .prepare("INSERT INTO nlp_names (kind, idx, name) VALUES (?1, ?2, ?3)")
+                .map_err(err("recording the NLP names"))?;
+            for (i, n) in names.iter().enumerate() {
+                st.execute(params![kind, i as i64, n])
+                    .map_err(err("recording the NLP names"))?;
+            }
+        }
+        tx.commit().map_err(err("committing the run"))
+    }
+
+    /// Record one solver iteration (committed before returning). An iteration number
+    /// recorded twice keeps the later values.
+    pub fn record_iteration(&mut self, it: &IterationCase) -> Result<()> {
+        let iter = i64::try_from(it.iter).map_err(|_| RecorderError::Invalid {
+            path: self.path.clone(),
+            reason: format!("iteration number {} is too large", it.iter),
+        })?;
+        self.conn
+            .execute(
+                "INSERT OR REPLACE INTO iterations (iter, objective, inf_pr, inf_du, mu, alpha_pr, elapsed_s, x, g) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)",
+                params![
+                    iter,
+                    it.objective,
+                    it.inf_pr,
+                    it.inf_du,
+                    it.mu,
+                    it.alpha_pr,
+                    it.elapsed_s,
+                    it.x.as_deref().map(encode),
+                    it.g.as_deref().map(encode),
+                ],
+            )
+            .map_err(self.sql("recording an iteration"))?;
+        Ok(())
+    }
+
+    /// Record the final case with its timeseries (one transaction; a second call replaces it).
+    pub fn record_final(&mut self, case: &FinalCase) -> Result<()> {
+        let path = self.path.clone();
+        let err = move |what: &'static str| {
+            let path = path.clone();
+            move |source| RecorderError::Sqlite { path, what, source }
+        };
+        let tx = self
+            .conn
+            .transaction()
+            .map_err(err("starting a transaction"))?;
+        tx.execute_batch(
+            "DELETE FROM final_case; DELETE FROM final_values; DELETE FROM columns WHERE kind = 'solution';",
+        )
+        .map_err(err("clearing the final case"))?;
+        tx.execute(
+            "INSERT INTO final_case (id, status, success, objective, iterations) VALUES (1, ?1, ?2, ?3, ?4)",
+            params![case.status, case.success, case.objective, case.iterations as i64],
+        )
+        .map_err(err("recording the final case"))?;
+        for (k, v) in &case.values {
+            tx.execute(
+                "INSERT OR REPLACE INTO final_values (name, value) VALUES (?1, ?2)",
+                params![k, v],
+            )
+            .map_err(err("recording the final values"))?;
+        }
+        insert_columns(&tx, "solution", &case.timeseries)
+            .map_err(err("recording the timeseries"))?;
+        tx.commit().map_err(err("committing the final case"))
+    }
+
+    /// Record the simulated trajectory (one transaction; a second call replaces it).
+    pub fn record_simulation(&mut self, columns: &[Column]) -> Result<()> {
+        let path = self.path.clone();
+        let err = move |what: &'static str| {
+            let path = path.clone();
+            move |source| RecorderError::Sqlite { path, what, source }
+        };
+        let tx = self
+            .conn
+            .transaction()
+            .map_err(err("starting a transaction"))?;
+        tx.execute("DELETE FROM columns WHERE kind = 'simulation'", [])
+            .map_err(err("clearing the simulation"))?;
+        insert_columns(&tx, "simulation", columns).map_err(err("recording the simulation"))?;
+        tx.commit().map_err(err("committing the simulation"))
+    }
+}
+
+fn insert_columns(tx: &Connection, kind: &str, cols: &[Column]) -> rusqlite::Result<()> {
+    let mut st = tx.prepare(
+        "INSERT INTO columns (kind, pos, name, units, data) VALUES (?1, ?2, ?3, ?4, ?5)",
+    )?;
+    for (i, c) in cols.iter().enumerate() {
+        st.execute(params![kind, i as i64, c.name, c.units, encode(&c.values)])?;
+    }
+    Ok(())
+}
