@@ -24,13 +24,15 @@ pub mod hs071;
 pub mod length_constrained;
 pub mod min_time_climb;
 pub mod paraboloid;
+mod restart;
 mod run;
 pub mod sellar;
 pub mod trapezoid;
 
+pub use restart::{RestartGuess, apply_restart};
 pub use run::{
-    BuiltinProblem, IterationCallback, ProblemError, RunOptions, RunSummary, Timings,
-    solve_and_summarize, solve_oc,
+    BuiltinProblem, IterateCallback, IterationCallback, ProblemError, RunOptions, RunSummary,
+    Timings, solve_and_summarize, solve_oc,
 };
 
 /// Every built-in problem, in listing order.

@@ -1,6 +1,6 @@
 //! Running a built-in problem: options in, summary out.
 
-use dymos_model::{DerivMode, DriverResult, HessianSource, ModelError, Problem};
+use dymos_model::{DerivMode, DriverResult, HessianSource, Iterate, ModelError, Problem};
 use dymos_nlp::{IterationStats, NlpSettings, Status};
 use std::collections::BTreeMap;
 use std::sync::{Arc, Mutex};
@@ -30,6 +30,36 @@ impl IterationCallback {
     }
 }
 
+/// A function called after every solver iteration with its statistics and the current
+/// iterate (design variables and constraints in model units, with their names): what a
+/// case recorder stores. Returning `false` stops the solve, like [`IterationCallback`].
+#[derive(Clone)]
+pub struct IterateCallback(Arc<Mutex<IterateFn>>);
+
+/// The function behind an [`IterateCallback`].
+type IterateFn = dyn FnMut(&IterationStats, &Iterate<'_>) -> bool + Send;
+
+impl IterateCallback {
+    /// Wrap `f`.
+    pub fn new(f: impl FnMut(&IterationStats, &Iterate<'_>) -> bool + Send + 'static) -> Self {
+        IterateCallback(Arc::new(Mutex::new(f)))
+    }
+
+    /// Call the function (a poisoned lock stops the solve).
+    pub fn call(&self, stats: &IterationStats, at: &Iterate<'_>) -> bool {
+        match self.0.lock() {
+            Ok(mut f) => f(stats, at),
+            Err(_) => false,
+        }
+    }
+}
+
+impl std::fmt::Debug for IterateCallback {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("IterateCallback(..)")
+    }
+}
+
 impl std::fmt::Debug for IterationCallback {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str("IterationCallback(..)")
@@ -49,6 +79,11 @@ pub struct RunOptions {
     pub extra: BTreeMap<String, String>,
     /// Called after every solver iteration, while the solve runs.
     pub on_iteration: Option<IterationCallback>,
+    /// Called after every solver iteration with the current iterate too (a recorder).
+    pub on_iterate: Option<IterateCallback>,
+    /// Start an optimal-control solve from this recorded solution, interpolated onto the
+    /// current grid, instead of the problem's own guess (see [`crate::apply_restart`]).
+    pub restart: Option<crate::RestartGuess>,
     /// After an optimal-control solve, simulate the trajectory explicitly and report the
     /// worst state mismatch as `values.sim_max_err` (and the simulated states).
     pub simulate: bool,
@@ -63,6 +98,8 @@ impl Default for RunOptions {
             extra: BTreeMap::new(),
             simulate: false,
             on_iteration: None,
+            on_iterate: None,
+            restart: None,
         }
     }
 }
@@ -177,6 +214,11 @@ pub fn solve_and_summarize(
     t_start: Instant,
     values: impl Fn(&Problem) -> Result<Vec<(String, f64)>, ModelError>,
 ) -> Result<RunSummary, ProblemError> {
+    if opts.restart.is_some() {
+        return Err(ProblemError::Dymos(format!(
+            "problem '{name}': a restart from a recording applies to optimal-control problems only; drop the restart"
+        )));
+    }
     problem.set_deriv_mode(opts.deriv_mode)?;
     problem.setup()?;
     let mut s = drive(name, &mut problem, opts, t_start)?;
@@ -192,6 +234,9 @@ pub fn solve_oc(
     t_start: Instant,
     values: impl Fn(&dymos::OptimalControlProblem) -> Result<Vec<(String, f64)>, dymos::DymosError>,
 ) -> Result<RunSummary, ProblemError> {
+    if let Some(guess) = &opts.restart {
+        crate::restart::apply_restart(&mut oc, guess)?;
+    }
     let tuned = transcription_settings(opts);
     let mut s = drive(name, oc.problem_mut(), &tuned, t_start)?;
     s.values = values(&oc).map_err(|e| ProblemError::Dymos(e.to_string()))?;
@@ -261,12 +306,15 @@ fn drive(
 ) -> Result<RunSummary, ProblemError> {
     let setup = t_start.elapsed().as_secs_f64();
     let solver = dymos_nlp::solver_by_name(&opts.solver)?;
-    let r: DriverResult = match &opts.on_iteration {
-        Some(cb) => {
-            let mut f = |st: &IterationStats| cb.call(st);
-            problem.run_driver_with(&*solver, &opts.settings, Some(&mut f))?
-        }
-        None => problem.run_driver(&*solver, &opts.settings)?,
+    let r: DriverResult = if opts.on_iteration.is_some() || opts.on_iterate.is_some() {
+        let mut f = |st: &IterationStats, at: &Iterate<'_>| {
+            let a = opts.on_iteration.as_ref().is_none_or(|cb| cb.call(st));
+            let b = opts.on_iterate.as_ref().is_none_or(|cb| cb.call(st, at));
+            a && b
+        };
+        problem.run_driver_observed(&*solver, &opts.settings, Some(&mut f))?
+    } else {
+        problem.run_driver(&*solver, &opts.settings)?
     };
     let hessian = match &r.hessian {
         HessianSource::Exact => "exact".to_string(),

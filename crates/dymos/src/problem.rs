@@ -89,6 +89,22 @@ impl OptimalControlProblem {
             .ok_or_else(|| DymosError::UnknownPhase(phase.into()))
     }
 
+    /// The names of the phases, in the order they were added.
+    pub fn phase_names(&self) -> Vec<String> {
+        self.layouts.iter().map(|l| l.name.clone()).collect()
+    }
+
+    /// The states and controls of `phase` (what [`set_guess`](Self::set_guess) accepts),
+    /// each with its per-node size: the states first, then the controls.
+    pub fn guess_variables(&self, phase: &str) -> Result<Vec<(String, usize)>, DymosError> {
+        let l = self.layout(phase)?;
+        Ok(l.states
+            .iter()
+            .map(|(n, s, _)| (n.clone(), *s))
+            .chain(l.controls.iter().map(|(n, s, _)| (n.clone(), *s)))
+            .collect())
+    }
+
     /// The underlying model problem.
     pub fn problem(&self) -> &Problem {
         &self.problem

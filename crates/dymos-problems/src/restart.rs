@@ -1,0 +1,92 @@
+//! Restarting a solve from a recorded solution: the recorded timeseries, interpolated by
+//! time onto the current grid, become the initial guess.
+
+use crate::run::ProblemError;
+
+/// A recorded solution to start from: timeseries columns `(name, values)` named as
+/// [`dymos::OptimalControlProblem::timeseries_table`] names them (`<phase>.time`,
+/// `<phase>.<state>`, `<phase>.<control>`, vector entries `name[k]`). Columns the current
+/// problem does not use are ignored.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct RestartGuess {
+    /// The recorded columns.
+    pub columns: Vec<(String, Vec<f64>)>,
+}
+
+/// Set every phase's time, states and controls of `oc` from `guess`, each interpolated
+/// linearly in time onto the current grid's nodes. Segment boundaries that the recording
+/// holds twice (the same time in two segments) keep their first value. Parameters are not
+/// part of a timeseries and keep their current values. Returns how many variables were set.
+pub fn apply_restart(
+    oc: &mut dymos::OptimalControlProblem,
+    guess: &RestartGuess,
+) -> Result<usize, ProblemError> {
+    let column = |name: &str| {
+        guess
+            .columns
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, v)| v.as_slice())
+    };
+    let fail = |phase: &str, what: String| {
+        ProblemError::Dymos(format!(
+            "restart: phase '{phase}': {what} (restart from a recording of the same problem, written with --record)"
+        ))
+    };
+    let mut set = 0;
+    for phase in oc.phase_names() {
+        let time = column(&format!("{phase}.time"))
+            .ok_or_else(|| fail(&phase, "the recording has no time column for it".into()))?;
+        // The nodes at strictly increasing times (drops a duplicated segment boundary).
+        let mut keep: Vec<usize> = Vec::with_capacity(time.len());
+        for (k, &t) in time.iter().enumerate() {
+            if !t.is_finite() {
+                return Err(fail(&phase, format!("recorded time {k} is not finite")));
+            }
+            if keep.last().is_none_or(|&j| t > time[j]) {
+                keep.push(k);
+            }
+        }
+        let (Some(&first), Some(&last)) = (keep.first(), keep.last()) else {
+            return Err(fail(&phase, "the recorded time column is empty".into()));
+        };
+        let times: Vec<f64> = keep.iter().map(|&k| time[k]).collect();
+        oc.set_time(&phase, time[first], time[last] - time[first])
+            .map_err(|e| ProblemError::Dymos(format!("restart: {e}")))?;
+        let vars = oc
+            .guess_variables(&phase)
+            .map_err(|e| ProblemError::Dymos(format!("restart: {e}")))?;
+        for (var, size) in vars {
+            let cols: Vec<&[f64]> = (0..size)
+                .map(|e| {
+                    let label = if size == 1 {
+                        format!("{phase}.{var}")
+                    } else {
+                        format!("{phase}.{var}[{e}]")
+                    };
+                    column(&label).ok_or_else(|| {
+                        fail(&phase, format!("the recording has no column '{label}'"))
+                    })
+                })
+                .collect::<Result<_, _>>()?;
+            if let Some(c) = cols.iter().find(|c| c.len() != time.len()) {
+                return Err(fail(
+                    &phase,
+                    format!(
+                        "'{var}' has {} recorded values but the time column {}",
+                        c.len(),
+                        time.len()
+                    ),
+                ));
+            }
+            let values: Vec<f64> = keep
+                .iter()
+                .flat_map(|&k| cols.iter().map(move |c| c[k]))
+                .collect();
+            oc.set_guess(&phase, &var, &times, &values)
+                .map_err(|e| ProblemError::Dymos(format!("restart: {e}")))?;
+            set += 1;
+        }
+    }
+    Ok(set)
+}
