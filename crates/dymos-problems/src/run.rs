@@ -237,7 +237,10 @@ pub fn solve_oc(
     if let Some(guess) = &opts.restart {
         crate::restart::apply_restart(&mut oc, guess)?;
     }
-    let tuned = transcription_settings(opts);
+    let tuned = match &opts.restart {
+        Some(_) => transcription_settings(&crate::restart::warm_start_settings(opts)),
+        None => transcription_settings(opts),
+    };
     let mut s = drive(name, oc.problem_mut(), &tuned, t_start)?;
     s.values = values(&oc).map_err(|e| ProblemError::Dymos(e.to_string()))?;
     s.timeseries = oc
