@@ -35,6 +35,28 @@ pub enum Command {
     Run(RunArgs),
     /// List the compiled-in solver backends and the default.
     Solvers,
+    /// Show what a recording (`dymos run <problem> --record FILE`) holds.
+    Cases(CasesArgs),
+}
+
+/// Arguments of `dymos cases`.
+#[derive(Debug, Args)]
+pub struct CasesArgs {
+    /// The recording (an SQLite file written by `--record`).
+    pub file: PathBuf,
+
+    /// List every recorded iteration (objective, infeasibilities, barrier, step, time).
+    #[arg(long, conflicts_with = "case")]
+    pub iterations: bool,
+
+    /// Print one case in full: an iteration number (with its design variables and
+    /// constraints) or `final` (with every timeseries value).
+    #[arg(long, value_name = "N|final")]
+    pub case: Option<String>,
+
+    /// Also write what is shown as JSON to this file (`-` for stdout instead of the tables).
+    #[arg(long, value_name = "FILE|-")]
+    pub json: Option<PathBuf>,
 }
 
 /// Arguments of `dymos run`.
@@ -86,6 +108,17 @@ pub struct RunArgs {
     /// timeseries plots as inline SVG) to FILE.
     #[arg(long, value_name = "FILE")]
     pub report: Option<PathBuf>,
+
+    /// Record every solver iteration (design variables, constraints, objective,
+    /// infeasibilities), the final case with its timeseries, and the simulation (with
+    /// `--simulate`) to this SQLite file; a killed run leaves every completed iteration.
+    #[arg(long, value_name = "FILE")]
+    pub record: Option<PathBuf>,
+
+    /// Start from the final case of this recording: its timeseries, interpolated by time
+    /// onto the current grid, become the initial guess of every phase's states and controls.
+    #[arg(long, value_name = "FILE")]
+    pub restart: Option<PathBuf>,
 
     /// Simulate the solved trajectory explicitly (adaptive Runge-Kutta) and report the worst
     /// state mismatch as `sim_max_err`; the simulated states go to `simulation.csv`.

@@ -4,9 +4,11 @@
 //! Exit codes: 0 success, 1 misuse (unknown problem, solver or option; bad value),
 //! 2 a solve that ended without converging (its summary is still printed).
 
+mod cases;
 mod cli;
 mod files;
 mod output;
+mod record;
 mod redirect;
 mod report;
 mod run;
@@ -38,6 +40,7 @@ fn real_main() -> anyhow::Result<run::Outcome> {
     match parsed.command {
         cli::Command::List => run::list(),
         cli::Command::Solvers => run::solvers(),
+        cli::Command::Cases(args) => cases::cases(args),
         cli::Command::Run(mut args) => {
             args.extra = extra;
             run::run(args)

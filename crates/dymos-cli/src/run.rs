@@ -68,7 +68,7 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
     // Lines the live log printed (a backend that reports no live iterations gets its
     // history printed after the solve instead).
     let lines = Arc::new(AtomicUsize::new(0));
-    let opts = RunOptions {
+    let mut opts = RunOptions {
         solver: args.solver.clone(),
         deriv_mode: args.derivatives.mode(),
         settings: NlpSettings {
@@ -87,7 +87,19 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
         on_iteration: (!args.quiet && !args.verbose && !args.compare_derivatives)
             .then(|| live_log(out, lines.clone())),
         simulate: args.simulate,
+        ..RunOptions::default()
     };
+    if let Some(path) = &args.restart {
+        opts.restart = Some(crate::record::restart_guess(path)?);
+    }
+    let recording = match &args.record {
+        Some(path) => Some(crate::record::Recording::create(
+            path,
+            crate::record::run_info(&args)?,
+        )?),
+        None => None,
+    };
+    opts.on_iterate = recording.as_ref().map(|r| r.callback());
     if args.compare_derivatives {
         return compare(problem, &opts, &out);
     }
@@ -132,6 +144,12 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
         let path = crate::files::write_simulation(&dir, &summary)?;
         if !args.quiet {
             out.write(&format!("simulation    {}\n", path.display()));
+        }
+    }
+    if let (Some(rec), Some(path)) = (&recording, &args.record) {
+        rec.finish(&summary)?;
+        if !args.quiet {
+            out.write(&format!("recording     {}\n", path.display()));
         }
     }
     if let Some(dir) = &args.plot {

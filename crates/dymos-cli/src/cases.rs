@@ -1,0 +1,277 @@
+//! `dymos cases FILE`: what a recording holds, as tables (or JSON).
+
+use crate::cli::CasesArgs;
+use crate::run::Outcome;
+use anyhow::{Context, Result, bail};
+use dymos_recorder::{CaseId, CaseReader, Column, FinalCase, IterationCase, RunInfo};
+use serde_json::{Value, json};
+use std::fmt::Write as _;
+use std::io::Write;
+
+/// `dymos cases`: the run, then the iterations (`--iterations`), one case in full
+/// (`--case N|final`), or by default the number of iterations and the final case.
+pub fn cases(args: CasesArgs) -> Result<Outcome> {
+    let r = CaseReader::open(&args.file)?;
+    let run = r.run_info()?;
+    let mut text = String::new();
+    let mut js = serde_json::Map::new();
+    if let Some(run) = &run {
+        text += &run_text(run);
+        js.insert("run".into(), run_json(run));
+    }
+    let case: Option<CaseId> = args
+        .case
+        .as_deref()
+        .map(str::parse)
+        .transpose()
+        .map_err(anyhow::Error::msg)?;
+    match case {
+        Some(CaseId::Iteration(n)) => {
+            let Some(it) = r.iteration(n)? else {
+                let count = r.iteration_count()?;
+                bail!(
+                    "{}: no iteration {n} recorded ({count} iterations: 0..{}); see `dymos cases {} --iterations`",
+                    args.file.display(),
+                    count.saturating_sub(1),
+                    args.file.display()
+                );
+            };
+            text += &iteration_text(&it, run.as_ref());
+            js.insert("iteration".into(), iteration_json(&it));
+        }
+        Some(CaseId::Final) => {
+            let Some(f) = r.final_case()? else {
+                bail!(
+                    "{}: no final case (the run did not finish); its iterations: `dymos cases {} --iterations`",
+                    args.file.display(),
+                    args.file.display()
+                );
+            };
+            text += &final_text(&f, true);
+            js.insert("final".into(), final_json(&f));
+        }
+        None => {
+            let its = r.iterations()?;
+            if args.iterations {
+                text += &iterations_table(&its);
+            } else {
+                let _ = writeln!(
+                    text,
+                    "iterations    {} recorded{}",
+                    its.len(),
+                    its.last()
+                        .map(|l| format!(" (0..{}; list them with --iterations)", l.iter))
+                        .unwrap_or_default()
+                );
+            }
+            js.insert(
+                "iterations".into(),
+                Value::Array(its.iter().map(iteration_json).collect()),
+            );
+            match r.final_case()? {
+                Some(f) => {
+                    text += &final_text(&f, false);
+                    js.insert("final".into(), final_json(&f));
+                }
+                None => text += "final case    none (the run did not finish)\n",
+            }
+            let sim = r.simulation()?;
+            if !sim.is_empty() {
+                let _ = writeln!(text, "simulation    {} columns", sim.len());
+                js.insert("simulation".into(), columns_json(&sim));
+            }
+        }
+    }
+    let value = Value::Object(js);
+    match args.json.as_deref() {
+        Some(p) if p.as_os_str() == "-" => {
+            let mut out = std::io::stdout().lock();
+            serde_json::to_writer_pretty(&mut out, &value)?;
+            writeln!(out)?;
+        }
+        Some(p) => {
+            std::io::stdout().lock().write_all(text.as_bytes())?;
+            std::fs::write(p, serde_json::to_string_pretty(&value)? + "\n")
+                .with_context(|| format!("writing {}", p.display()))?;
+        }
+        None => std::io::stdout().lock().write_all(text.as_bytes())?,
+    }
+    Ok(Outcome::Success)
+}
+
+fn run_text(run: &RunInfo) -> String {
+    let opts: Vec<String> = run
+        .options
+        .iter()
+        .map(|(k, v)| format!("{k}={v}"))
+        .collect();
+    format!(
+        "problem       {}\nsolver        {}\nderivatives   {}\noptions       {}\nrecorded by   dymos-rs {} at unix time {:.0}\nsizes         {} variables, {} constraints\n",
+        run.problem,
+        run.solver,
+        run.deriv_mode,
+        opts.join(" "),
+        run.dymos_version,
+        run.started_unix_s,
+        run.x_names.len(),
+        run.g_names.len()
+    )
+}
+
+fn run_json(run: &RunInfo) -> Value {
+    json!({
+        "problem": run.problem,
+        "solver": run.solver,
+        "derivatives": run.deriv_mode,
+        "options": run.options.iter().map(|(k, v)| (k.clone(), Value::from(v.clone()))).collect::<serde_json::Map<_, _>>(),
+        "dymos_version": run.dymos_version,
+        "started_unix_s": run.started_unix_s,
+        "x_names": run.x_names,
+        "g_names": run.g_names,
+    })
+}
+
+fn iterations_table(its: &[IterationCase]) -> String {
+    let mut s = format!(
+        "{:>5} {:>16} {:>10} {:>10} {:>10} {:>9} {:>9}\n",
+        "iter", "objective", "inf_pr", "inf_du", "mu", "alpha_pr", "time(s)"
+    );
+    for it in its {
+        let _ = writeln!(
+            s,
+            "{:>5} {:>16.9e} {:>10.3e} {:>10.3e} {:>10.3e} {:>9.2e} {:>9.3}",
+            it.iter, it.objective, it.inf_pr, it.inf_du, it.mu, it.alpha_pr, it.elapsed_s
+        );
+    }
+    s
+}
+
+fn iteration_text(it: &IterationCase, run: Option<&RunInfo>) -> String {
+    let mut s = iterations_table(std::slice::from_ref(it));
+    let names = |k: usize, g: bool| {
+        run.and_then(|r| {
+            if g {
+                r.g_names.get(k)
+            } else {
+                r.x_names.get(k)
+            }
+        })
+        .cloned()
+        .unwrap_or_else(|| format!("{}[{k}]", if g { "g" } else { "x" }))
+    };
+    for (label, v, g) in [
+        ("design variables", &it.x, false),
+        ("constraints", &it.g, true),
+    ] {
+        match v {
+            None => {
+                let _ = writeln!(s, "{label}: not recorded");
+            }
+            Some(v) => {
+                let _ = writeln!(s, "{label} ({}):", v.len());
+                for (k, x) in v.iter().enumerate() {
+                    let _ = writeln!(s, "  {:<40} {x:.10e}", names(k, g));
+                }
+            }
+        }
+    }
+    s
+}
+
+fn iteration_json(it: &IterationCase) -> Value {
+    json!({
+        "iter": it.iter, "objective": num(it.objective), "inf_pr": num(it.inf_pr),
+        "inf_du": num(it.inf_du), "mu": num(it.mu), "alpha_pr": num(it.alpha_pr),
+        "elapsed_s": num(it.elapsed_s),
+        "x": it.x.as_ref().map(|v| v.iter().map(|&a| num(a)).collect::<Vec<_>>()),
+        "g": it.g.as_ref().map(|v| v.iter().map(|&a| num(a)).collect::<Vec<_>>()),
+    })
+}
+
+/// A JSON number, or null for NaN and infinities (which JSON cannot hold).
+fn num(x: f64) -> Value {
+    serde_json::Number::from_f64(x).map_or(Value::Null, Value::Number)
+}
+
+fn final_text(f: &FinalCase, full: bool) -> String {
+    let mut s = format!(
+        "final case    {} ({}), objective {:.10e}, {} iterations\n",
+        f.status,
+        if f.success {
+            "converged"
+        } else {
+            "not converged"
+        },
+        f.objective,
+        f.iterations
+    );
+    for (k, v) in &f.values {
+        let _ = writeln!(s, "  {k:<12} {v:.10e}");
+    }
+    if f.timeseries.is_empty() {
+        return s;
+    }
+    let n = f.timeseries[0].values.len();
+    let _ = writeln!(s, "timeseries    {} columns, {n} nodes", f.timeseries.len());
+    if !full {
+        let _ = writeln!(
+            s,
+            "  {:<28} {:<10} {:>14} {:>14}",
+            "column", "units", "first", "last"
+        );
+        for c in &f.timeseries {
+            let _ = writeln!(
+                s,
+                "  {:<28} {:<10} {:>14.6e} {:>14.6e}",
+                c.name,
+                c.units.as_deref().unwrap_or("-"),
+                c.values.first().copied().unwrap_or(f64::NAN),
+                c.values.last().copied().unwrap_or(f64::NAN)
+            );
+        }
+        return s;
+    }
+    let head: Vec<String> = f
+        .timeseries
+        .iter()
+        .map(|c| match &c.units {
+            Some(u) => format!("{:>16}", format!("{} ({u})", c.name)),
+            None => format!("{:>16}", c.name),
+        })
+        .collect();
+    let _ = writeln!(s, "{}", head.join(" "));
+    for k in 0..n {
+        let row: Vec<String> = f
+            .timeseries
+            .iter()
+            .map(|c| format!("{:>16.8e}", c.values.get(k).copied().unwrap_or(f64::NAN)))
+            .collect();
+        let _ = writeln!(s, "{}", row.join(" "));
+    }
+    s
+}
+
+fn columns_json(cols: &[Column]) -> Value {
+    Value::Array(
+        cols.iter()
+            .map(|c| {
+                json!({
+                    "name": c.name,
+                    "units": c.units,
+                    "values": c.values.iter().map(|&a| num(a)).collect::<Vec<_>>(),
+                })
+            })
+            .collect(),
+    )
+}
+
+fn final_json(f: &FinalCase) -> Value {
+    json!({
+        "status": f.status,
+        "success": f.success,
+        "objective": num(f.objective),
+        "iterations": f.iterations,
+        "values": f.values.iter().map(|(k, v)| (k.clone(), num(*v))).collect::<serde_json::Map<_, _>>(),
+        "timeseries": columns_json(&f.timeseries),
+    })
+}

@@ -1,0 +1,184 @@
+//! `dymos run --record FILE` (every iteration, the final case, the simulation) and
+//! `--restart FILE` (the recorded solution as the initial guess).
+
+use anyhow::{Context, Result, bail};
+use dymos_model::Iterate;
+use dymos_nlp::IterationStats;
+use dymos_problems::{IterateCallback, RestartGuess, RunSummary};
+use dymos_recorder::{CaseReader, CaseRecorder, Column, FinalCase, IterationCase, RunInfo};
+use std::path::Path;
+use std::sync::{Arc, Mutex};
+
+/// A recording in progress, shared by the iteration callback and the end of the run.
+#[derive(Clone)]
+pub struct Recording {
+    inner: Arc<Mutex<Inner>>,
+}
+
+struct Inner {
+    rec: CaseRecorder,
+    run: RunInfo,
+    /// Whether the NLP names were written (at the first iteration, when they are known).
+    named: bool,
+    /// The first write that failed during the solve (reported when the run ends).
+    error: Option<String>,
+}
+
+impl Recording {
+    /// Create the file (replacing an old one) and record what the run is.
+    pub fn create(path: &Path, run: RunInfo) -> Result<Self> {
+        let mut rec = CaseRecorder::create(path)?;
+        rec.record_run(&run)?;
+        Ok(Recording {
+            inner: Arc::new(Mutex::new(Inner {
+                rec,
+                run,
+                named: false,
+                error: None,
+            })),
+        })
+    }
+
+    /// The callback that records every iteration, committed before the solver goes on.
+    pub fn callback(&self) -> IterateCallback {
+        let inner = self.inner.clone();
+        IterateCallback::new(move |st: &IterationStats, at: &Iterate<'_>| {
+            if let Ok(mut i) = inner.lock() {
+                i.iteration(st, at);
+            }
+            true
+        })
+    }
+
+    /// Record the final case (with the timeseries and their units) and the simulation;
+    /// fails with the first error met while recording the iterations, if any.
+    pub fn finish(&self, s: &RunSummary) -> Result<()> {
+        let mut i = self
+            .inner
+            .lock()
+            .map_err(|_| anyhow::anyhow!("the recorder's lock was poisoned"))?;
+        if let Some(e) = i.error.take() {
+            bail!("recording an iteration: {e}");
+        }
+        let units = |name: &str| {
+            s.timeseries
+                .iter()
+                .position(|(n, _)| n == name)
+                .and_then(|k| s.timeseries_units.get(k).cloned().flatten())
+        };
+        let cols = |t: &[(String, Vec<f64>)]| -> Vec<Column> {
+            t.iter()
+                .map(|(name, values)| Column {
+                    name: name.clone(),
+                    units: units(name),
+                    values: values.clone(),
+                })
+                .collect()
+        };
+        i.rec.record_final(&FinalCase {
+            status: s.status.as_str().into(),
+            success: s.status.is_success(),
+            objective: s.objective,
+            iterations: s.iterations,
+            values: s.values.clone(),
+            timeseries: cols(&s.timeseries),
+        })?;
+        if !s.sim_timeseries.is_empty() {
+            i.rec.record_simulation(&cols(&s.sim_timeseries))?;
+        }
+        Ok(())
+    }
+}
+
+impl Inner {
+    fn iteration(&mut self, st: &IterationStats, at: &Iterate<'_>) {
+        if self.error.is_some() {
+            return;
+        }
+        if !self.named {
+            let label = |n: &[(String, usize)]| -> Vec<String> {
+                n.iter().map(|(v, k)| format!("{v}[{k}]")).collect()
+            };
+            self.run.x_names = label(at.x_names);
+            self.run.g_names = label(at.g_names);
+            self.named = true;
+            if let Err(e) = self.rec.record_run(&self.run) {
+                self.error = Some(e.to_string());
+                return;
+            }
+        }
+        let case = IterationCase {
+            iter: st.iter,
+            objective: st.objective,
+            inf_pr: st.inf_pr,
+            inf_du: st.inf_du,
+            mu: st.mu,
+            alpha_pr: st.alpha_pr,
+            elapsed_s: st.elapsed_s,
+            x: Some(at.x.to_vec()),
+            g: at.evaluated.then(|| at.g.to_vec()),
+        };
+        if let Err(e) = self.rec.record_iteration(&case) {
+            self.error = Some(e.to_string());
+        }
+    }
+}
+
+/// The recorded final case of `path` as a restart guess.
+pub fn restart_guess(path: &Path) -> Result<RestartGuess> {
+    let r = CaseReader::open(path)?;
+    let Some(fin) = r.final_case()? else {
+        bail!(
+            "--restart {}: the recording has no final case (the run did not finish); restart from a finished recording",
+            path.display()
+        );
+    };
+    if fin.timeseries.is_empty() {
+        bail!(
+            "--restart {}: the final case has no timeseries (not an optimal-control problem)",
+            path.display()
+        );
+    }
+    Ok(RestartGuess {
+        columns: fin
+            .timeseries
+            .into_iter()
+            .map(|c| (c.name, c.values))
+            .collect(),
+    })
+}
+
+/// What the run is, for the recording's `run` table.
+pub fn run_info(args: &crate::cli::RunArgs) -> Result<RunInfo> {
+    let solver = dymos_nlp::solver_by_name(&args.solver)
+        .with_context(|| format!("--solver {}", args.solver))?
+        .name()
+        .to_string();
+    let mut options: Vec<(String, String)> = vec![
+        ("tol".into(), args.tol.to_string()),
+        ("max_iter".into(), args.max_iter.to_string()),
+        (
+            "hessian".into(),
+            format!("{:?}", args.hessian).to_lowercase(),
+        ),
+        ("simulate".into(), args.simulate.to_string()),
+    ];
+    if let Some(p) = &args.restart {
+        options.push(("restart".into(), p.display().to_string()));
+    }
+    options.extend(args.extra.iter().map(|(k, v)| (k.clone(), v.clone())));
+    let started_unix_s = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_secs_f64())
+        .unwrap_or(0.0);
+    Ok(RunInfo {
+        problem: args.problem.clone(),
+        solver,
+        deriv_mode: args.derivatives.mode().as_str().into(),
+        options,
+        dymos_version: env!("CARGO_PKG_VERSION").into(),
+        started_unix_s,
+        x_names: Vec::new(),
+        g_names: Vec::new(),
+    })
+}
