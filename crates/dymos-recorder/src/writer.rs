@@ -19,10 +19,17 @@ pub struct CaseRecorder {
 }
 
 impl CaseRecorder {
-    /// Create a new recording at `path`, replacing any file there (and its `-wal`/`-shm`).
+    /// Create a new recording at `path` (and its missing parent directories), replacing
+    /// any file there (and its `-wal`/`-shm`).
     pub fn create(path: impl AsRef<Path>) -> Result<Self> {
         let p = path.as_ref();
         let name = p.display().to_string();
+        if let Some(dir) = p.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).map_err(|e| RecorderError::Invalid {
+                path: name.clone(),
+                reason: format!("cannot create the directory {}: {e}", dir.display()),
+            })?;
+        }
         for suffix in ["", "-wal", "-shm"] {
             let f = format!("{}{suffix}", p.display());
             match std::fs::remove_file(&f) {

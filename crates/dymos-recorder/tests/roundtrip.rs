@@ -38,7 +38,8 @@ fn run_info() -> RunInfo {
 #[test]
 fn everything_recorded_reads_back_equal() {
     let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("cases.db");
+    // Missing parent directories are created.
+    let path = dir.path().join("out/deeper/cases.db");
     let mut rec = CaseRecorder::create(&path).unwrap();
     rec.record_run(&run_info()).unwrap();
     for k in 0..5 {
