@@ -370,6 +370,36 @@ mod tests {
     use std::sync::atomic::{AtomicUsize, Ordering};
 
     #[test]
+    fn the_iterate_callback_ends_at_the_known_solution() {
+        // HS071 (Hock and Schittkowski 1981): x* = (1, 4.74299963, 3.82114998, 1.37940829).
+        let last = Arc::new(Mutex::new((Vec::new(), Vec::new(), 0usize)));
+        let seen = last.clone();
+        let opts = RunOptions {
+            on_iterate: Some(IterateCallback::new(move |_, at| {
+                let mut s = seen.lock().unwrap();
+                *s = (at.x.to_vec(), at.g.to_vec(), at.x_names.len());
+                true
+            })),
+            ..RunOptions::default()
+        };
+        let s = crate::by_name("hs071").unwrap().run(&opts).unwrap();
+        assert!(s.status.is_success());
+        let (x, g, names) = last.lock().unwrap().clone();
+        assert_eq!(names, x.len());
+        let want = [1.0, 4.74299963, 3.82114998, 1.37940829];
+        assert_eq!(x.len(), 4);
+        for (a, b) in x.iter().zip(want) {
+            assert!((a - b).abs() < 1e-6, "x = {x:?}");
+        }
+        // The constraints at x*: the product >= 25 and the sum of squares = 40, both active.
+        assert_eq!(g.len(), 2);
+        assert!(
+            (g[0] - 25.0).abs() < 1e-6 && (g[1] - 40.0).abs() < 1e-6,
+            "g = {g:?}"
+        );
+    }
+
+    #[test]
     fn the_iteration_callback_sees_every_iteration_and_can_stop() {
         let seen = Arc::new(AtomicUsize::new(0));
         let counter = seen.clone();
