@@ -161,7 +161,9 @@ mod tests {
 
     #[test]
     fn a_missing_column_is_an_error_naming_it() {
-        let mut cols = oc(10).timeseries_table().unwrap();
+        let mut solved = oc(10);
+        solved.problem_mut().run_model().unwrap();
+        let mut cols = solved.timeseries_table().unwrap();
         cols.retain(|(n, _)| n != "phase0.v");
         let e = apply_restart(&mut oc(10), &RestartGuess { columns: cols }).unwrap_err();
         let msg = e.to_string();
