@@ -68,7 +68,7 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
     // Lines the live log printed (a backend that reports no live iterations gets its
     // history printed after the solve instead).
     let lines = Arc::new(AtomicUsize::new(0));
-    let opts = RunOptions {
+    let mut opts = RunOptions {
         solver: args.solver.clone(),
         deriv_mode: args.derivatives.mode(),
         settings: NlpSettings {
@@ -92,6 +92,7 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
         simulate: args.simulate,
         setup_only: false,
         refine: refine_options(&args)?,
+        ..RunOptions::default()
     };
     crate::coloring::configure_cache(
         problem.name(),
@@ -99,6 +100,17 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
         !args.no_files,
         !args.no_coloring_cache,
     );
+    if let Some(path) = &args.restart {
+        opts.restart = Some(crate::record::restart_guess(path)?);
+    }
+    let recording = match &args.record {
+        Some(path) => Some(crate::record::Recording::create(
+            path,
+            crate::record::run_info(&args)?,
+        )?),
+        None => None,
+    };
+    opts.on_iterate = recording.as_ref().map(|r| r.callback());
     if args.compare_derivatives {
         return compare(problem, &opts, &out);
     }
@@ -149,6 +161,12 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
         let path = crate::files::write_simulation(&dir, &summary)?;
         if !args.quiet {
             out.write(&format!("simulation    {}\n", path.display()));
+        }
+    }
+    if let (Some(rec), Some(path)) = (&recording, &args.record) {
+        rec.finish(&summary)?;
+        if !args.quiet {
+            out.write(&format!("recording     {}\n", path.display()));
         }
     }
     if let Some(dir) = &args.plot {

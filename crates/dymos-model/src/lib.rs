@@ -45,7 +45,8 @@ pub use error::ModelError;
 pub use graph::{Group, System};
 pub use problem::{
     Constraint, ConstraintMultiplier, DesignVar, DriverResult, HessianCheck, HessianSource,
-    Objective, PartialsCheck, PartialsRow, Problem, Scaling, SparseTotals, TotalsCheck,
+    Iterate, Objective, ObserverFn, PartialsCheck, PartialsRow, Problem, Scaling, SparseTotals,
+    TotalsCheck,
 };
 pub use solvers::{NewtonOptions, NlbgsOptions, NonlinearSolver};
 pub use vars::{Shape, VarSpec};

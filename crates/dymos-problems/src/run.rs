@@ -1,6 +1,6 @@
 //! Running a built-in problem: options in, summary out.
 
-use dymos_model::{DerivMode, DriverResult, HessianSource, ModelError, Problem};
+use dymos_model::{DerivMode, DriverResult, HessianSource, Iterate, ModelError, Problem};
 use dymos_nlp::{IterationStats, NlpSettings, Status};
 use std::collections::BTreeMap;
 use std::sync::{Arc, Mutex};
@@ -68,6 +68,36 @@ impl std::fmt::Debug for SetupCallback {
     }
 }
 
+/// A function called after every solver iteration with its statistics and the current
+/// iterate (design variables and constraints in model units, with their names): what a
+/// case recorder stores. Returning `false` stops the solve, like [`IterationCallback`].
+#[derive(Clone)]
+pub struct IterateCallback(Arc<Mutex<IterateFn>>);
+
+/// The function behind an [`IterateCallback`].
+type IterateFn = dyn FnMut(&IterationStats, &Iterate<'_>) -> bool + Send;
+
+impl IterateCallback {
+    /// Wrap `f`.
+    pub fn new(f: impl FnMut(&IterationStats, &Iterate<'_>) -> bool + Send + 'static) -> Self {
+        IterateCallback(Arc::new(Mutex::new(f)))
+    }
+
+    /// Call the function (a poisoned lock stops the solve).
+    pub fn call(&self, stats: &IterationStats, at: &Iterate<'_>) -> bool {
+        match self.0.lock() {
+            Ok(mut f) => f(stats, at),
+            Err(_) => false,
+        }
+    }
+}
+
+impl std::fmt::Debug for IterateCallback {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("IterateCallback(..)")
+    }
+}
+
 impl std::fmt::Debug for IterationCallback {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str("IterationCallback(..)")
@@ -89,6 +119,11 @@ pub struct RunOptions {
     pub on_iteration: Option<IterationCallback>,
     /// Called once setup is done, before the solve.
     pub on_setup: Option<SetupCallback>,
+    /// Called after every solver iteration with the current iterate too (a recorder).
+    pub on_iterate: Option<IterateCallback>,
+    /// Start an optimal-control solve from this recorded solution, interpolated onto the
+    /// current grid, instead of the problem's own guess (see [`crate::apply_restart`]).
+    pub restart: Option<crate::RestartGuess>,
     /// After an optimal-control solve, simulate the trajectory explicitly and report the
     /// worst state mismatch as `values.sim_max_err` (and the simulated states).
     pub simulate: bool,
@@ -115,6 +150,8 @@ impl Default for RunOptions {
             on_setup: None,
             setup_only: false,
             refine: None,
+            on_iterate: None,
+            restart: None,
         }
     }
 }
@@ -248,6 +285,11 @@ pub fn solve_and_summarize(
     t_start: Instant,
     values: impl Fn(&Problem) -> Result<Vec<(String, f64)>, ModelError>,
 ) -> Result<RunSummary, ProblemError> {
+    if opts.restart.is_some() {
+        return Err(ProblemError::Dymos(format!(
+            "problem '{name}': a restart from a recording applies to optimal-control problems only; drop the restart"
+        )));
+    }
     problem.set_deriv_mode(opts.deriv_mode)?;
     problem.setup()?;
     let mut s = drive(name, &mut problem, opts, t_start)?;
@@ -266,7 +308,13 @@ pub fn solve_oc(
     t_start: Instant,
     values: impl Fn(&dymos::OptimalControlProblem) -> Result<Vec<(String, f64)>, dymos::DymosError>,
 ) -> Result<RunSummary, ProblemError> {
-    let tuned = transcription_settings(opts);
+    if let Some(guess) = &opts.restart {
+        crate::restart::apply_restart(&mut oc, guess)?;
+    }
+    let tuned = match &opts.restart {
+        Some(_) => transcription_settings(&crate::restart::warm_start_settings(opts)),
+        None => transcription_settings(opts),
+    };
     if opts.setup_only {
         return drive(name, oc.problem_mut(), &tuned, t_start);
     }
@@ -441,12 +489,15 @@ fn drive(
             warning,
         ));
     }
-    let r: DriverResult = match &opts.on_iteration {
-        Some(cb) => {
-            let mut f = |st: &IterationStats| cb.call(st);
-            problem.run_driver_with(&*solver, &opts.settings, Some(&mut f))?
-        }
-        None => problem.run_driver(&*solver, &opts.settings)?,
+    let r: DriverResult = if opts.on_iteration.is_some() || opts.on_iterate.is_some() {
+        let mut f = |st: &IterationStats, at: &Iterate<'_>| {
+            let a = opts.on_iteration.as_ref().is_none_or(|cb| cb.call(st));
+            let b = opts.on_iterate.as_ref().is_none_or(|cb| cb.call(st, at));
+            a && b
+        };
+        problem.run_driver_observed(&*solver, &opts.settings, Some(&mut f))?
+    } else {
+        problem.run_driver(&*solver, &opts.settings)?
     };
     let hessian = match &r.hessian {
         HessianSource::Exact => "exact".to_string(),
@@ -552,6 +603,36 @@ pub trait BuiltinProblem: Sync {
 mod tests {
     use super::*;
     use std::sync::atomic::{AtomicUsize, Ordering};
+
+    #[test]
+    fn the_iterate_callback_ends_at_the_known_solution() {
+        // HS071 (Hock and Schittkowski 1981): x* = (1, 4.74299963, 3.82114998, 1.37940829).
+        let last = Arc::new(Mutex::new((Vec::new(), Vec::new(), 0usize)));
+        let seen = last.clone();
+        let opts = RunOptions {
+            on_iterate: Some(IterateCallback::new(move |_, at| {
+                let mut s = seen.lock().unwrap();
+                *s = (at.x.to_vec(), at.g.to_vec(), at.x_names.len());
+                true
+            })),
+            ..RunOptions::default()
+        };
+        let s = crate::by_name("hs071").unwrap().run(&opts).unwrap();
+        assert!(s.status.is_success());
+        let (x, g, names) = last.lock().unwrap().clone();
+        assert_eq!(names, x.len());
+        let want = [1.0, 4.74299963, 3.82114998, 1.37940829];
+        assert_eq!(x.len(), 4);
+        for (a, b) in x.iter().zip(want) {
+            assert!((a - b).abs() < 1e-6, "x = {x:?}");
+        }
+        // The constraints at x*: the product >= 25 and the sum of squares = 40, both active.
+        assert_eq!(g.len(), 2);
+        assert!(
+            (g[0] - 25.0).abs() < 1e-6 && (g[1] - 40.0).abs() < 1e-6,
+            "g = {g:?}"
+        );
+    }
 
     #[test]
     fn the_iteration_callback_sees_every_iteration_and_can_stop() {
