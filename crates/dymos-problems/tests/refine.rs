@@ -247,3 +247,34 @@ fn gauss_lobatto_brachistochrone_is_regridded_and_warm_started() {
         value(&s, "t_f")
     );
 }
+
+/// Issue 6's acceptance for the minimum-time climb: on the paper's grids the simulation
+/// differs from the collocation by the transcription's discretization error, amplified
+/// over 320 s (0.01-0.5%, tests/min_time_climb.rs); refined until every segment's error
+/// estimate is below 1e-6, the explicit simulation (Dopri5, rtol = atol = 1e-10) lands on
+/// the solution at every node to the same order. Measured: 6 passes from Radau 50x3,
+/// largest state mismatch 1.9e-6 relative to each state's magnitude.
+#[test]
+fn min_time_climb_refined_is_confirmed_by_simulation() {
+    let opts = RunOptions {
+        refine: Some(RefineOptions::default()),
+        simulate: true,
+        extra: [("transcription", "radau"), ("segments", "50")]
+            .iter()
+            .map(|(k, v)| (k.to_string(), v.to_string()))
+            .collect(),
+        ..RunOptions::default()
+    };
+    let s = dymos_problems::by_name("min-time-climb")
+        .unwrap()
+        .run(&opts)
+        .unwrap();
+    let r = s.refine.as_ref().unwrap();
+    println!("{}", r.table());
+    assert_eq!(r.status, RefineStatus::Converged, "{}", r.table());
+    assert!(value(&s, "refine_max_err") <= 1e-6);
+    let t_f = value(&s, "t_f");
+    assert!((318.0..=327.0).contains(&t_f), "t_f = {t_f}");
+    let sim = value(&s, "sim_max_err");
+    assert!(sim <= 1e-5, "sim_max_err = {sim}");
+}

@@ -12,6 +12,9 @@ use dymos_model::{AdSetup, AdVals, AdValsMut, DerivMode, Scalar};
 use dymos_nlp::{NlpSettings, Status, default_solver};
 use dymos_problems::brachistochrone::problem;
 
+/// Segments (of order 5) of a grid on which the brachistochrone is accurate to 1e-6.
+const GRID: usize = 10;
+
 fn solved(mut p: OptimalControlProblem) -> OptimalControlProblem {
     let r = p
         .run_driver(&*default_solver(), &NlpSettings::default())
@@ -33,6 +36,34 @@ fn brachistochrone_simulation_matches_the_solution() {
         // The simulated end point is the problem's (10, 5).
         let x = &ph.states.iter().find(|s| s.0 == "x").unwrap().1;
         assert!((x.last().unwrap() - 10.0).abs() < 1e-3, "{t:?}");
+    }
+}
+
+/// Issue 6's acceptance: with the integrator given a relative tolerance of 1e-6, the
+/// simulation lands on the solution's final states within relative 1e-6, on a grid whose
+/// own discretization error is below that (Radau and Gauss-Lobatto, `GRID` segments of
+/// order 5; the test above asserts the 10x3 grid only to 1e-4). Relative to the state's
+/// magnitude, at least 1, as `PhaseSimulation::max_error` measures it. Measured: 1e-10
+/// (Radau) and 8e-10 (Gauss-Lobatto).
+#[test]
+fn brachistochrone_final_states_within_the_integrator_tolerance() {
+    let opts = SimulateOptions {
+        rtol: 1e-6,
+        atol: 1e-6,
+        ..SimulateOptions::default()
+    };
+    for t in [Transcription::Radau, Transcription::GaussLobatto] {
+        let p = solved(problem(GridSpec::new(t, GRID, 5), DerivMode::Auto).unwrap());
+        let sim = p.simulate(&opts).unwrap();
+        let ph = &sim.phases[0];
+        assert_eq!(ph.status, SimStatus::Completed, "{t:?}");
+        for (name, sim_values) in &ph.states {
+            let sol = p.timeseries("phase0", name).unwrap();
+            let (a, b) = (*sim_values.last().unwrap(), *sol.last().unwrap());
+            let rel = (a - b).abs() / b.abs().max(1.0);
+            println!("{t:?} {name}: simulated {a}, solution {b}, relative {rel:.2e}");
+            assert!(rel <= 1e-6, "{t:?} {name}: simulated {a}, solution {b}");
+        }
     }
 }
 
