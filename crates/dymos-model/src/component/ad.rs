@@ -2,15 +2,20 @@
 //!
 //! The user writes the function for one node (or the whole component when it is not
 //! vectorized) as `fn compute<D: Scalar>(...)`; [`AdComponent`] evaluates it with `f64`
-//! for values, [`num_dual::Dual64`] for exact first derivatives and
-//! [`num_dual::HyperDual64`] for exact second derivatives. Each node's partials form a
-//! dense block, so a vectorized component has a block-diagonal Jacobian.
+//! for values and with dual numbers for exact first and second derivatives: for a node of
+//! at most 8 input scalars one pass of the vector duals [`num_dual::DualSVec64`] (the
+//! Jacobian) and [`num_dual::Dual2SVec64`] (the weighted Hessian), for wider nodes one
+//! [`num_dual::Dual64`] pass per input and one [`num_dual::HyperDual64`] pass per pair of
+//! inputs. Each node's partials form a dense block, so a vectorized component has a
+//! block-diagonal Jacobian.
 
 use super::{ComponentSetup, ExplicitComponent, Partials, Vals, ValsMut, VarLayout};
 use crate::vars::{Shape, VarSpec};
 use dymos_nlp::EvalError;
-use num_dual::{Dual64, DualNum, HyperDual64};
+use num_dual::DualNum;
 use std::ops::{Index, IndexMut};
+
+mod node;
 
 /// The scalar type an AD function is generic over: `f64` and the dual numbers.
 pub trait Scalar: DualNum<Primitive = f64> + Copy + Send + Sync {}
@@ -347,22 +352,13 @@ impl<F: AdFunction> ExplicitComponent for AdComponent<F> {
     ) -> Result<(), EvalError> {
         let (n_in, n_out) = (self.in_node.size(), self.out_node.size());
         let flat_in = inputs.as_slice();
-        let mut x = vec![Dual64::from(0.0); n_in];
-        let mut y = vec![Dual64::from(0.0); n_out];
         // jac[i * n_in + j] for the current node.
         let mut jac = vec![0.0; n_out * n_in];
         let n = self.n_nodes;
+        let mut xr = vec![0.0f64; n_in];
         for k in 0..n {
-            self.gather(flat_in, k, &mut x);
-            for j in 0..n_in {
-                x[j].eps = 1.0;
-                y.iter_mut().for_each(|v| *v = Dual64::from(0.0));
-                self.eval_node(&x, &mut y);
-                for i in 0..n_out {
-                    jac[i * n_in + j] = y[i].eps;
-                }
-                x[j].eps = 0.0;
-            }
+            self.gather(flat_in, k, &mut xr);
+            self.node_jacobian(&xr, &mut jac);
             for ov in 0..self.out_names.len() {
                 let orng = self.out_node.range(ov);
                 for iv in 0..self.in_names.len() {
@@ -400,30 +396,20 @@ impl<F: AdFunction> ExplicitComponent for AdComponent<F> {
         let (n_in, n_out) = (self.in_node.size(), self.out_node.size());
         let flat_in = inputs.as_slice();
         let w = weights.as_slice();
-        let mut x = vec![HyperDual64::from(0.0); n_in];
-        let mut y = vec![HyperDual64::from(0.0); n_out];
         let mut p = 0;
+        let tri = n_in * (n_in + 1) / 2;
+        let mut xr = vec![0.0f64; n_in];
         for k in 0..self.n_nodes {
-            self.gather(flat_in, k, &mut x);
             let wk: Vec<f64> = (0..n_out).map(|i| w[self.out_flat(k, i)]).collect();
-            for a in 0..n_in {
-                for b in 0..=a {
-                    x[a].eps1 = 1.0;
-                    x[b].eps2 = 1.0;
-                    y.iter_mut().for_each(|v| *v = HyperDual64::from(0.0));
-                    self.eval_node(&x, &mut y);
-                    let h: f64 = y.iter().zip(&wk).map(|(yi, wi)| wi * yi.eps1eps2).sum();
-                    if !h.is_finite() {
-                        return Err(EvalError::new(format!(
-                            "second derivative is not finite at node {k}"
-                        )));
-                    }
-                    hess[p] = h;
-                    p += 1;
-                    x[a].eps1 = 0.0;
-                    x[b].eps2 = 0.0;
-                }
+            self.gather(flat_in, k, &mut xr);
+            let hk = &mut hess[p..p + tri];
+            self.node_hessian(&xr, &wk, hk);
+            if hk.iter().any(|h| !h.is_finite()) {
+                return Err(EvalError::new(format!(
+                    "second derivative is not finite at node {k}"
+                )));
             }
+            p += tri;
         }
         Ok(())
     }
