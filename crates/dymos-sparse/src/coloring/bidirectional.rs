@@ -178,6 +178,30 @@ fn quick_bounds(p: &Pattern, peeling: &Peeling, rest_fwd: bool) -> Vec<usize> {
         .collect()
 }
 
+/// The candidate splits `(bound, k, rest_fwd)`, one per distinct split. A split depends on
+/// `k` only through the peeled lines of the rest's opposite side (with the rest forward,
+/// peeling a column sends its entries forward too), so a depth that peels no new such line
+/// repeats an earlier candidate and is left out: on a banded collocation pattern whose
+/// first peeled lines are all columns this removes every deeper rest-forward candidate.
+fn distinct_candidates(peeling: &Peeling, bounds: &[Vec<usize>; 2]) -> Vec<(usize, usize, bool)> {
+    let depths = candidate_depths(peeling);
+    let mut candidates = Vec::new();
+    for rest_fwd in [true, false] {
+        let (mut opposite, mut steps, mut last) = (0, 0, None);
+        for &k in &depths {
+            while steps < k {
+                opposite += usize::from(peeling.line_is_col[steps] != rest_fwd);
+                steps += 1;
+            }
+            if last != Some(opposite) {
+                last = Some(opposite);
+                candidates.push((bounds[usize::from(!rest_fwd)][k], k, rest_fwd));
+            }
+        }
+    }
+    candidates
+}
+
 /// The bidirectional split with the fewest total colors among the peeling candidates.
 pub(crate) fn bidirectional_split(p: &Pattern) -> BiSplit {
     let rows = RowIndex::new(p);
@@ -186,13 +210,7 @@ pub(crate) fn bidirectional_split(p: &Pattern) -> BiSplit {
         quick_bounds(p, &peeling, true),
         quick_bounds(p, &peeling, false),
     ];
-    let mut candidates = Vec::new();
-    for k in candidate_depths(&peeling) {
-        for rest_fwd in [true, false] {
-            let lb = bounds[usize::from(!rest_fwd)][k];
-            candidates.push((lb, k, rest_fwd));
-        }
-    }
+    let mut candidates = distinct_candidates(&peeling, &bounds);
     // Most promising first, so that the bound prunes the rest early.
     candidates.sort_by_key(|&(lb, k, rest_fwd)| (lb, k, !rest_fwd));
     let mut best: Option<BiSplit> = None;
@@ -233,7 +251,9 @@ pub(crate) fn bidirectional_split(p: &Pattern) -> BiSplit {
 
 #[cfg(test)]
 mod tests {
-    use super::{bidirectional_split, peel};
+    use super::{
+        bidirectional_split, candidate_depths, distinct_candidates, peel, quick_bounds, split_flags,
+    };
     use crate::Pattern;
     use crate::row_index::RowIndex;
 
@@ -249,5 +269,39 @@ mod tests {
         assert!(peeling.step_of.iter().all(|&s| s < peeling.line.len()));
         let split = bidirectional_split(&p);
         assert_eq!(split.cols.n_colors + split.rows.n_colors, 3);
+    }
+
+    /// The candidates are pairwise distinct splits and cover every split of the depth list.
+    #[test]
+    fn candidates_are_the_distinct_splits() {
+        // A band of width 3, a dense column 0 and a dense last row, 40 x 40.
+        let n: usize = 40;
+        let entries = (0..n).flat_map(|i| {
+            let band = (i.saturating_sub(1)..(i + 2).min(n)).map(move |j| (i, j));
+            band.chain([(i, 0), (n - 1, i)])
+        });
+        let p = Pattern::new(n, n, entries).unwrap();
+        let peeling = peel(&p, &RowIndex::new(&p));
+        let bounds = [
+            quick_bounds(&p, &peeling, true),
+            quick_bounds(&p, &peeling, false),
+        ];
+        let kept: Vec<Vec<bool>> = distinct_candidates(&peeling, &bounds)
+            .iter()
+            .map(|&(_, k, rest_fwd)| split_flags(&peeling, k, rest_fwd))
+            .collect();
+        for (a, x) in kept.iter().enumerate() {
+            assert!(
+                kept[..a].iter().all(|y| y != x),
+                "candidate {a} repeats a split"
+            );
+        }
+        for k in candidate_depths(&peeling) {
+            for rest_fwd in [true, false] {
+                let split = split_flags(&peeling, k, rest_fwd);
+                assert!(kept.contains(&split), "depth {k}, rest_fwd {rest_fwd} lost");
+            }
+        }
+        assert!(kept.len() < 2 * candidate_depths(&peeling).len());
     }
 }
