@@ -11,7 +11,7 @@ use super::totals::{TotalJac, reach};
 use crate::component::{Vals, ValsMut};
 use crate::model::{CompKind, Model, catch};
 use dymos_sparse::{Coloring, Pattern};
-use std::collections::HashMap;
+use rustc_hash::FxHashMap as HashMap;
 
 /// One component's contribution to `W`.
 struct CompHess {
@@ -43,7 +43,7 @@ pub(crate) struct HessianPlan {
 impl HessianPlan {
     /// Plan the Hessian, or explain which component cannot give second derivatives.
     pub fn new(model: &Model, tj: &TotalJac) -> Result<Self, String> {
-        let mut w_index: HashMap<(usize, usize), u32> = HashMap::new();
+        let mut w_index: HashMap<(usize, usize), u32> = HashMap::default();
         let mut comps = Vec::new();
         for (c, comp) in model.comps.iter().enumerate() {
             let Some(h) = &comp.hessian else {
@@ -114,7 +114,7 @@ impl HessianPlan {
             z_rows[r].push((c, k));
         }
         // T = W Z with W symmetric.
-        let mut t_index: HashMap<(usize, usize), u32> = HashMap::new();
+        let mut t_index: HashMap<(usize, usize), u32> = HashMap::default();
         let mut t_plan = Vec::new();
         for &((p, q), wi) in &w_entries {
             let (rp, rq) = (sup_row[p], sup_row[q]);
@@ -134,8 +134,11 @@ impl HessianPlan {
         for (&(r, b), &ti) in &t_index {
             t_rows[r].push((b, ti));
         }
+        // In column order, so that the Hessian's structure (the order of its entries, and
+        // with it the backend's KKT matrix) does not depend on the hash map's iteration.
+        t_rows.iter_mut().for_each(|r| r.sort_unstable());
         // H = Z^T T, lower triangle.
-        let mut h_index: HashMap<(usize, usize), u32> = HashMap::new();
+        let mut h_index: HashMap<(usize, usize), u32> = HashMap::default();
         let mut h_plan = Vec::new();
         for p in 0..support.len() {
             for &(a_, zk) in &z_rows[p] {

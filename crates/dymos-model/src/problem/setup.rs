@@ -58,6 +58,9 @@ impl Layout {
         })?;
         let (mut x_u, mut x_scale, mut x_lb, mut x_ub, mut x_names) =
             (vec![], vec![], vec![], vec![], vec![]);
+        // Which outputs are design variables already (a set, not a scan of `x_u`: the
+        // check is linear in the number of design variables).
+        let mut taken = std::collections::HashSet::new();
         for (name, dv) in dvs {
             let o = match model.out_names.get(name.as_str()) {
                 Some(&o) => o,
@@ -88,7 +91,7 @@ impl Layout {
                     )));
                 }
                 let u = out.start + k;
-                if x_u.contains(&u) {
+                if !taken.insert(u) {
                     return Err(ModelError::BadProblem(format!(
                         "design variable '{name}' entry {k} is already a design variable (added twice?)"
                     )));

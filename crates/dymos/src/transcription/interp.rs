@@ -28,12 +28,17 @@ impl SegmentMaps {
     ) -> Result<Self, GridError> {
         let stau = grid.node_stau();
         let seg = grid.node_segment();
-        let mut segs = Vec::with_capacity(grid.num_segments());
-        for s in 0..grid.num_segments() {
-            let from: Vec<usize> = (0..from_nodes.len())
-                .filter(|&k| seg[from_nodes[k]] == s)
-                .collect();
-            let to: Vec<usize> = to_nodes.iter().copied().filter(|&n| seg[n] == s).collect();
+        let n_seg = grid.num_segments();
+        // Bucket both node lists by segment in one pass each (in order).
+        let (mut from_of, mut to_of) = (vec![Vec::new(); n_seg], vec![Vec::new(); n_seg]);
+        for (k, &n) in from_nodes.iter().enumerate() {
+            from_of[seg[n]].push(k);
+        }
+        for &n in to_nodes {
+            to_of[seg[n]].push(n);
+        }
+        let mut segs = Vec::with_capacity(n_seg);
+        for (from, to) in from_of.into_iter().zip(to_of) {
             let x: Vec<f64> = from.iter().map(|&k| stau[from_nodes[k]]).collect();
             let y: Vec<f64> = to.iter().map(|&n| stau[n]).collect();
             let l = interpolation_matrix(&x, &y)?;
