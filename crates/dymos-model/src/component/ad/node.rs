@@ -30,7 +30,9 @@ macro_rules! with_width {
 impl<F: AdFunction> AdComponent<F> {
     /// One node's dense Jacobian at the inputs `x`: `jac[i * n_in + j] = d y_i / d x_j`.
     pub(super) fn node_jacobian(&self, x: &[f64], jac: &mut [f64]) {
-        if x.len() <= MAX_WIDTH {
+        if x.is_empty() {
+            // No inputs: an empty Jacobian, and nothing to evaluate.
+        } else if x.len() <= MAX_WIDTH {
             with_width!(self, x.len(), jacobian_width(x, jac))
         } else {
             self.jacobian_passes(x, jac)
@@ -40,7 +42,9 @@ impl<F: AdFunction> AdComponent<F> {
     /// One node's weighted Hessian `sum_i w_i d^2 y_i / dx_a dx_b` at the inputs `x`, lower
     /// triangle row by row (`a` outer, `b <= a` inner).
     pub(super) fn node_hessian(&self, x: &[f64], w: &[f64], hess: &mut [f64]) {
-        if x.len() <= MAX_WIDTH {
+        if x.is_empty() {
+            // No inputs: an empty Hessian.
+        } else if x.len() <= MAX_WIDTH {
             with_width!(self, x.len(), hessian_width(x, w, hess))
         } else {
             self.hessian_passes(x, w, hess)
@@ -54,7 +58,7 @@ impl<F: AdFunction> AdComponent<F> {
             .enumerate()
             .map(|(j, &v)| DualSVec64::<N>::from_re(v).derivative(j))
             .collect();
-        let mut y = vec![DualSVec64::<N>::from_re(0.0); jac.len() / n_in.max(1)];
+        let mut y = vec![DualSVec64::<N>::from_re(0.0); jac.len() / n_in];
         self.eval_node(&xd, &mut y);
         for (i, yi) in y.iter().enumerate() {
             let row = &mut jac[i * n_in..(i + 1) * n_in];
@@ -90,7 +94,7 @@ impl<F: AdFunction> AdComponent<F> {
     fn jacobian_passes(&self, x: &[f64], jac: &mut [f64]) {
         let n_in = x.len();
         let mut xd: Vec<Dual64> = x.iter().map(|&v| Dual64::from(v)).collect();
-        let mut y = vec![Dual64::from(0.0); jac.len() / n_in.max(1)];
+        let mut y = vec![Dual64::from(0.0); jac.len() / n_in];
         for j in 0..n_in {
             xd[j].eps = 1.0;
             y.iter_mut().for_each(|v| *v = Dual64::from(0.0));
@@ -151,6 +155,30 @@ mod tests {
             y[1] = p / (x[0].cos() + 2.0);
             y[2] = x[0];
         }
+    }
+
+    /// A function of no inputs: constant outputs.
+    struct Constant;
+
+    impl AdFunction for Constant {
+        fn setup(&mut self, s: &mut AdSetup) {
+            s.add_output("c", 2);
+        }
+        fn compute<D: Scalar>(&self, _: &AdVals<D>, o: &mut AdValsMut<D>) {
+            let c = &mut o["c"];
+            c[0] = D::from(1.5);
+            c[1] = D::from(-2.0);
+        }
+    }
+
+    #[test]
+    fn a_function_of_no_inputs_has_empty_derivatives() {
+        let mut c = AdComponent::new(Constant);
+        c.setup(&mut crate::component::ComponentSetup::default());
+        let (mut jac, mut hess) = (Vec::new(), Vec::new());
+        c.node_jacobian(&[], &mut jac);
+        c.node_hessian(&[], &[1.0, 1.0], &mut hess);
+        assert!(jac.is_empty() && hess.is_empty());
     }
 
     fn component(n: usize) -> AdComponent<Mixed> {
