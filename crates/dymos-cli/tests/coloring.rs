@@ -2,29 +2,16 @@
 
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+
+mod common;
+use common::{dymos_in, scratch};
 
 const LCB: &str = "length-constrained-brachistochrone";
 
 /// A fresh scratch directory for one test.
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("dymos-coloring-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("a scratch directory");
-    d
-}
-
-fn dymos(cwd: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_dymos"))
-        .args(args)
-        .current_dir(cwd)
-        .output()
-        .expect("the dymos binary runs")
-}
-
 /// Run and parse stdout as JSON; also return stderr.
 fn json(cwd: &Path, args: &[&str]) -> (Value, String) {
-    let o = dymos(cwd, args);
+    let o = dymos_in(cwd, args);
     let err = String::from_utf8_lossy(&o.stderr).into_owned();
     assert_eq!(o.status.code(), Some(0), "dymos {args:?} failed:\n{err}");
     let v = serde_json::from_slice(&o.stdout).unwrap_or_else(|e| {
@@ -56,7 +43,7 @@ fn cache_files(dir: &Path) -> Vec<PathBuf> {
 
 #[test]
 fn the_plot_is_a_png_and_the_colors_are_those_of_the_run() {
-    let d = scratch("plot");
+    let d = scratch("coloring-plot");
     let png = d.join("lcb.png");
     let png_s = png.to_string_lossy().into_owned();
     let (c, _) = json(
@@ -122,7 +109,7 @@ fn the_plot_is_a_png_and_the_colors_are_those_of_the_run() {
 
 #[test]
 fn the_cache_is_reused_and_a_bad_file_is_ignored_with_a_warning() {
-    let d = scratch("cache");
+    let d = scratch("coloring-cache");
     let out = d.join("out");
     let out_s = out.to_string_lossy().into_owned();
     let args = [

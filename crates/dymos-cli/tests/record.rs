@@ -4,28 +4,16 @@
 
 use dymos_recorder::CaseReader;
 use serde_json::Value;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
+mod common;
+use common::{dymos_in, scratch};
+
 /// A fresh scratch directory for one test.
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("dymos-record-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("a scratch directory");
-    dir
-}
-
-fn dymos(cwd: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_dymos"))
-        .args(args)
-        .current_dir(cwd)
-        .output()
-        .expect("the dymos binary runs")
-}
-
 fn ok(cwd: &Path, args: &[&str]) -> Output {
-    let o = dymos(cwd, args);
+    let o = dymos_in(cwd, args);
     assert_eq!(
         o.status.code(),
         Some(0),
@@ -46,7 +34,7 @@ const T_F: f64 = 1.8016;
 
 #[test]
 fn a_killed_solve_leaves_every_completed_iteration() {
-    let dir = scratch("kill");
+    let dir = scratch("record-kill");
     let db = dir.join("cases.db");
     // Min-time-climb Radau 300x3 to a tight tolerance: about 40 iterations and several
     // seconds (200x3 takes 3.3 s on the shared build machine).
@@ -135,7 +123,7 @@ fn a_killed_solve_leaves_every_completed_iteration() {
 
 #[test]
 fn a_finished_run_records_the_timeseries_with_units_and_cases_shows_it() {
-    let dir = scratch("final");
+    let dir = scratch("record-final");
     let db = dir.join("cases.db");
     let db_s = db.to_str().unwrap();
     ok(
@@ -219,12 +207,12 @@ fn a_finished_run_records_the_timeseries_with_units_and_cases_shows_it() {
         run.x_names.len()
     );
 
-    let missing = dymos(&dir, &["cases", db_s, "--case", "9999"]);
+    let missing = dymos_in(&dir, &["cases", db_s, "--case", "9999"]);
     assert_eq!(missing.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&missing.stderr).contains("no iteration 9999"));
     let text_file = dir.join("notes.txt");
     std::fs::write(&text_file, "not a database\n".repeat(100)).unwrap();
-    let foreign = dymos(&dir, &["cases", text_file.to_str().unwrap()]);
+    let foreign = dymos_in(&dir, &["cases", text_file.to_str().unwrap()]);
     assert_eq!(foreign.status.code(), Some(1));
     let err = String::from_utf8_lossy(&foreign.stderr);
     assert!(
@@ -235,7 +223,7 @@ fn a_finished_run_records_the_timeseries_with_units_and_cases_shows_it() {
 
 #[test]
 fn a_restart_from_a_coarse_recording_needs_fewer_iterations() {
-    let dir = scratch("restart");
+    let dir = scratch("record-restart");
     let db = dir.join("coarse.db");
     let db_s = db.to_str().unwrap();
     ok(
@@ -286,7 +274,7 @@ fn a_restart_from_a_coarse_recording_needs_fewer_iterations() {
     );
 
     // A recording without a final case, or of another problem, is refused with the reason.
-    let bad = dymos(&dir, &["run", "hs071", "--no-files", "--restart", db_s]);
+    let bad = dymos_in(&dir, &["run", "hs071", "--no-files", "--restart", db_s]);
     assert_eq!(bad.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("optimal-control"));
 }

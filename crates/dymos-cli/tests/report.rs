@@ -9,13 +9,8 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-/// A fresh, empty directory for one test.
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("dymos-report-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("a scratch directory");
-    dir
-}
+mod common;
+use common::scratch;
 
 fn text(b: &[u8]) -> String {
     String::from_utf8_lossy(b).into_owned()
@@ -71,7 +66,7 @@ fn png_colours(path: &Path) -> (u32, u32, usize) {
 
 #[test]
 fn the_brachistochrone_report_renders_in_headless_chromium() {
-    let dir = scratch("brachistochrone");
+    let dir = scratch("report-brachistochrone");
     let report = dir.join("report.html");
     let plots = dir.join("plots");
     let o = Command::new(env!("CARGO_BIN_EXE_dymos"))
@@ -186,7 +181,7 @@ fn the_brachistochrone_report_renders_in_headless_chromium() {
 /// positive multiplier (KKT: relaxing the limit can only shorten the optimal time).
 #[test]
 fn the_report_lists_the_active_length_constraint() {
-    let dir = scratch("length");
+    let dir = scratch("report-length");
     let report = dir.join("report.html");
     let o = Command::new(env!("CARGO_BIN_EXE_dymos"))
         .args([

@@ -93,25 +93,23 @@ fn check(label: &str, t: &[f64], lx: &[f64], lj: &[f64], exact: impl Fn(f64) -> 
     assert!(worst < tol, "{label}: largest costate error {worst:.3e}");
 }
 
-#[test]
-fn radau_costates_match_the_closed_form() {
-    let c1 = 1f64.cosh();
-    let s1 = 1f64.sinh();
-    for (segs, order) in [(10, 3), (4, 5)] {
-        let g = GridSpec::new(Transcription::Radau, segs, order);
-        let (t, lx, lj) = solve(g, false, 1.0, 1.0);
+/// On each grid of transcription `tr` (`label` in the messages), the free-end and the
+/// pinned-end problems' costates match their closed forms within 1e-4.
+fn check_both_ends(tr: Transcription, label: &str, grids: &[(usize, usize)]) {
+    let (c1, s1) = (1f64.cosh(), 1f64.sinh());
+    for &(segs, order) in grids {
+        let (t, lx, lj) = solve(GridSpec::new(tr, segs, order), false, 1.0, 1.0);
         check(
-            &format!("Radau {segs}x{order} free end"),
+            &format!("{label} {segs}x{order} free end"),
             &t,
             &lx,
             &lj,
             |t| (1.0 - t).sinh() / c1,
             1e-4,
         );
-        let g = GridSpec::new(Transcription::Radau, segs, order);
-        let (t, lx, lj) = solve(g, true, 1.0, 1.0);
+        let (t, lx, lj) = solve(GridSpec::new(tr, segs, order), true, 1.0, 1.0);
         check(
-            &format!("Radau {segs}x{order} pinned end"),
+            &format!("{label} {segs}x{order} pinned end"),
             &t,
             &lx,
             &lj,
@@ -122,31 +120,13 @@ fn radau_costates_match_the_closed_form() {
 }
 
 #[test]
+fn radau_costates_match_the_closed_form() {
+    check_both_ends(Transcription::Radau, "Radau", &[(10, 3), (4, 5)]);
+}
+
+#[test]
 fn gauss_lobatto_costates_match_the_closed_form() {
-    let c1 = 1f64.cosh();
-    let s1 = 1f64.sinh();
-    for (segs, order) in [(30, 3), (6, 5)] {
-        let g = GridSpec::new(Transcription::GaussLobatto, segs, order);
-        let (t, lx, lj) = solve(g, false, 1.0, 1.0);
-        check(
-            &format!("GL {segs}x{order} free end"),
-            &t,
-            &lx,
-            &lj,
-            |t| (1.0 - t).sinh() / c1,
-            1e-4,
-        );
-        let g = GridSpec::new(Transcription::GaussLobatto, segs, order);
-        let (t, lx, lj) = solve(g, true, 1.0, 1.0);
-        check(
-            &format!("GL {segs}x{order} pinned end"),
-            &t,
-            &lx,
-            &lj,
-            |t| (1.0 - t).cosh() / s1,
-            1e-4,
-        );
-    }
+    check_both_ends(Transcription::GaussLobatto, "GL", &[(30, 3), (6, 5)]);
 }
 
 #[test]

@@ -66,3 +66,15 @@ pub enum RecorderError {
 
 /// A result of the recorder.
 pub type Result<T> = std::result::Result<T, RecorderError>;
+
+/// The mapper of an SQLite error met while doing `what` to the file `path`.
+pub(crate) fn sql_err<'a>(
+    path: &'a str,
+    what: &'static str,
+) -> impl FnOnce(rusqlite::Error) -> RecorderError + 'a {
+    move |source| RecorderError::Sqlite {
+        path: path.to_string(),
+        what,
+        source,
+    }
+}

@@ -1,6 +1,6 @@
 //! Reading a recording back, also while it is being written or after its writer was killed.
 
-use crate::error::{RecorderError, Result};
+use crate::error::{RecorderError, Result, sql_err};
 use crate::schema::{FORMAT, SCHEMA_VERSION, decode};
 use crate::types::{CaseId, CaseSummary, Column, FinalCase, IterationCase, RunInfo};
 use rusqlite::{Connection, OpenFlags, OptionalExtension, Row};
@@ -70,14 +70,6 @@ impl CaseReader {
         &self.path
     }
 
-    fn sql(&self, what: &'static str) -> impl Fn(rusqlite::Error) -> RecorderError + '_ {
-        move |source| RecorderError::Sqlite {
-            path: self.path.clone(),
-            what,
-            source,
-        }
-    }
-
     fn corrupt(&self, reason: String) -> RecorderError {
         RecorderError::Corrupt {
             path: self.path.clone(),
@@ -103,21 +95,21 @@ impl CaseReader {
                 },
             )
             .optional()
-            .map_err(self.sql("reading the run"))?;
+            .map_err(sql_err(&self.path, "reading the run"))?;
         let Some((problem, solver, deriv_mode, dymos_version, started_unix_s)) = head else {
             return Ok(None);
         };
         let options = self
             .strings("SELECT name, value FROM run_options ORDER BY name")
-            .map_err(self.sql("reading the options"))?;
+            .map_err(sql_err(&self.path, "reading the options"))?;
         let names = |kind: &str| -> Result<Vec<String>> {
             let mut st = self
                 .conn
                 .prepare("SELECT name FROM nlp_names WHERE kind = ?1 ORDER BY idx")
-                .map_err(self.sql("reading the NLP names"))?;
+                .map_err(sql_err(&self.path, "reading the NLP names"))?;
             st.query_map([kind], |r| r.get(0))
                 .and_then(|rows| rows.collect())
-                .map_err(self.sql("reading the NLP names"))
+                .map_err(sql_err(&self.path, "reading the NLP names"))
         };
         Ok(Some(RunInfo {
             problem,
@@ -155,7 +147,7 @@ impl CaseReader {
                 r.get::<_, i64>(0)
             })
             .map(|n| n.max(0) as usize)
-            .map_err(self.sql("counting the iterations"))
+            .map_err(sql_err(&self.path, "counting the iterations"))
     }
 
     fn iterations_where(&self, filter: &str) -> Result<Vec<IterationCase>> {
@@ -165,7 +157,7 @@ impl CaseReader {
         let mut st = self
             .conn
             .prepare(&q)
-            .map_err(self.sql("reading the iterations"))?;
+            .map_err(sql_err(&self.path, "reading the iterations"))?;
         type Raw = (i64, [Option<f64>; 6], Option<Vec<u8>>, Option<Vec<u8>>);
         let raw: Vec<Raw> = st
             .query_map([], |r: &Row<'_>| {
@@ -178,7 +170,7 @@ impl CaseReader {
                 ))
             })
             .and_then(|rows| rows.collect())
-            .map_err(self.sql("reading the iterations"))?;
+            .map_err(sql_err(&self.path, "reading the iterations"))?;
         raw.into_iter()
             .map(|(iter, v, x, g)| {
                 let iter = usize::try_from(iter)
@@ -227,20 +219,20 @@ impl CaseReader {
                 },
             )
             .optional()
-            .map_err(self.sql("reading the final case"))?;
+            .map_err(sql_err(&self.path, "reading the final case"))?;
         let Some((status, success, objective, iterations)) = head else {
             return Ok(None);
         };
         let mut st = self
             .conn
             .prepare("SELECT name, value FROM final_values ORDER BY name")
-            .map_err(self.sql("reading the final values"))?;
+            .map_err(sql_err(&self.path, "reading the final values"))?;
         let values = st
             .query_map([], |r| {
                 Ok((r.get::<_, String>(0)?, r.get::<_, Option<f64>>(1)?))
             })
             .and_then(|rows| rows.collect::<rusqlite::Result<Vec<_>>>())
-            .map_err(self.sql("reading the final values"))?
+            .map_err(sql_err(&self.path, "reading the final values"))?
             .into_iter()
             .map(|(k, v)| (k, v.unwrap_or(f64::NAN)))
             .collect();
@@ -269,11 +261,11 @@ impl CaseReader {
         let mut st = self
             .conn
             .prepare("SELECT name, units, data FROM columns WHERE kind = ?1 ORDER BY pos")
-            .map_err(self.sql("reading the timeseries"))?;
+            .map_err(sql_err(&self.path, "reading the timeseries"))?;
         let raw: Vec<(String, Option<String>, Vec<u8>)> = st
             .query_map([kind], |r| Ok((r.get(0)?, r.get(1)?, r.get(2)?)))
             .and_then(|rows| rows.collect())
-            .map_err(self.sql("reading the timeseries"))?;
+            .map_err(sql_err(&self.path, "reading the timeseries"))?;
         raw.into_iter()
             .map(|(name, units, data)| {
                 let values = decode(&data).ok_or_else(|| {
@@ -296,7 +288,7 @@ impl CaseReader {
         let mut st = self
             .conn
             .prepare("SELECT iter, objective, inf_pr, inf_du FROM iterations ORDER BY iter")
-            .map_err(self.sql("listing the cases"))?;
+            .map_err(sql_err(&self.path, "listing the cases"))?;
         let mut out: Vec<CaseSummary> = st
             .query_map([], |r| {
                 let f = |i| r.get::<_, Option<f64>>(i).map(|v| v.unwrap_or(f64::NAN));
@@ -308,14 +300,14 @@ impl CaseReader {
                 })
             })
             .and_then(|rows| rows.collect())
-            .map_err(self.sql("listing the cases"))?;
+            .map_err(sql_err(&self.path, "listing the cases"))?;
         let fin = self
             .conn
             .query_row("SELECT objective FROM final_case WHERE id = 1", [], |r| {
                 r.get::<_, Option<f64>>(0)
             })
             .optional()
-            .map_err(self.sql("listing the cases"))?;
+            .map_err(sql_err(&self.path, "listing the cases"))?;
         if let Some(obj) = fin {
             out.push(CaseSummary {
                 id: CaseId::Final,

@@ -1,6 +1,6 @@
 //! Writing a recording: one committed transaction per call.
 
-use crate::error::{RecorderError, Result};
+use crate::error::{RecorderError, Result, sql_err};
 use crate::schema::{CREATE, FORMAT, SCHEMA_VERSION, encode};
 use crate::types::{Column, FinalCase, IterationCase, RunInfo};
 use rusqlite::{Connection, params};
@@ -47,18 +47,14 @@ impl CaseRecorder {
             path: name.clone(),
             source,
         })?;
-        let sql = |what: &'static str| {
-            let path = name.clone();
-            move |source| RecorderError::Sqlite { path, what, source }
-        };
         conn.pragma_update(None, "journal_mode", "WAL")
-            .map_err(sql("setting WAL mode"))?;
+            .map_err(sql_err(&name, "setting WAL mode"))?;
         conn.pragma_update(None, "synchronous", "NORMAL")
-            .map_err(sql("setting synchronous mode"))?;
+            .map_err(sql_err(&name, "setting synchronous mode"))?;
         conn.execute_batch(&format!(
             "BEGIN; {CREATE} INSERT INTO meta (format, version) VALUES ('{FORMAT}', {SCHEMA_VERSION}); COMMIT;"
         ))
-        .map_err(sql("creating the tables"))?;
+        .map_err(sql_err(&name, "creating the tables"))?;
         Ok(CaseRecorder { conn, path: name })
     }
 
@@ -67,49 +63,37 @@ impl CaseRecorder {
         &self.path
     }
 
-    fn sql(&self, what: &'static str) -> impl Fn(rusqlite::Error) -> RecorderError + '_ {
-        move |source| RecorderError::Sqlite {
-            path: self.path.clone(),
-            what,
-            source,
-        }
-    }
-
     /// Record what the run is (once, before the iterations; a second call replaces it).
     pub fn record_run(&mut self, run: &RunInfo) -> Result<()> {
-        let path = self.path.clone();
-        let err = move |what: &'static str| {
-            let path = path.clone();
-            move |source| RecorderError::Sqlite { path, what, source }
-        };
         let tx = self
             .conn
             .transaction()
-            .map_err(err("starting a transaction"))?;
+            .map_err(sql_err(&self.path, "starting a transaction"))?;
         tx.execute_batch("DELETE FROM run; DELETE FROM run_options; DELETE FROM nlp_names;")
-            .map_err(err("clearing the run"))?;
+            .map_err(sql_err(&self.path, "clearing the run"))?;
         tx.execute(
             "INSERT INTO run (id, problem, solver, deriv_mode, dymos_version, started_unix_s) VALUES (1, ?1, ?2, ?3, ?4, ?5)",
             params![run.problem, run.solver, run.deriv_mode, run.dymos_version, run.started_unix_s],
         )
-        .map_err(err("recording the run"))?;
+        .map_err(sql_err(&self.path, "recording the run"))?;
         for (k, v) in &run.options {
             tx.execute(
                 "INSERT OR REPLACE INTO run_options (name, value) VALUES (?1, ?2)",
                 params![k, v],
             )
-            .map_err(err("recording the options"))?;
+            .map_err(sql_err(&self.path, "recording the options"))?;
         }
         for (kind, names) in [("x", &run.x_names), ("g", &run.g_names)] {
             let mut st = tx
                 .prepare("INSERT INTO nlp_names (kind, idx, name) VALUES (?1, ?2, ?3)")
-                .map_err(err("recording the NLP names"))?;
+                .map_err(sql_err(&self.path, "recording the NLP names"))?;
             for (i, n) in names.iter().enumerate() {
                 st.execute(params![kind, i as i64, n])
-                    .map_err(err("recording the NLP names"))?;
+                    .map_err(sql_err(&self.path, "recording the NLP names"))?;
             }
         }
-        tx.commit().map_err(err("committing the run"))
+        tx.commit()
+            .map_err(sql_err(&self.path, "committing the run"))
     }
 
     /// Record one solver iteration (committed before returning). An iteration number
@@ -134,57 +118,50 @@ impl CaseRecorder {
                     it.g.as_deref().map(encode),
                 ],
             )
-            .map_err(self.sql("recording an iteration"))?;
+            .map_err(sql_err(&self.path, "recording an iteration"))?;
         Ok(())
     }
 
     /// Record the final case with its timeseries (one transaction; a second call replaces it).
     pub fn record_final(&mut self, case: &FinalCase) -> Result<()> {
-        let path = self.path.clone();
-        let err = move |what: &'static str| {
-            let path = path.clone();
-            move |source| RecorderError::Sqlite { path, what, source }
-        };
         let tx = self
             .conn
             .transaction()
-            .map_err(err("starting a transaction"))?;
+            .map_err(sql_err(&self.path, "starting a transaction"))?;
         tx.execute_batch(
             "DELETE FROM final_case; DELETE FROM final_values; DELETE FROM columns WHERE kind = 'solution';",
         )
-        .map_err(err("clearing the final case"))?;
+        .map_err(sql_err(&self.path, "clearing the final case"))?;
         tx.execute(
             "INSERT INTO final_case (id, status, success, objective, iterations) VALUES (1, ?1, ?2, ?3, ?4)",
             params![case.status, case.success, case.objective, case.iterations as i64],
         )
-        .map_err(err("recording the final case"))?;
+        .map_err(sql_err(&self.path, "recording the final case"))?;
         for (k, v) in &case.values {
             tx.execute(
                 "INSERT OR REPLACE INTO final_values (name, value) VALUES (?1, ?2)",
                 params![k, v],
             )
-            .map_err(err("recording the final values"))?;
+            .map_err(sql_err(&self.path, "recording the final values"))?;
         }
         insert_columns(&tx, "solution", &case.timeseries)
-            .map_err(err("recording the timeseries"))?;
-        tx.commit().map_err(err("committing the final case"))
+            .map_err(sql_err(&self.path, "recording the timeseries"))?;
+        tx.commit()
+            .map_err(sql_err(&self.path, "committing the final case"))
     }
 
     /// Record the simulated trajectory (one transaction; a second call replaces it).
     pub fn record_simulation(&mut self, columns: &[Column]) -> Result<()> {
-        let path = self.path.clone();
-        let err = move |what: &'static str| {
-            let path = path.clone();
-            move |source| RecorderError::Sqlite { path, what, source }
-        };
         let tx = self
             .conn
             .transaction()
-            .map_err(err("starting a transaction"))?;
+            .map_err(sql_err(&self.path, "starting a transaction"))?;
         tx.execute("DELETE FROM columns WHERE kind = 'simulation'", [])
-            .map_err(err("clearing the simulation"))?;
-        insert_columns(&tx, "simulation", columns).map_err(err("recording the simulation"))?;
-        tx.commit().map_err(err("committing the simulation"))
+            .map_err(sql_err(&self.path, "clearing the simulation"))?;
+        insert_columns(&tx, "simulation", columns)
+            .map_err(sql_err(&self.path, "recording the simulation"))?;
+        tx.commit()
+            .map_err(sql_err(&self.path, "committing the simulation"))
     }
 }
 
