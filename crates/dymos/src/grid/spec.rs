@@ -79,6 +79,33 @@ impl GridSpec {
         }
     }
 
+    /// A uniform, compressed Radau grid of `segments` segments with `order` collocation
+    /// nodes each: the same as `GridSpec::new(Transcription::Radau, segments, order)`, with
+    /// the two integers labelled by the name.
+    ///
+    /// ```
+    /// use dymos::grid::GridSpec;
+    /// let g = GridSpec::radau(10, 3).build().unwrap();
+    /// assert_eq!(g.num_col_nodes(), 30);
+    /// ```
+    pub fn radau(segments: usize, order: usize) -> Self {
+        Self::new(Transcription::Radau, segments, order)
+    }
+
+    /// A uniform, compressed Gauss-Lobatto grid of `segments` segments of `order` LGL nodes
+    /// each (`order` odd, at least 3): the same as
+    /// `GridSpec::new(Transcription::GaussLobatto, segments, order)`.
+    ///
+    /// ```
+    /// use dymos::grid::GridSpec;
+    /// let g = GridSpec::gauss_lobatto(10, 3).build().unwrap();
+    /// assert_eq!(g.num_nodes(), 30);
+    /// assert!(GridSpec::gauss_lobatto(10, 4).build().is_err()); // even orders are refused
+    /// ```
+    pub fn gauss_lobatto(segments: usize, order: usize) -> Self {
+        Self::new(Transcription::GaussLobatto, segments, order)
+    }
+
     /// Sets the orders (one value, or one per segment).
     pub fn with_orders(mut self, orders: impl Into<SegmentOrders>) -> Self {
         self.orders = orders.into();
@@ -106,8 +133,8 @@ impl GridSpec {
     ///
     /// # Example
     /// ```
-    /// use dymos::grid::{GridSpec, Transcription};
-    /// let g = GridSpec::new(Transcription::Radau, 10, 3).build().unwrap();
+    /// use dymos::grid::GridSpec;
+    /// let g = GridSpec::radau(10, 3).build().unwrap();
     /// assert_eq!(g.num_nodes(), 40); // 10 segments x (3 LGR nodes + segment end)
     /// assert_eq!(g.num_col_nodes(), 30);
     /// assert_eq!(g.num_state_inputs(), 31); // boundaries shared
