@@ -138,7 +138,7 @@ fn run_once(grid: GridSpec, settings: &NlpSettings) -> Run {
     let solve = t1.elapsed().as_secs_f64();
     let total = t0.elapsed().as_secs_f64();
     assert!(sol.status.is_success(), "{label}: {}", sol.status);
-    let t_f = oc.final_value("phase0", "time").expect("t_f")[0];
+    let t_f = oc.final_value("phase0", "time").expect("t_f");
     Run {
         setup,
         coloring,

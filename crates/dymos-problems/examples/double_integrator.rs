@@ -58,7 +58,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     p.set_linear_guess("phase0", "u", &[1.0], &[-1.0])?;
 
     let r = p.run_driver(&*dymos_nlp::default_solver(), &Default::default())?;
-    let x_f = p.final_value("phase0", "x")?[0];
+    let x_f = p.final_value("phase0", "x")?;
     println!(
         "{} after {} iterations: x_f = {x_f:.6} (exact: 0.25)",
         r.solution.status, r.solution.iterations

@@ -19,7 +19,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let t0 = std::time::Instant::now();
     let mut p = problem(grid, DerivMode::Auto)?;
     let r = p.run_driver(&*dymos_nlp::default_solver(), &Default::default())?;
-    let f = |n: &str| p.final_value("phase0", n).map(|v| v[0]);
+    let f = |n: &str| p.final_value("phase0", n);
     println!(
         "{} after {} iterations in {:.2} s: t_f = {:.2} s (paper: about 321 s; Dymos 1.15.1 on this data: {})",
         r.solution.status,

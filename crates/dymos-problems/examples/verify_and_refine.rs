@@ -29,7 +29,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("{}", report.table());
 
     // The closed form (x'' = 2x): J = 1.6730937, u(0) = -0.62132, u(10) = 2.41421.
-    let j = oc.final_value("phase0", "J")?[0];
+    let j = oc.final_value("phase0", "J")?;
     let u = oc.timeseries("phase0", "u")?;
     let (u0, uf) = (u[0], u[u.len() - 1]);
     println!(

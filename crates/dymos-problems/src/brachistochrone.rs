@@ -155,7 +155,7 @@ impl BuiltinProblem for BrachistochroneProblem {
         let oc = problem(grid_from(opts)?, opts.deriv_mode)
             .map_err(|e| ProblemError::Dymos(e.to_string()))?;
         crate::run::solve_oc(self.name(), oc, opts, t0, |p| {
-            let f = |n: &str| p.final_value("phase0", n).map(|v| v[0]);
+            let f = |n: &str| p.final_value("phase0", n);
             Ok(vec![
                 ("t_f".into(), f("time")?),
                 ("x_f".into(), f("x")?),

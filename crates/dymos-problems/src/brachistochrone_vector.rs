@@ -103,8 +103,8 @@ impl BuiltinProblem for BrachistochroneVectorProblem {
         let oc = problem(grid_from(opts)?, opts.deriv_mode)
             .map_err(|e| ProblemError::Dymos(e.to_string()))?;
         crate::run::solve_oc(self.name(), oc, opts, t0, |p| {
-            let pos = p.final_value("phase0", "pos")?;
-            let f = |n: &str| p.final_value("phase0", n).map(|v| v[0]);
+            let pos = p.final_values("phase0", "pos")?;
+            let f = |n: &str| p.final_value("phase0", n);
             Ok(vec![
                 ("t_f".into(), f("time")?),
                 ("x_f".into(), pos[0]),

@@ -124,7 +124,8 @@ pub fn problem(
 ) -> Result<OptimalControlProblem, DymosError> {
     let (a, d) = phases(grid_a, grid_d);
     let mut traj = Trajectory::new();
-    traj.add_phase(a).add_phase(d);
+    traj.add_phase(a);
+    traj.add_phase(d);
     traj.add_parameter("CD", ParameterOptions::new(&[0.5]));
     traj.add_parameter("m", ParameterOptions::new(&[1.0]).units("kg").connected());
     traj.add_parameter(
@@ -188,7 +189,7 @@ impl BuiltinProblem for CannonballProblem {
         )
         .map_err(|e| ProblemError::Dymos(e.to_string()))?;
         crate::run::solve_oc(self.name(), oc, opts, t0, |p| {
-            let f = |ph: &str, n: &str| p.final_value(ph, n).map(|v| v[0]);
+            let f = |ph: &str, n: &str| p.final_value(ph, n);
             Ok(vec![
                 ("range".into(), f("descent", "r")?),
                 ("radius".into(), p.problem().get_val("size.radius")?[0]),
@@ -273,9 +274,9 @@ impl BuiltinProblem for MatrixCannonballProblem {
         let oc = matrix_problem(grid, opts.deriv_mode)
             .map_err(|e| ProblemError::Dymos(e.to_string()))?;
         crate::run::solve_oc(self.name(), oc, opts, t0, |p| {
-            let z = p.final_value("phase", "z")?;
+            let z = p.final_values("phase", "z")?;
             Ok(vec![
-                ("t_f".into(), p.final_value("phase", "time")?[0]),
+                ("t_f".into(), p.final_value("phase", "time")?),
                 ("x_f".into(), z[0]),
                 ("y_f".into(), z[1]),
                 ("vy_f".into(), z[3]),

@@ -106,7 +106,7 @@ impl BuiltinProblem for DoubleIntegratorProblem {
         let oc = problem(grid_from(&opts)?, opts.deriv_mode)
             .map_err(|e| ProblemError::Dymos(e.to_string()))?;
         crate::run::solve_oc(self.name(), oc, &opts, t0, |p| {
-            let f = |n: &str| p.final_value("phase0", n).map(|v| v[0]);
+            let f = |n: &str| p.final_value("phase0", n);
             Ok(vec![
                 ("x_f".into(), f("x")?),
                 ("v_f".into(), f("v")?),

@@ -90,10 +90,10 @@ impl BuiltinProblem for HyperSensitiveProblem {
         crate::run::solve_oc(self.name(), oc, opts, t0, |p| {
             let u = p.timeseries("phase0", "u")?;
             Ok(vec![
-                ("J".into(), p.final_value("phase0", "J")?[0]),
+                ("J".into(), p.final_value("phase0", "J")?),
                 ("u_0".into(), u[0]),
                 ("u_f".into(), u[u.len() - 1]),
-                ("x_f".into(), p.final_value("phase0", "x")?[0]),
+                ("x_f".into(), p.final_value("phase0", "x")?),
             ])
         })
     }

@@ -167,7 +167,7 @@ impl BuiltinProblem for LengthConstrainedProblem {
         let grid = grid_with_defaults(opts, 50, false)?;
         let oc = problem(grid, opts.deriv_mode).map_err(|e| ProblemError::Dymos(e.to_string()))?;
         crate::run::solve_oc(self.name(), oc, opts, t0, |p| {
-            let f = |n: &str| p.final_value("phase0", n).map(|v| v[0]);
+            let f = |n: &str| p.final_value("phase0", n);
             let s = p.problem().get_val("length.S")?[0];
             Ok(vec![
                 ("t_f".into(), f("time")?),

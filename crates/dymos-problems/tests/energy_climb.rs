@@ -16,7 +16,7 @@ use dymos_problems::min_time_climb::propulsion::G0;
 const T_F_PAPER: f64 = 278.6;
 
 fn final_of(oc: &OptimalControlProblem, n: &str) -> f64 {
-    oc.final_value("phase0", n).unwrap()[0]
+    oc.final_value("phase0", n).unwrap()
 }
 
 #[test]

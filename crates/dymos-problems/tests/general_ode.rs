@@ -163,14 +163,14 @@ fn solve(t: Transcription, implicit: bool) -> f64 {
         Status::Optimal,
         "{t:?} implicit={implicit}"
     );
-    let t_f = p.final_value("phase0", "time").unwrap()[0];
+    let t_f = p.final_value("phase0", "time").unwrap();
     assert!(
         (t_f - 1.8016).abs() < 1e-3,
         "{t:?} implicit={implicit}: t_f = {t_f}"
     );
     // The end point is where the phase fixed it.
-    let x = p.final_value("phase0", "x").unwrap()[0];
-    let y = p.final_value("phase0", "y").unwrap()[0];
+    let x = p.final_value("phase0", "x").unwrap();
+    let y = p.final_value("phase0", "y").unwrap();
     assert!(
         (x - 10.0).abs() < 1e-6 && (y - 5.0).abs() < 1e-6,
         "({x}, {y})"

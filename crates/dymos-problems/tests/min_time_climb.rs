@@ -31,7 +31,7 @@ fn solve(t: Transcription, segments: usize) -> dymos::OptimalControlProblem {
 }
 
 fn final_of(oc: &dymos::OptimalControlProblem, n: &str) -> f64 {
-    oc.final_value("phase0", n).unwrap()[0]
+    oc.final_value("phase0", n).unwrap()
 }
 
 /// Status, t_f window, final conditions to 1e-6, then the RK4 check.

@@ -125,12 +125,12 @@ fn matrix_state_and_time_rate_source() {
             .unwrap();
         p.set_linear_guess("phase0", "s", &[0.0], &[0.0]).unwrap();
         solve(&mut p);
-        let xf = p.final_value("phase0", "X").unwrap();
+        let xf = p.final_values("phase0", "X").unwrap();
         let (c, s) = (1f64.cos(), 1f64.sin());
         for (got, want) in xf.iter().zip([c, s, -s, c]) {
             assert!((got - want).abs() < 1e-6, "{t:?}: {xf:?}");
         }
-        let sf = p.final_value("phase0", "s").unwrap()[0];
+        let sf = p.final_value("phase0", "s").unwrap();
         assert!((sf - 0.5).abs() < 1e-9, "{t:?}: s_f = {sf}");
         let table = p.timeseries_table().unwrap();
         assert!(table.iter().any(|(n, _)| n == "phase0.X[3]"));
@@ -230,7 +230,7 @@ fn brachistochrone_with_second_rate_continuity() {
         ph.control_mut("theta").unwrap().rate2_continuity = true;
         let mut p = problem_of(ph, DerivMode::Auto).unwrap();
         solve(&mut p);
-        let t_f = p.final_value("phase0", "time").unwrap()[0];
+        let t_f = p.final_value("phase0", "time").unwrap();
         assert!((t_f - 1.8016).abs() < 1e-3, "{t:?}: {t_f}");
     }
 }
@@ -294,12 +294,12 @@ fn fixed_and_non_optimized_controls() {
     assert!(th.iter().all(|v| (v - deg).abs() < 1e-9), "{th:?}");
     let chord = 125f64.sqrt();
     let want = (2.0 * chord / (9.80665 * theta.cos())).sqrt();
-    let t_f = held.final_value("phase0", "time").unwrap()[0];
+    let t_f = held.final_value("phase0", "time").unwrap();
     assert!(
         (t_f - want).abs() < 1e-4,
         "t_f = {t_f}, straight wire {want}"
     );
-    let y_f = held.final_value("phase0", "y").unwrap()[0];
+    let y_f = held.final_value("phase0", "y").unwrap();
     assert!((y_f - 5.0).abs() < 1e-6, "y_f = {y_f}");
     // Fixing y_f as well leaves fewer unknowns than equations: an error, not a failed solve.
     let mut ph = phase(GridSpec::new(Transcription::Radau, 10, 3));

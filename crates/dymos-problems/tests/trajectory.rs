@@ -47,7 +47,8 @@ fn two_phase(links: bool) -> Trajectory {
     let mut b = half("b", Transcription::GaussLobatto, false);
     b.add_objective("time", Loc::Final, 1.0);
     let mut traj = Trajectory::new();
-    traj.add_phase(a).add_phase(b);
+    traj.add_phase(a);
+    traj.add_phase(b);
     traj.add_parameter("g", ParameterOptions::new(&[9.80665]).units("m/s**2"));
     if links {
         traj.link_phases(&["a", "b"], &["*"]);
@@ -81,10 +82,10 @@ fn two_phases_linked_reach_the_one_phase_answer() {
     let mut p = OptimalControlProblem::new(two_phase(true), DerivMode::Auto).unwrap();
     guess(&mut p);
     solve(&mut p);
-    let t_f = p.final_value("b", "time").unwrap()[0];
+    let t_f = p.final_value("b", "time").unwrap();
     assert!((t_f - 1.8016).abs() < 1e-3, "t_f = {t_f}");
     for v in ["time", "x", "y", "v"] {
-        let a = p.final_value("a", v).unwrap()[0];
+        let a = p.final_value("a", v).unwrap();
         let b = p.timeseries("b", v).unwrap()[0];
         assert!((a - b).abs() < 1e-8, "{v}: {a} vs {b}");
     }
@@ -116,7 +117,7 @@ fn optimized_trajectory_parameter_goes_to_its_bound() {
     solve(&mut p);
     let g = p.problem().get_val("traj.parameters:g").unwrap()[0];
     assert!((g - 10.0).abs() < 1e-6, "g = {g}");
-    let t_f = p.final_value("phase0", "time").unwrap()[0];
+    let t_f = p.final_value("phase0", "time").unwrap();
     let want = 1.8016 * (9.80665f64 / 10.0).sqrt();
     assert!((t_f - want).abs() < 1e-3, "t_f = {t_f}, want {want}");
 }
@@ -200,11 +201,11 @@ fn connected_linkages_give_the_same_optimum_with_fewer_variables() {
         guess(p);
         solve(p);
     }
-    let tf = |p: &OptimalControlProblem| p.final_value("b", "time").unwrap()[0];
+    let tf = |p: &OptimalControlProblem| p.final_value("b", "time").unwrap();
     assert!((tf(&linked) - tf(&connected)).abs() < 1e-6);
     assert!((tf(&connected) - 1.8016).abs() < 1e-3);
     for v in ["time", "x", "y", "v"] {
-        let a = connected.final_value("a", v).unwrap()[0];
+        let a = connected.final_value("a", v).unwrap();
         let b = connected.timeseries("b", v).unwrap()[0];
         assert!((a - b).abs() < 1e-12, "{v}: {a} vs {b}");
     }
@@ -212,8 +213,8 @@ fn connected_linkages_give_the_same_optimum_with_fewer_variables() {
     assert!(c.max_rel_err < 1e-5, "{}", c.max_rel_err);
     // A cycle of connected phases, and a fixed start, are refused.
     let mut t = Trajectory::new();
-    t.add_phase(half("c", Transcription::Radau, false))
-        .add_phase(half("d", Transcription::Radau, false));
+    t.add_phase(half("c", Transcription::Radau, false));
+    t.add_phase(half("d", Transcription::Radau, false));
     t.link_phases_connected(&["c", "d"], &["x"]).unwrap();
     let e = t
         .link_phases_connected(&["d", "c"], &["y"])
@@ -282,7 +283,9 @@ fn branching_one_phase_feeds_two() {
     b1.add_objective("time", Loc::Final, 1.0);
     let b2 = half("b2", Transcription::Radau, false);
     let mut traj = Trajectory::new();
-    traj.add_phase(a).add_phase(b1).add_phase(b2);
+    traj.add_phase(a);
+    traj.add_phase(b1);
+    traj.add_phase(b2);
     traj.add_parameter("g", ParameterOptions::new(&[9.80665]).units("m/s**2"));
     traj.link_phases(&["a", "b1"], &["*"]);
     traj.link_phases(&["a", "b2"], &["*"]);
@@ -313,10 +316,10 @@ fn branching_one_phase_feeds_two() {
     }
     solve(&mut p);
     for b in ["b1", "b2"] {
-        let t_f = p.final_value(b, "time").unwrap()[0];
+        let t_f = p.final_value(b, "time").unwrap();
         assert!((t_f - 1.8016).abs() < 1e-3, "{b}: t_f = {t_f}");
         for v in ["time", "x", "y", "v"] {
-            let end = p.final_value("a", v).unwrap()[0];
+            let end = p.final_value("a", v).unwrap();
             let start = p.timeseries(b, v).unwrap()[0];
             assert!((end - start).abs() < 1e-8, "{b} {v}: {end} vs {start}");
         }

@@ -1,48 +1,142 @@
-//! The optimal-control layer of dymos-rs (a Rust rebuild of NASA's Dymos).
+//! The optimal-control layer of dymos-rs, a Rust rebuild of NASA's Dymos: an optimal-control
+//! problem is posed as phases of a trajectory, each transcribed by collocation into a sparse
+//! nonlinear program that an interior-point solver (pounce-rs by default) solves with exact
+//! first and second derivatives.
 //!
-//! This crate will hold phases, trajectories and the transcriptions that turn an optimal-control
-//! problem into a nonlinear program. For now it holds the grid mathematics both transcriptions
-//! stand on ([`grid`]):
+//! * **The ODE** of a phase is an [`Ode`]: one node's right-hand side, written once for any
+//!   [`Scalar`](dymos_model::Scalar) so that dual numbers give its exact derivatives; or an
+//!   [`OdeModel`], a whole model group (implicit components, Newton solvers) evaluated at
+//!   every node.
+//! * **A [`Phase`]** holds time ([`TimeOptions`]), states ([`StateOptions`]: rate source,
+//!   units, fixed ends, bounds, scaling), controls ([`ControlOptions`]) and parameters
+//!   ([`ParameterOptions`]), boundary and path constraints ([`Bound`], [`Loc`]) and the
+//!   objective, on a grid ([`grid::GridSpec`]: `GridSpec::radau(segments, order)` or
+//!   `GridSpec::gauss_lobatto(segments, order)`, uniform or with chosen segment ends and
+//!   orders, compressed or not).
+//! * **The transcriptions** are Dymos' two (paper II.B): the Radau pseudospectral method
+//!   on flipped Legendre-Gauss-Radau nodes, and high-order Gauss-Lobatto collocation with
+//!   Hermite interpolation of the states. [`grid`] holds their mathematics: LGL and LGR
+//!   nodes and weights, Lagrange interpolation and differentiation matrices, the Hermite
+//!   matrices and the node layout of a phase.
+//! * **A [`Trajectory`]** holds phases ([`Trajectory::add_phase`] returns a
+//!   [`PhaseHandle`], the phase's name written once), links them end to start, by
+//!   constraint ([`Trajectory::link_phases`], [`LinkageConstraint`]) or by connection
+//!   ([`Trajectory::link_phases_connected`]: a smaller NLP), and shares trajectory
+//!   parameters among them.
+//! * **The problem** ([`OptimalControlProblem`]) is the trajectory transcribed into a
+//!   [`dymos_model::Problem`]: guesses in ([`set_time`](OptimalControlProblem::set_time),
+//!   [`set_linear_guess`](OptimalControlProblem::set_linear_guess),
+//!   [`set_guess`](OptimalControlProblem::set_guess)), a solve
+//!   ([`run_driver`](OptimalControlProblem::run_driver) with any [`dymos_nlp`] backend and
+//!   [`NlpSettings`](dymos_nlp::NlpSettings)), results out
+//!   ([`timeseries`](OptimalControlProblem::timeseries),
+//!   [`final_value`](OptimalControlProblem::final_value),
+//!   [`timeseries_table`](OptimalControlProblem::timeseries_table)).
+//! * **Embedding in a design model** (MDO): a [`ProblemBuilder`] puts the trajectory beside
+//!   other systems (sizing before it, post-processing after it), connects them to its
+//!   parameters and timeseries, and adds design variables, constraints and an objective
+//!   anywhere in the model; the total derivatives across the whole model stay exact and
+//!   colored.
+//! * **Checking a solution**: [`simulate`] integrates the solved controls explicitly
+//!   (adaptive Runge-Kutta, or BDF for stiff ODEs) and reports the gap to the collocated
+//!   states; [`refine`] estimates every segment's error and refines the grid (p, h, ph, hp)
+//!   until a tolerance is met; [`costate`] recovers the costates from the defect
+//!   multipliers, for a check against the optimality conditions.
 //!
-//! * Legendre-Gauss-Lobatto nodes ($\pm 1$ and the roots of $P'_{n-1}$, weights
-//!   $2/(n(n-1)P_{n-1}(\tau_i)^2)$) and Legendre-Gauss-Radau nodes (the roots of
-//!   $P_{n-1} + P_n$: $-1$ included, $+1$ excluded), by Newton's method to double precision;
-//! * Lagrange interpolation $L_{ij} = \ell_j(y_i)$ and differentiation $D_{ij} = \ell_j'(y_i)$
-//!   matrices (barycentric form), used by the Radau method as $x'_a = \frac{2}{\Delta t_{seg}} D x_a$
-//!   (paper eq. 7);
-//! * the Hermite matrices of the Gauss-Lobatto method (paper eqs. 2-3),
-//!   $x_c = A_i x_d + \frac{\Delta t_{seg}}{2} B_i f_d$ and
-//!   $\dot x_c = \frac{2}{\Delta t_{seg}} A_d x_d + B_d f_d$;
-//! * the segment layout of a phase ([`grid::GridData`]): node locations, roles
-//!   (state discretization, collocation, control) and the compressed input maps.
+//! [`prelude`] brings the names a first program needs in one `use`.
 //!
 //! # Example
+//!
+//! The double integrator `x'' = u`, `|u| <= 1`, from rest at `t = 0` to rest at `t = 1`,
+//! going as far as it can: the answer is bang-bang (full thrust, then full braking from
+//! `t = 0.5`), so `x(1) = 2 * (1/2) * (1/2)^2 = 0.25`. With the switch on a segment boundary
+//! and the control free to jump there, the collocation polynomials hold the solution
+//! exactly, and the solve matches the closed form to the solver's tolerance.
+//!
 //! ```
-//! use dymos::grid::{GridSpec, Transcription};
+//! use dymos::prelude::*;
+//!
+//! /// The rates are the state `v` and the control `u` themselves; the ODE only reports the
+//! /// control effort.
+//! #[derive(Clone)]
+//! struct DoubleIntegrator;
+//! impl Ode for DoubleIntegrator {
+//!     fn setup(&self, s: &mut AdSetup) {
+//!         s.add_input("u", 1).units("m/s**2");
+//!         s.add_output("u_sq", 1).units("m**2/s**4");
+//!     }
+//!     fn compute<D: Scalar>(&self, i: &AdVals<D>, o: &mut AdValsMut<D>) {
+//!         o.set("u_sq", i.scalar("u") * i.scalar("u"));
+//!     }
+//! }
+//!
+//! let mut phase = Phase::new("phase0", DoubleIntegrator, GridSpec::radau(4, 3));
+//! phase.set_time_options(TimeOptions { fix_duration: true, ..Default::default() });
+//! phase.add_state("x", StateOptions::new("v").units("m").fix_initial(true));
+//! phase.add_state("v", StateOptions::new("u").units("m/s").fix_initial(true).fix_final(true));
+//! phase.add_control("u", ControlOptions::new().units("m/s**2").bounds(-1.0, 1.0).continuity(false, false));
+//! phase.add_objective("x", Loc::Final, -1.0); // maximize x(1)
+//!
+//! let mut traj = Trajectory::new();
+//! let ph = traj.add_phase(phase);
+//! let mut p = OptimalControlProblem::new(traj, DerivMode::Auto)?;
+//! p.set_time(&ph, 0.0, 1.0)?;
+//! p.set_linear_guess(&ph, "x", &[0.0], &[0.25])?;
+//! p.set_linear_guess(&ph, "v", &[0.0], &[0.0])?;
+//! p.set_linear_guess(&ph, "u", &[1.0], &[-1.0])?;
+//! let r = p.run_driver(&*default_solver(), &NlpSettings::default())?;
+//!
+//! assert_eq!(r.solution.status, Status::Optimal);
+//! assert!((p.final_value(&ph, "x")? - 0.25).abs() < 1e-6);
+//! assert!(p.final_value(&ph, "v")?.abs() < 1e-9); // the fixed final state
+//! // Full thrust before the switch, full braking after it.
+//! let (t, u) = (p.timeseries(&ph, "time")?, p.timeseries(&ph, "u")?);
+//! for (t, u) in t.iter().zip(&u) {
+//!     let bang = if *t < 0.5 { 1.0 } else if *t > 0.5 { -1.0 } else { *u };
+//!     assert!((u - bang).abs() < 1e-5, "u({t}) = {u}");
+//! }
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! The grid alone ([`grid`]):
+//!
+//! ```
+//! use dymos::grid::GridSpec;
 //! // The brachistochrone grid of Dymos' Gauss-Lobatto example: 10 segments of order 3.
-//! let g = GridSpec::new(Transcription::GaussLobatto, 10, 3).build()?;
+//! let g = GridSpec::gauss_lobatto(10, 3).build()?;
 //! assert_eq!(g.num_nodes(), 30);
 //! assert_eq!(g.num_state_inputs(), 11);
 //! assert_eq!(g.num_col_nodes(), 10);
 //! # Ok::<(), dymos::GridError>(())
 //! ```
+//!
+//! # Features
+//!
+//! `pounce` (default), `ripopt` and `ipopt` switch on the NLP backends of `dymos-nlp`, so
+//! that [`default_solver`](dymos_nlp::default_solver) works in a program that depends on
+//! `dymos` alone. A binary linking both pounce and ripopt needs
+//! `-Wl,--allow-multiple-definition` (see `dymos-nlp`'s crate docs).
 
 mod builder;
 pub mod costate;
 pub mod error;
 pub mod grid;
+mod handle;
 mod limits;
 mod ode;
 mod ode_system;
 mod phase;
+pub mod prelude;
 mod problem;
 pub mod refine;
 pub mod simulate;
 mod trajectory;
 mod transcription;
+mod values;
 
 pub use builder::ProblemBuilder;
 pub use error::{DymosError, GridError};
+pub use handle::PhaseHandle;
 pub use limits::{ColumnLimits, Limit, LimitKind, PhaseLimits, PhaseSummary};
 pub use ode::Ode;
 pub use ode_system::{OdeModel, OdeSignature, OdeSystem, OdeVar};
@@ -52,3 +146,10 @@ pub use phase::{
 pub use problem::OptimalControlProblem;
 pub use simulate::{PhaseSimulation, SimMethod, SimStatus, SimulateOptions, Simulation};
 pub use trajectory::{AnyPhase, LinkageConstraint, Trajectory, TranscribedPhase};
+
+/// The model layer (`dymos-model`): groups, components, design variables, constraints,
+/// objectives and the problem, for what a trajectory is embedded in
+/// ([`ProblemBuilder`]).
+pub use dymos_model as model;
+/// The NLP layer (`dymos-nlp`): the solver backends, their settings and statuses.
+pub use dymos_nlp as nlp;

@@ -7,7 +7,59 @@ use crate::trajectory::{AnyPhase, Trajectory};
 use dymos_model::{DerivMode, DriverResult, Problem};
 use dymos_nlp::{NlpSettings, NlpSolver};
 
-/// An optimal-control problem: the trajectory transcribed into a [`Problem`].
+/// An optimal-control problem: the trajectory transcribed into a [`Problem`]. Guesses go in
+/// ([`set_time`](Self::set_time), [`set_linear_guess`](Self::set_linear_guess),
+/// [`set_guess`](Self::set_guess), [`set_parameter`](Self::set_parameter)), a backend solves
+/// it ([`run_driver`](Self::run_driver)), and the solution comes out by phase and variable
+/// ([`timeseries`](Self::timeseries), [`final_value`](Self::final_value),
+/// [`timeseries_table`](Self::timeseries_table), [`simulate`](Self::simulate)).
+///
+/// The minimum-time double integrator: from rest at `x = 0` to rest at `x = 1` with
+/// `|x''| <= 1`. Full thrust for half the way and full braking for the rest gives
+/// `t_f = 2` and `x = 1/2` at `t = 1`; the switch falls on a segment boundary, so the
+/// grid holds the answer exactly.
+///
+/// ```
+/// use dymos::prelude::*;
+/// #[derive(Clone)]
+/// struct DoubleIntegrator;
+/// impl Ode for DoubleIntegrator {
+///     fn setup(&self, s: &mut AdSetup) {
+///         s.add_input("u", 1).units("m/s**2");
+///         s.add_output("u_sq", 1).units("m**2/s**4");
+///     }
+///     fn compute<D: Scalar>(&self, i: &AdVals<D>, o: &mut AdValsMut<D>) {
+///         o.set("u_sq", i.scalar("u") * i.scalar("u"));
+///     }
+/// }
+/// let mut phase = Phase::new("go", DoubleIntegrator, GridSpec::radau(4, 3));
+/// phase.set_time_options(TimeOptions { duration_bounds: (0.5, 5.0), ..Default::default() });
+/// let rest = |rate: &str, units: &str| StateOptions::new(rate).units(units).fix_initial(true).fix_final(true);
+/// phase.add_state("x", rest("v", "m"));
+/// phase.add_state("v", rest("u", "m/s"));
+/// phase.add_control("u", ControlOptions::new().units("m/s**2").bounds(-1.0, 1.0).continuity(false, false));
+/// phase.add_objective("time", Loc::Final, 1.0);
+/// let mut traj = Trajectory::new();
+/// let ph = traj.add_phase(phase);
+///
+/// let mut p = OptimalControlProblem::new(traj, DerivMode::Auto)?;
+/// p.set_time(&ph, 0.0, 3.0)?;
+/// p.set_linear_guess(&ph, "x", &[0.0], &[1.0])?;
+/// // A guess from samples (time, value), interpolated onto the nodes.
+/// p.set_guess(&ph, "v", &[0.0, 1.5, 3.0], &[0.0, 0.6, 0.0])?;
+/// p.run_driver(&*default_solver(), &NlpSettings::default())?;
+///
+/// let t_f = p.final_value(&ph, "time")?;
+/// assert!((t_f - 2.0).abs() < 1e-6, "t_f = {t_f}");
+/// let (t, x) = (p.timeseries(&ph, "time")?, p.timeseries(&ph, "x")?);
+/// let mid = t.iter().position(|t| (t - 1.0).abs() < 1e-6).expect("a node at the switch");
+/// assert!((x[mid] - 0.5).abs() < 1e-6);
+/// // Every timeseries column at once, labelled by phase and variable.
+/// let table = p.timeseries_table()?;
+/// assert_eq!(table[0].0, "go.time");
+/// assert!(table.iter().any(|(label, col)| label == "go.u_sq" && col.len() == t.len()));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub struct OptimalControlProblem {
     problem: Problem,
     pub(crate) layouts: Vec<PhaseLayout>,
@@ -341,14 +393,6 @@ impl OptimalControlProblem {
             reason: "is not in the timeseries (time, states, controls, control rates, ODE outputs)"
                 .into(),
         })
-    }
-
-    /// The value of `name` at the phase's last node.
-    pub fn final_value(&self, phase: &str, name: &str) -> Result<Vec<f64>, DymosError> {
-        let v = self.timeseries(phase, name)?;
-        let n = self.layout(phase)?.ptau.len();
-        let sz = v.len() / n;
-        Ok(v[v.len() - sz..].to_vec())
     }
 
     /// Units of a timeseries variable of a phase (as [`timeseries`](Self::timeseries) names

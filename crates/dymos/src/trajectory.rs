@@ -1,6 +1,7 @@
 //! A trajectory: phases, the linkages between them, and parameters shared by them.
 
 use crate::error::DymosError;
+use crate::handle::PhaseHandle;
 use crate::ode_system::OdeSystem;
 use crate::phase::{Bound, Loc, ParameterOptions, Phase, PhaseLayout, Transcribed};
 use crate::transcription::Linkage;
@@ -146,6 +147,59 @@ pub(crate) struct TrajParameter {
 }
 
 /// One or more phases, linked, with shared parameters.
+///
+/// Two phases of the double integrator `x'' = u`, `|u| <= 1`: `accel` on `[0, 0.5]` from
+/// rest at 0, `brake` on `[0.5, 1]` ending at rest, linked end to start in `x` and `v`,
+/// maximizing the distance. Without the linkage `brake` could start anywhere; with it the
+/// two phases are one trajectory whose optimum is bang-bang with the switch on the phase
+/// boundary: full thrust, then full braking, `x(1) = 0.25`.
+///
+/// ```
+/// use dymos::prelude::*;
+/// #[derive(Clone)]
+/// struct DoubleIntegrator;
+/// impl Ode for DoubleIntegrator {
+///     fn setup(&self, s: &mut AdSetup) {
+///         s.add_input("u", 1);
+///         s.add_output("u_sq", 1);
+///     }
+///     fn compute<D: Scalar>(&self, i: &AdVals<D>, o: &mut AdValsMut<D>) {
+///         o.set("u_sq", i.scalar("u") * i.scalar("u"));
+///     }
+/// }
+/// // `first`: the start is fixed (at rest at 0); otherwise the end is (at rest).
+/// let phase = |name: &str, first: bool| {
+///     let mut p = Phase::new(name, DoubleIntegrator, GridSpec::radau(2, 3));
+///     p.set_time_options(TimeOptions { fix_duration: true, ..Default::default() });
+///     p.add_state("x", StateOptions::new("v").fix_initial(first));
+///     p.add_state("v", StateOptions::new("u").fix_initial(first).fix_final(!first));
+///     p.add_control("u", ControlOptions::new().bounds(-1.0, 1.0));
+///     p
+/// };
+/// let mut brake = phase("brake", false);
+/// brake.add_objective("x", Loc::Final, -1.0);
+///
+/// let mut traj = Trajectory::new();
+/// let (a, b) = (traj.add_phase(phase("accel", true)), traj.add_phase(brake));
+/// traj.link_phases(&[&a, &b], &["x", "v"]);
+/// let mut p = OptimalControlProblem::new(traj, DerivMode::Auto)?;
+/// p.set_time(&a, 0.0, 0.5)?;
+/// p.set_time(&b, 0.5, 0.5)?;
+/// for (ph, x, v) in [(&a, [0.0, 0.1], [0.0, 0.4]), (&b, [0.1, 0.2], [0.4, 0.0])] {
+///     p.set_linear_guess(ph, "x", &x[..1], &x[1..])?;
+///     p.set_linear_guess(ph, "v", &v[..1], &v[1..])?;
+/// }
+/// let r = p.run_driver(&*default_solver(), &NlpSettings::default())?;
+///
+/// assert_eq!(r.solution.status, Status::Optimal);
+/// assert!((p.final_value(&b, "x")? - 0.25).abs() < 1e-6);
+/// assert!((p.final_value(&a, "v")? - 0.5).abs() < 1e-6); // full thrust for 0.5 s
+/// // The linkage: the brake phase starts where the first one ends.
+/// for v in ["x", "v"] {
+///     assert!((p.initial_value(&b, v)? - p.final_value(&a, v)?).abs() < 1e-9);
+/// }
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Default)]
 pub struct Trajectory {
     pub(crate) phases: Vec<Box<dyn AnyPhase>>,
@@ -176,10 +230,12 @@ impl Trajectory {
     pub fn new() -> Self {
         Self::default()
     }
-    /// Add a phase.
-    pub fn add_phase(&mut self, phase: impl AnyPhase + 'static) -> &mut Self {
+    /// Add a phase; the returned [`PhaseHandle`] holds its name, for every later call that
+    /// names the phase (`p.set_time(&ph, ..)`, `p.final_value(&ph, "x")`, linkages).
+    pub fn add_phase(&mut self, phase: impl AnyPhase + 'static) -> PhaseHandle {
+        let handle = PhaseHandle::new(phase.phase_name());
         self.phases.push(Box::new(phase));
-        self
+        handle
     }
     /// Link each phase's end to the next one's start in `vars` (`"*"` for time and every
     /// state the two phases share), as equality constraints for the optimizer. Branching is

@@ -89,7 +89,7 @@ fn solve(grid: GridSpec, label: &str) -> usize {
         .unwrap();
     assert_eq!(r.status(), Status::Optimal, "{label}");
     assert_eq!(r.hessian, HessianSource::Exact, "{label}");
-    let f = |n: &str| oc.final_value("phase0", n).unwrap()[0];
+    let f = |n: &str| oc.final_value("phase0", n).unwrap();
     let tf = f("time");
     assert!((tf - 1.8016).abs() < 1e-3, "{label}: t_f = {tf}");
     assert!((f("x") - 10.0).abs() < 1e-9 && (f("y") - 5.0).abs() < 1e-9);

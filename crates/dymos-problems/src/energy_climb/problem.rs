@@ -112,7 +112,7 @@ impl BuiltinProblem for EnergyClimbProblem {
         let grid = grid_with(opts, Transcription::Radau, 50)?;
         let oc = problem(grid, opts.deriv_mode).map_err(|e| ProblemError::Dymos(e.to_string()))?;
         crate::run::solve_oc(self.name(), oc, opts, t0, |p| {
-            let f = |n: &str| p.final_value("phase0", n).map(|v| v[0]);
+            let f = |n: &str| p.final_value("phase0", n);
             Ok(vec![
                 ("t_f".into(), f("time")?),
                 ("h_f".into(), f("h")?),

@@ -1,0 +1,25 @@
+//! Everything a first program needs, in one `use dymos::prelude::*`: the ODE trait and the
+//! automatic-differentiation types it is written with, grids, phase and trajectory options,
+//! the problem, and the solver settings.
+//!
+//! The names come from three crates (`dymos`, `dymos-model`, `dymos-nlp`); a program that
+//! depends only on `dymos` reaches them here, and the rest of those crates through
+//! [`dymos::model`](crate::model) and [`dymos::nlp`](crate::nlp).
+//!
+//! | for | names |
+//! |---|---|
+//! | the ODE | [`Ode`], [`OdeModel`], [`AdSetup`], [`AdVals`], [`AdValsMut`], [`Scalar`] |
+//! | the grid | [`GridSpec`], [`Transcription`] |
+//! | a phase | [`Phase`], [`StateOptions`], [`ControlOptions`], [`ParameterOptions`], [`TimeOptions`], [`Bound`], [`Loc`] |
+//! | a trajectory | [`Trajectory`], [`PhaseHandle`], [`LinkageConstraint`] |
+//! | the problem | [`OptimalControlProblem`], [`ProblemBuilder`], [`DerivMode`], [`DymosError`], [`SimulateOptions`] |
+//! | the solver | [`default_solver`], [`solver_by_name`], [`NlpSettings`], [`HessianMode`], [`Status`] |
+
+pub use crate::grid::{GridSpec, Transcription};
+pub use crate::{
+    Bound, ControlOptions, DymosError, LinkageConstraint, Loc, Ode, OdeModel,
+    OptimalControlProblem, ParameterOptions, Phase, PhaseHandle, ProblemBuilder, SimulateOptions,
+    StateOptions, TimeOptions, Trajectory,
+};
+pub use dymos_model::{AdSetup, AdVals, AdValsMut, DerivMode, Scalar};
+pub use dymos_nlp::{HessianMode, NlpSettings, Status, default_solver, solver_by_name};
