@@ -236,6 +236,7 @@ impl ProblemBuilder {
             std::mem::take(&mut self.traj.phases),
         );
         oc.set_source(source);
+        oc.apply_phase_guesses()?;
         Ok(oc)
     }
 

@@ -121,6 +121,7 @@ mod builder;
 pub mod costate;
 pub mod error;
 pub mod grid;
+mod guess;
 mod handle;
 mod limits;
 mod ode;
@@ -136,12 +137,14 @@ mod values;
 
 pub use builder::ProblemBuilder;
 pub use error::{DymosError, GridError};
+pub use guess::Interp;
 pub use handle::PhaseHandle;
 pub use limits::{ColumnLimits, Limit, LimitKind, PhaseLimits, PhaseSummary};
 pub use ode::Ode;
 pub use ode_system::{OdeModel, OdeSignature, OdeSystem, OdeVar};
 pub use phase::{
-    Bound, ControlOptions, Loc, ParameterOptions, Phase, PhaseLayout, StateOptions, TimeOptions,
+    Bound, ControlOptions, Loc, ParameterOptions, Phase, PhaseLayout, PolynomialControlOptions,
+    StateOptions, TimeOptions,
 };
 pub use problem::OptimalControlProblem;
 pub use simulate::{PhaseSimulation, SimMethod, SimStatus, SimulateOptions, Simulation};

@@ -10,16 +10,16 @@
 //! |---|---|
 //! | the ODE | [`Ode`], [`OdeModel`], [`AdSetup`], [`AdVals`], [`AdValsMut`], [`Scalar`] |
 //! | the grid | [`GridSpec`], [`Transcription`] |
-//! | a phase | [`Phase`], [`StateOptions`], [`ControlOptions`], [`ParameterOptions`], [`TimeOptions`], [`Bound`], [`Loc`] |
+//! | a phase | [`Phase`], [`StateOptions`], [`ControlOptions`], [`PolynomialControlOptions`], [`ParameterOptions`], [`TimeOptions`], [`Bound`], [`Loc`], [`Interp`] (guesses) |
 //! | a trajectory | [`Trajectory`], [`PhaseHandle`], [`LinkageConstraint`] |
 //! | the problem | [`OptimalControlProblem`], [`ProblemBuilder`], [`DerivMode`], [`DymosError`], [`SimulateOptions`] |
 //! | the solver | [`default_solver`], [`solver_by_name`], [`NlpSettings`], [`HessianMode`], [`Status`] |
 
 pub use crate::grid::{GridSpec, Transcription};
 pub use crate::{
-    Bound, ControlOptions, DymosError, LinkageConstraint, Loc, Ode, OdeModel,
-    OptimalControlProblem, ParameterOptions, Phase, PhaseHandle, ProblemBuilder, SimulateOptions,
-    StateOptions, TimeOptions, Trajectory,
+    Bound, ControlOptions, DymosError, Interp, LinkageConstraint, Loc, Ode, OdeModel,
+    OptimalControlProblem, ParameterOptions, Phase, PhaseHandle, PolynomialControlOptions,
+    ProblemBuilder, SimulateOptions, StateOptions, TimeOptions, Trajectory,
 };
 pub use dymos_model::{AdSetup, AdVals, AdValsMut, DerivMode, Scalar};
 pub use dymos_nlp::{HessianMode, NlpSettings, Status, default_solver, solver_by_name};

@@ -141,12 +141,14 @@ impl OptimalControlProblem {
                         .map(|v| (p.clone(), v))
                 })
                 .collect::<Result<Vec<_>, _>>()?;
+            let polynomials = crate::simulate::polynomial_data(self, l, &model)?;
             let data = PhaseData {
                 name: l.name.clone(),
                 time,
                 segments,
                 controls,
                 params,
+                polynomials,
                 states,
             };
             out.push(simulate_phase(model, &data, opts));
@@ -179,14 +181,19 @@ impl OptimalControlProblem {
         self.layouts.iter().map(|l| l.name.clone()).collect()
     }
 
-    /// The states and controls of `phase` (what [`set_guess`](Self::set_guess) accepts),
-    /// each with its per-node size: the states first, then the controls.
+    /// The states, controls and polynomial controls of `phase` (what
+    /// [`set_guess`](Self::set_guess) accepts), each with its per-node size, in that order.
     pub fn guess_variables(&self, phase: &str) -> Result<Vec<(String, usize)>, DymosError> {
         let l = self.layout(phase)?;
         Ok(l.states
             .iter()
             .map(|(n, s, _)| (n.clone(), *s))
             .chain(l.controls.iter().map(|(n, s, _)| (n.clone(), *s)))
+            .chain(
+                l.polynomial_controls
+                    .iter()
+                    .map(|p| (p.name.clone(), p.size)),
+            )
             .collect())
     }
 
@@ -236,24 +243,28 @@ impl OptimalControlProblem {
             variable: name.into(),
             reason,
         };
-        let (path, nodes, size) = self.guess_target(&l, name).map_err(bad)?;
+        let (path, taus, size) = self.guess_target(&l, name).map_err(bad)?;
         if start.len() != size || end.len() != size {
             return Err(bad(format!("the guess needs {size} values at each end")));
         }
-        let mut v = Vec::with_capacity(nodes.len() * size);
-        for &node in &nodes {
-            let s = 0.5 * (l.ptau[node] + 1.0);
+        crate::guess::check_finite(start)
+            .and_then(|_| crate::guess::check_finite(end))
+            .map_err(bad)?;
+        let mut v = Vec::with_capacity(taus.len() * size);
+        for &tau in &taus {
+            let s = 0.5 * (tau + 1.0);
             v.extend((0..size).map(|e| start[e] + s * (end[e] - start[e])));
         }
         self.problem.set_val(&path, &v)?;
         Ok(())
     }
 
-    /// Guess a state or control from a few `(time, value)` points, interpolated linearly
-    /// (and extrapolated linearly beyond the first and last point) onto every node the
-    /// transcription needs. `times` are absolute, at the phase's current initial time and
-    /// duration (set those first with [`set_time`](Self::set_time)); `values` hold the
-    /// variable's per-node size entries for each time, point-major.
+    /// Guess a state, control or polynomial control from a few `(time, value)` points,
+    /// interpolated linearly (and extrapolated linearly beyond the first and last point)
+    /// onto every node the transcription needs. `times` are absolute, at the phase's current
+    /// initial time and duration (set those first with [`set_time`](Self::set_time));
+    /// `values` hold the variable's per-node size entries for each time, point-major.
+    /// [`set_guess_with`](Self::set_guess_with) interpolates by a cubic spline instead.
     pub fn set_guess(
         &mut self,
         phase: &str,
@@ -261,42 +272,42 @@ impl OptimalControlProblem {
         times: &[f64],
         values: &[f64],
     ) -> Result<(), DymosError> {
+        self.set_guess_with(phase, name, times, values, crate::Interp::Linear)
+    }
+
+    /// [`set_guess`](Self::set_guess) with the interpolation `kind`: linear, or the
+    /// not-a-knot cubic spline of Dymos' `phase.interp(kind='cubic')` (at least 4 points).
+    pub fn set_guess_with(
+        &mut self,
+        phase: &str,
+        name: &str,
+        times: &[f64],
+        values: &[f64],
+        kind: crate::Interp,
+    ) -> Result<(), DymosError> {
         let l = self.layout(phase)?.clone();
         let bad = |reason: String| DymosError::Phase {
             phase: phase.into(),
             variable: name.into(),
             reason,
         };
-        let (path, nodes, size) = self.guess_target(&l, name).map_err(bad)?;
-        if times.is_empty() || values.len() != times.len() * size {
-            return Err(bad(format!(
-                "the guess needs {size} value(s) per time point: {} times but {} values",
-                times.len(),
-                values.len()
-            )));
-        }
-        if times.iter().any(|t| !t.is_finite()) || times.windows(2).any(|w| w[1] <= w[0]) {
-            return Err(bad(
-                "guess times must be finite and strictly increasing".into()
-            ));
-        }
+        let (path, taus, size) = self.guess_target(&l, name).map_err(bad)?;
+        crate::guess::check_samples(times, values, size, kind).map_err(bad)?;
         let t0 = self.problem.get_val(&l.path("t_initial"))?[0];
         let dt = self.problem.get_val(&l.path("t_duration"))?[0];
-        let mut v = Vec::with_capacity(nodes.len() * size);
-        for &node in &nodes {
-            let t = t0 + 0.5 * (l.ptau[node] + 1.0) * dt;
-            v.extend((0..size).map(|e| interp_linear(times, values, size, e, t)));
-        }
+        let at: Vec<f64> = taus.iter().map(|tau| t0 + 0.5 * (tau + 1.0) * dt).collect();
+        let v = crate::guess::interpolate(times, values, size, kind, &at);
         self.problem.set_val(&path, &v)?;
         Ok(())
     }
 
-    /// The design-value array of a state or control, the node of each value, and its size.
+    /// The design-value array of a state, control or polynomial control, the phase tau of
+    /// each value, and its size.
     fn guess_target(
         &self,
         l: &PhaseLayout,
         name: &str,
-    ) -> Result<(String, Vec<usize>, usize), String> {
+    ) -> Result<(String, Vec<f64>, usize), String> {
         if let Some((_, sz, _)) = l.states.iter().find(|s| s.0 == name) {
             let mut nodes = vec![0usize; l.n_state_inputs];
             for (node, &k) in l.state_input_of_node.iter().enumerate().rev() {
@@ -307,15 +318,29 @@ impl OptimalControlProblem {
             } else {
                 "states"
             };
-            Ok((l.path(&format!("{var}:{name}")), nodes, *sz))
+            let taus = nodes.iter().map(|&k| l.ptau[k]).collect();
+            Ok((l.path(&format!("{var}:{name}")), taus, *sz))
         } else if let Some((_, sz, _)) = l.controls.iter().find(|c| c.0 == name) {
+            let taus = l.control_input_node.iter().map(|&k| l.ptau[k]).collect();
+            Ok((l.path(&format!("controls:{name}")), taus, *sz))
+        } else if let Some(p) = l.polynomial_controls.iter().find(|p| p.name == name) {
             Ok((
-                l.path(&format!("controls:{name}")),
-                l.control_input_node.clone(),
-                *sz,
+                l.path(&format!("polynomial_controls:{name}")),
+                p.tau.clone(),
+                p.size,
             ))
         } else {
-            Err("is not a state or control of this phase (set time with set_time, parameters with set_parameter)".into())
+            let names: Vec<&str> = l
+                .states
+                .iter()
+                .map(|s| s.0.as_str())
+                .chain(l.controls.iter().map(|c| c.0.as_str()))
+                .chain(l.polynomial_controls.iter().map(|p| p.name.as_str()))
+                .collect();
+            Err(format!(
+                "is not a state or control (nor a polynomial control) of this phase; guess one of: {} (time with set_time, parameters with set_parameter)",
+                names.join(", ")
+            ))
         }
     }
 
@@ -384,13 +409,16 @@ impl OptimalControlProblem {
                 .problem
                 .get_val(&l.path(&format!("ci2_{}.u_rate2", c.0)))?);
         }
+        if let Some((path, _)) = l.polynomial(name) {
+            return Ok(self.problem.get_val(&l.path(&path))?);
+        }
         if l.outputs.iter().any(|o| o.0 == name) {
             return Ok(self.problem.get_val(&l.path(&format!("rhs.{name}")))?);
         }
         Err(DymosError::Phase {
             phase: phase.into(),
             variable: name.into(),
-            reason: "is not in the timeseries (time, states, controls, control rates, ODE outputs)"
+            reason: "is not in the timeseries (time, states, controls, control rates, polynomial controls and their rates, ODE outputs)"
                 .into(),
         })
     }
@@ -428,6 +456,11 @@ impl OptimalControlProblem {
                     .map(|(n, s, _)| (format!("{n}_rate2"), *s))
                     .filter(|(n, _)| self.timeseries(&l.name, n).is_ok()),
             );
+            for p in &l.polynomial_controls {
+                for suffix in ["", "_rate", "_rate2"] {
+                    vars.push((format!("{}{suffix}", p.name), p.size));
+                }
+            }
             vars.extend(l.outputs.iter().map(|(n, s, _)| (n.clone(), *s)));
             for (name, size) in vars {
                 let v = self.timeseries(&l.name, &name)?;
@@ -444,17 +477,4 @@ impl OptimalControlProblem {
         }
         Ok(cols)
     }
-}
-
-/// Entry `e` of a point-major table of `size`-sized values at time `t`, linear between the
-/// points and extrapolated linearly beyond them.
-fn interp_linear(times: &[f64], values: &[f64], size: usize, e: usize, t: f64) -> f64 {
-    let m = times.len();
-    if m == 1 {
-        return values[e];
-    }
-    let k = times.partition_point(|&x| x <= t).clamp(1, m - 1);
-    let (ta, tb) = (times[k - 1], times[k]);
-    let (a, b) = (values[(k - 1) * size + e], values[k * size + e]);
-    a + (b - a) * (t - ta) / (tb - ta)
 }

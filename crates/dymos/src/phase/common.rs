@@ -23,7 +23,7 @@ pub(super) fn rate_units(units: &Option<String>, time: &Option<String>) -> Optio
 }
 
 /// Units of a second rate: `units / time**2`.
-fn rate2_units(units: &Option<String>, time: &Option<String>) -> Option<String> {
+pub(super) fn rate2_units(units: &Option<String>, time: &Option<String>) -> Option<String> {
     match (units, time) {
         (Some(u), Some(t)) => Some(format!("({u})/({t})**2")),
         (None, _) => None,
@@ -344,6 +344,9 @@ impl<'a, O: OdeSystem> Build<'a, O> {
                     &tgt,
                     flat(nodes.iter().copied(), o.size),
                 );
+            } else if let Some((src, sz)) = super::polynomial::ode_source(ph, inp) {
+                self.g
+                    .connect_indices(&src, &tgt, flat(nodes.iter().copied(), sz));
             } else if let Some((p, o)) = ph.params.iter().find(|(p, o)| feeds(p, &o.targets)) {
                 let sz = o.val.len();
                 self.g.connect_indices(
@@ -471,6 +474,9 @@ impl<'a, O: OdeSystem> Build<'a, O> {
             {
                 return Ok((format!("{prefix}{c}.{out}"), pick(o.size, node)?));
             }
+        }
+        if let Some((path, size)) = super::polynomial::locate(ph, name) {
+            return Ok((path, pick(size, node)?));
         }
         if let Some(v) = self.sig.output(name) {
             return Ok((format!("rhs.{}", v.name), pick(v.size, node)?));
@@ -603,6 +609,9 @@ impl<'a, O: OdeSystem> Build<'a, O> {
                 .iter()
                 .map(|(p, o)| (p.clone(), o.val.len()))
                 .collect(),
+            polynomial_controls: super::polynomial::layouts(ph),
+            guesses: ph.guesses.clone(),
+            time_guess: ph.time_guess,
             time_units: ph.time.units.clone(),
             state_all: self.state_all,
             fixed_states: ph

@@ -43,6 +43,7 @@ pub(super) fn transcribe<O: OdeSystem>(
     let mut b = Build::new(ph, sig, grid, input_of_node.clone(), true);
     b.indep_and_time();
     b.controls(value_continuity)?;
+    b.polynomial_controls()?;
 
     // Rates (`f`) of a state at the disc or col nodes, from the ODE instance `ode` there,
     // as (source, src_indices); `interp_<s>.x_c` gives the collocation-node states.
@@ -59,6 +60,8 @@ pub(super) fn transcribe<O: OdeSystem>(
             }
         } else if ph.controls.iter().any(|(m, _)| m == rs) {
             (format!("ci_{rs}.u"), flat(nodes.iter().copied(), o.size))
+        } else if let Some(src) = super::polynomial::rate_source(ph, rs, o.size) {
+            (src, flat(nodes.iter().copied(), o.size))
         } else {
             ("t".into(), nodes.to_vec())
         }

@@ -21,6 +21,12 @@ pub struct PhaseLayout {
     pub outputs: Vec<(String, usize, Option<String>)>,
     /// Parameters: (name, size).
     pub params: Vec<(String, usize)>,
+    /// Polynomial controls (name, size, units, the phase tau of their design values).
+    pub(crate) polynomial_controls: Vec<super::PolyLayout>,
+    /// Guesses set on the phase (applied once when the problem is set up).
+    pub(crate) guesses: Vec<(String, crate::guess::Guess)>,
+    /// Initial time and duration guessed on the phase.
+    pub(crate) time_guess: Option<(f64, f64)>,
     /// Units of time.
     pub time_units: Option<String>,
     /// Whether every node's state values are in `state_all.<s>` (Gauss-Lobatto).
@@ -47,6 +53,7 @@ impl PhaseLayout {
         find(&self.states, name)
             .or_else(|| find(&self.controls, name))
             .or_else(|| find(&self.outputs, name))
+            .or_else(|| self.polynomial(name).map(|p| p.1))
             .or_else(|| {
                 let base = name.strip_suffix("_rate2").or(name.strip_suffix("_rate"))?;
                 find(&self.controls, base)
@@ -81,6 +88,9 @@ impl PhaseLayout {
         }
         if self.controls.iter().any(|c| c.0 == name) {
             return Some((format!("ci_{name}.u"), flat(&nodes)));
+        }
+        if let Some((path, _)) = self.polynomial(name) {
+            return Some((path, flat(&nodes)));
         }
         if let Some(c) = name.strip_suffix("_rate2")
             && self.controls.iter().any(|x| x.0 == c)
@@ -125,7 +135,15 @@ impl PhaseLayout {
         if let Some(u) = var(&self.states).or_else(|| var(&self.controls)) {
             return u;
         }
-        for (c, _, u) in &self.controls {
+        let polys = self
+            .polynomial_controls
+            .iter()
+            .map(|p| (p.name.clone(), p.size, p.units.clone()));
+        let all: Vec<_> = self.controls.iter().cloned().chain(polys).collect();
+        if let Some(p) = self.polynomial_controls.iter().find(|p| p.name == name) {
+            return p.units.clone();
+        }
+        for (c, _, u) in &all {
             if name == format!("{c}_rate") {
                 return per(u, "");
             }

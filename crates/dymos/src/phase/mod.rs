@@ -5,10 +5,13 @@ mod common;
 mod gauss_lobatto;
 mod layout;
 mod options;
+mod polynomial;
 mod radau;
 
 pub use layout::PhaseLayout;
 pub use options::{Bound, ControlOptions, Loc, ParameterOptions, StateOptions, TimeOptions};
+pub(crate) use polynomial::PolyLayout;
+pub use polynomial::PolynomialControlOptions;
 
 use crate::error::DymosError;
 use crate::grid::{GridSpec, Transcription};
@@ -53,6 +56,11 @@ pub struct Phase<O: OdeSystem> {
     pub(crate) boundary: Vec<BoundaryCon>,
     pub(crate) path: Vec<(String, Bound)>,
     pub(crate) objective: Option<(String, Loc, f64)>,
+    pub(crate) polynomial_controls: Vec<(String, PolynomialControlOptions)>,
+    /// Guesses set on the phase, applied when the problem is set up.
+    pub(crate) guesses: Vec<(String, crate::guess::Guess)>,
+    /// Initial time and duration guessed on the phase.
+    pub(crate) time_guess: Option<(f64, f64)>,
 }
 
 /// What a transcribed phase contributes to the problem (names relative to the phase group).
@@ -78,6 +86,9 @@ impl<O: OdeSystem> Phase<O> {
             boundary: Vec::new(),
             path: Vec::new(),
             objective: None,
+            polynomial_controls: Vec::new(),
+            guesses: Vec::new(),
+            time_guess: None,
         }
     }
     /// Set the time options.
@@ -172,7 +183,8 @@ impl<O: OdeSystem> Phase<O> {
             return true;
         }
         let taken = self.states.iter().any(|(s, _)| s == name)
-            || self.controls.iter().any(|(c, _)| c == name);
+            || self.controls.iter().any(|(c, _)| c == name)
+            || self.polynomial_controls.iter().any(|(c, _)| c == name);
         let used = self
             .ode
             .ode_signature()
@@ -210,6 +222,7 @@ impl<O: OdeSystem> Phase<O> {
             .map(|s| &s.0)
             .chain(self.controls.iter().map(|c| &c.0))
             .chain(self.params.iter().map(|p| &p.0))
+            .chain(self.polynomial_controls.iter().map(|c| &c.0))
         {
             if names.contains(&n.as_str()) {
                 return Err(err(
@@ -242,7 +255,8 @@ impl<O: OdeSystem> Phase<O> {
                     .controls
                     .iter()
                     .any(|(m, o)| m == rs && o.size == s.size)
-                || (rs == "time" && s.size == 1);
+                || (rs == "time" && s.size == 1)
+                || polynomial::rate_source(self, rs, s.size).is_some();
             if !ok {
                 let outs: Vec<&str> = sig.outputs.iter().map(|o| o.name.as_str()).collect();
                 return Err(err(
@@ -282,7 +296,8 @@ impl<O: OdeSystem> Phase<O> {
                 })
                 || self.states.iter().any(|(_, o)| fed(&o.targets))
                 || self.params.iter().any(|(_, o)| fed(&o.targets))
-                || inp == &self.time.target;
+                || inp == &self.time.target
+                || polynomial::ode_source(self, inp).is_some();
             if !known {
                 return Err(err(inp, "is an ODE input that is not a state, control, control rate, parameter or time; add a parameter of that name".into()));
             }
@@ -331,6 +346,8 @@ impl<O: OdeSystem> Phase<O> {
     pub(crate) fn transcribe(&self) -> Result<Transcribed, DymosError> {
         let sig = self.ode.ode_signature();
         self.validate(&sig)?;
+        self.validate_polynomial_controls(&sig)?;
+        self.check_guesses()?;
         let grid = self.grid.build().map_err(|e| DymosError::Grid {
             phase: self.name.clone(),
             source: e,

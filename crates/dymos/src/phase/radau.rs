@@ -34,6 +34,7 @@ pub(super) fn transcribe<O: OdeSystem>(
     let mut b = Build::new(ph, sig, grid, input_of_node.clone(), false);
     b.indep_and_time();
     b.controls(true)?;
+    b.polynomial_controls()?;
 
     // The ODE at every node, fed by name.
     ph.ode.add_instance(&mut b.g, "rhs", n);
@@ -74,6 +75,8 @@ pub(super) fn transcribe<O: OdeSystem>(
             );
         } else if ph.controls.iter().any(|(m, _)| m == rs) {
             b.g.connect_indices(&format!("ci_{rs}.u"), &f, flat(col.iter().copied(), o.size));
+        } else if let Some(src) = super::polynomial::rate_source(ph, rs, o.size) {
+            b.g.connect_indices(&src, &f, flat(col.iter().copied(), o.size));
         } else {
             b.g.connect_indices("t", &f, col.clone());
         }

@@ -95,6 +95,7 @@ pub(crate) fn phase_data(
         segments: segment_ranges(&l.node_segment),
         controls,
         params,
+        polynomials: crate::simulate::polynomial_data(oc, l, model)?,
         states,
     })
 }

@@ -114,6 +114,9 @@ pub(crate) struct PhaseData {
     pub controls: Vec<Vec<f64>>,
     /// Parameter values by name.
     pub params: Vec<(String, Vec<f64>)>,
+    /// Polynomial controls, in the SimModel's order: the phase tau of their design values
+    /// and the values (node-major).
+    pub polynomials: Vec<(Vec<f64>, Vec<f64>)>,
     /// Solved states at every node (node-major), in the SimModel's order.
     pub states: Vec<Vec<f64>>,
 }
@@ -163,6 +166,41 @@ impl SegmentRhs<'_> {
         Ok(out)
     }
 
+    /// Polynomial control `c` (value, rate or second rate) at `t`: the phase's one
+    /// polynomial through its design values, in phase tau, times `(2 / duration)^order`.
+    fn polynomial(&self, c: usize, order: u8, size: usize, t: f64) -> Result<Vec<f64>, String> {
+        let time = &self.data.time;
+        let (t0, td) = (time[0], time[time.len() - 1] - time[0]);
+        let tau = -1.0 + 2.0 * (t - t0) / td;
+        let (nodes, vals) = &self.data.polynomials[c];
+        let err = |e: crate::GridError| e.to_string();
+        let w: Vec<f64> = match order {
+            0 => interpolation_matrix(nodes, &[tau])
+                .map_err(err)?
+                .row(0)
+                .to_vec(),
+            1 => differentiation_matrix(nodes, &[tau])
+                .map_err(err)?
+                .row(0)
+                .to_vec(),
+            _ => {
+                let d1 = differentiation_matrix(nodes, nodes).map_err(err)?;
+                let d = differentiation_matrix(nodes, &[tau]).map_err(err)?;
+                (0..nodes.len())
+                    .map(|j| (0..nodes.len()).map(|i| d.row(0)[i] * d1.row(i)[j]).sum())
+                    .collect()
+            }
+        };
+        let scale = (2.0 / td).powi(i32::from(order));
+        let mut out = vec![0.0; size];
+        for (j, wj) in w.iter().enumerate() {
+            for (e, o) in out.iter_mut().enumerate() {
+                *o += scale * wj * vals[j * size + e];
+            }
+        }
+        Ok(out)
+    }
+
     pub(crate) fn eval(&self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
         self.evaluations.set(self.evaluations.get() + 1);
         let mut m = self.model.borrow_mut();
@@ -171,6 +209,7 @@ impl SegmentRhs<'_> {
             let v = match src {
                 Source::State(off) => y[off..off + size].to_vec(),
                 Source::Control(c, order) => self.control(c, order, size, t)?,
+                Source::Polynomial(c, order) => self.polynomial(c, order, size, t)?,
                 Source::Parameter(p) => self
                     .data
                     .params
@@ -200,6 +239,10 @@ impl SegmentRhs<'_> {
                     let sz = m.controls[c].1;
                     self.control(c, 0, sz, t)?
                 }
+                Rate::Polynomial(c) => {
+                    let sz = m.polynomials[c].1;
+                    self.polynomial(c, 0, sz, t)?
+                }
                 Rate::Time => vec![1.0],
             };
             dy[off..off + size].copy_from_slice(&r);
@@ -221,6 +264,31 @@ impl System<f64, DVector<f64>> for SegmentRhs<'_> {
     fn solout(&mut self, _t: f64, _y: &DVector<f64>, _dy: &DVector<f64>) -> bool {
         self.failure.borrow().is_some()
     }
+}
+
+/// The polynomial controls of a solved phase, in the SimModel's order: (phase tau of the
+/// design values, values).
+pub(crate) fn polynomial_data(
+    oc: &crate::OptimalControlProblem,
+    l: &crate::PhaseLayout,
+    model: &SimModel,
+) -> Result<Vec<(Vec<f64>, Vec<f64>)>, crate::DymosError> {
+    model
+        .polynomials
+        .iter()
+        .map(|(c, _)| {
+            let tau = l
+                .polynomial_controls
+                .iter()
+                .find(|p| &p.name == c)
+                .map(|p| p.tau.clone())
+                .unwrap_or_default();
+            let v = oc
+                .problem()
+                .get_val(&l.path(&format!("polynomial_controls:{c}")))?;
+            Ok((tau, v))
+        })
+        .collect()
 }
 
 /// Integrate one phase node to node.

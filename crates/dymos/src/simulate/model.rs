@@ -15,6 +15,8 @@ pub(crate) enum Source {
     Control(usize, u8),
     /// A parameter (its value is read from the solved problem).
     Parameter(String),
+    /// A polynomial control (0), its rate (1) or second rate (2), by polynomial index.
+    Polynomial(usize, u8),
     /// Time.
     Time,
 }
@@ -28,6 +30,8 @@ pub(crate) enum Rate {
     State(usize),
     /// A control's values.
     Control(usize),
+    /// A polynomial control's values.
+    Polynomial(usize),
     /// Time.
     Time,
 }
@@ -41,6 +45,8 @@ pub struct SimModel {
     pub(crate) states: Vec<(String, usize, usize, Rate)>,
     /// Controls: name, size.
     pub(crate) controls: Vec<(String, usize)>,
+    /// Polynomial controls: name, size.
+    pub(crate) polynomials: Vec<(String, usize)>,
 }
 
 impl<O: OdeSystem> Phase<O> {
@@ -96,6 +102,8 @@ impl<O: OdeSystem> Phase<O> {
             } else if let Some((p, o)) = self.params.iter().find(|(p, o)| feeds(p, &o.targets, inp))
             {
                 (Source::Parameter(p.clone()), o.units.clone())
+            } else if let Some((k, order, u)) = self.polynomial_sim_source(inp) {
+                (Source::Polynomial(k, order), u)
             } else if inp == self.time.target {
                 (Source::Time, self.time.units.clone())
             } else {
@@ -145,6 +153,8 @@ impl<O: OdeSystem> Phase<O> {
                 Rate::State(m.1)
             } else if let Some(c) = self.controls.iter().position(|(c, _)| c == rs) {
                 Rate::Control(c)
+            } else if let Some(c) = self.polynomial_controls.iter().position(|(c, _)| c == rs) {
+                Rate::Polynomial(c)
             } else {
                 Rate::Time
             };
@@ -159,7 +169,34 @@ impl<O: OdeSystem> Phase<O> {
                 .iter()
                 .map(|(c, o)| (c.clone(), o.size))
                 .collect(),
+            polynomials: self
+                .polynomial_controls
+                .iter()
+                .map(|(c, o)| (c.clone(), o.size))
+                .collect(),
         })
+    }
+
+    /// The polynomial control (index, derivative order, units) feeding the ODE input `inp`.
+    fn polynomial_sim_source(&self, inp: &str) -> Option<(usize, u8, Option<String>)> {
+        let hit = |t: &Option<Vec<String>>, own: String| {
+            t.as_ref()
+                .map_or(own == inp, |t| t.iter().any(|x| x == inp))
+        };
+        self.polynomial_controls
+            .iter()
+            .enumerate()
+            .find_map(|(k, (c, o))| {
+                if hit(&o.targets, c.clone()) {
+                    Some((k, 0, o.units.clone()))
+                } else if hit(&o.rate_targets, format!("{c}_rate")) {
+                    Some((k, 1, self.layout_rate_units(&o.units, "")))
+                } else if hit(&o.rate2_targets, format!("{c}_rate2")) {
+                    Some((k, 2, self.layout_rate_units(&o.units, "**2")))
+                } else {
+                    None
+                }
+            })
     }
 
     fn layout_rate_units(&self, u: &Option<String>, power: &str) -> Option<String> {
