@@ -114,9 +114,8 @@ pub(crate) struct PhaseData {
     pub controls: Vec<Vec<f64>>,
     /// Parameter values by name.
     pub params: Vec<(String, Vec<f64>)>,
-    /// Polynomial controls, in the SimModel's order: the phase tau of their design values
-    /// and the values (node-major).
-    pub polynomials: Vec<(Vec<f64>, Vec<f64>)>,
+    /// Polynomial controls, in the SimModel's order.
+    pub polynomials: Vec<PolynomialData>,
     /// Solved states at every node (node-major), in the SimModel's order.
     pub states: Vec<Vec<f64>>,
 }
@@ -266,13 +265,16 @@ impl System<f64, DVector<f64>> for SegmentRhs<'_> {
     }
 }
 
-/// The polynomial controls of a solved phase, in the SimModel's order: (phase tau of the
-/// design values, values).
+/// A polynomial control of a solved phase: the phase tau of its design values and the
+/// values (node-major).
+pub(crate) type PolynomialData = (Vec<f64>, Vec<f64>);
+
+/// The polynomial controls of a solved phase, in the SimModel's order.
 pub(crate) fn polynomial_data(
     oc: &crate::OptimalControlProblem,
     l: &crate::PhaseLayout,
     model: &SimModel,
-) -> Result<Vec<(Vec<f64>, Vec<f64>)>, crate::DymosError> {
+) -> Result<Vec<PolynomialData>, crate::DymosError> {
     model
         .polynomials
         .iter()
