@@ -47,7 +47,8 @@ pub struct ProblemBuilder {
     conns: Vec<Conn>,
     dvs: Vec<(String, DesignVar)>,
     cons: Vec<(String, Constraint)>,
-    objective: Option<(String, Objective)>,
+    /// Every `add_objective` call (more than one is refused at build).
+    objective: Vec<(String, Objective)>,
 }
 
 impl ProblemBuilder {
@@ -59,7 +60,7 @@ impl ProblemBuilder {
             conns: Vec::new(),
             dvs: Vec::new(),
             cons: Vec::new(),
-            objective: None,
+            objective: Vec::new(),
         }
     }
     /// Add a system (a group) at the model's root, named `name`.
@@ -116,9 +117,11 @@ impl ProblemBuilder {
         self.cons.push((name.into(), c));
         self
     }
-    /// The objective, when it is not a phase's.
+    /// The objective, when it is not a phase's. A problem has one objective: a second
+    /// call, or this with a phase objective, is refused at [`build`](Self::build) with both
+    /// named.
     pub fn add_objective(&mut self, name: &str, o: Objective) -> &mut Self {
-        self.objective = Some((name.into(), o));
+        self.objective.push((name.into(), o));
         self
     }
 
@@ -151,6 +154,7 @@ impl ProblemBuilder {
         let users = self.traj.fan_out_parameters()?;
         let mut root = Group::new();
         let mut parts = Vec::new();
+        let mut layouts = Vec::new();
         let mut names: Vec<String> = Vec::new();
         for ph in &self.traj.phases {
             let name = ph.phase_name().to_string();
@@ -165,9 +169,9 @@ impl ProblemBuilder {
             names.push(name.clone());
             let TranscribedPhase(t) = ph.transcribe_any()?;
             root.add_group(&name, t.group, &[]);
-            parts.push((name, t.dvs, t.cons, t.objective, t.layout));
+            layouts.push(t.layout);
+            parts.push((name, t.dvs, t.cons, t.objective, t.objective_label));
         }
-        let layouts: Vec<_> = parts.iter().map(|p| p.4.clone()).collect();
         let (tdvs, tcons) = add_trajectory_systems(&self.traj, &users, &layouts, &mut root)?;
         for (name, g) in std::mem::take(&mut self.systems) {
             root.add_group(&name, g, &[]);
@@ -176,9 +180,26 @@ impl ProblemBuilder {
             self.connect_one(c, &layouts, &users, &mut root)?;
         }
         let mut problem = Problem::new(root);
-        let mut objective = self.objective.take();
+        if let [a, b, ..] = self.objective.as_slice() {
+            return Err(DymosError::Phase {
+                phase: "(problem)".into(),
+                variable: b.0.clone(),
+                reason: format!(
+                    "is a second objective: ProblemBuilder::add_objective was called for '{}' and for '{}'; a problem has one objective, so remove one",
+                    a.0, b.0
+                ),
+            });
+        }
+        // The objective and how messages name it.
+        let mut objective = self.objective.pop().map(|(v, o)| {
+            (
+                v.clone(),
+                o,
+                format!("'{v}' (ProblemBuilder::add_objective)"),
+            )
+        });
         let mut n_dvs = tdvs.len() + self.dvs.len();
-        for (name, dvs, cons, obj, _) in parts {
+        for (name, dvs, cons, obj, label) in parts {
             n_dvs += dvs.len();
             for (v, dv) in dvs {
                 problem.add_design_var(&format!("{name}.{v}"), dv);
@@ -187,14 +208,17 @@ impl ProblemBuilder {
                 problem.add_constraint(&format!("{name}.{v}"), c);
             }
             if let Some((v, o)) = obj {
-                if objective.is_some() {
+                let label = format!("{} of phase '{name}'", label.unwrap_or_default());
+                if let Some((_, _, first)) = &objective {
                     return Err(DymosError::Phase {
-                        phase: name,
-                        variable: v,
-                        reason: "a second objective; a problem has one".into(),
+                        phase: name.clone(),
+                        variable: v.clone(),
+                        reason: format!(
+                            "is a second objective: the problem minimizes {first} and {label}; a problem has one objective, so remove one (Phase::add_objective or ProblemBuilder::add_objective)"
+                        ),
                     });
                 }
-                objective = Some((format!("{name}.{v}"), o));
+                objective = Some((format!("{name}.{v}"), o, label));
             }
         }
         for (v, dv) in tdvs.into_iter().chain(self.dvs) {
@@ -203,7 +227,7 @@ impl ProblemBuilder {
         for (v, c) in tcons.into_iter().chain(self.cons) {
             problem.add_constraint(&v, c);
         }
-        let Some((v, o)) = objective else {
+        let Some((v, o, _)) = objective else {
             return Err(DymosError::Phase {
                 phase: names[0].clone(),
                 variable: "objective".into(),

@@ -21,6 +21,9 @@ pub struct OdeVar {
     pub size: usize,
     /// Units, if any.
     pub units: Option<String>,
+    /// The input has no node dimension: it holds `size` entries once, whatever the number of
+    /// nodes (an [`OdeModel::static_input`], fed by a parameter; Dymos' static target).
+    pub is_static: bool,
 }
 
 /// The per-node inputs and outputs of an ODE.
@@ -56,6 +59,7 @@ impl<O: Ode> OdeSystem for O {
                     name: name.clone(),
                     size: *size,
                     units: units.clone(),
+                    is_static: false,
                 })
                 .collect()
         };
@@ -131,6 +135,20 @@ impl OdeModel {
             name: name.into(),
             size,
             units: units.map(str::to_string),
+            is_static: false,
+        });
+        self
+    }
+    /// Declare an input with no node dimension: the group's promoted input `name` has `size`
+    /// entries whatever the number of nodes (Dymos' static target, e.g. a mass or a gain that
+    /// a component reads once). Only a parameter can feed it; it is connected once, not once
+    /// per node.
+    pub fn static_input(mut self, name: &str, size: usize, units: Option<&str>) -> Self {
+        self.sig.inputs.push(OdeVar {
+            name: name.into(),
+            size,
+            units: units.map(str::to_string),
+            is_static: true,
         });
         self
     }
@@ -140,6 +158,7 @@ impl OdeModel {
             name: name.into(),
             size,
             units: units.map(str::to_string),
+            is_static: false,
         });
         self
     }

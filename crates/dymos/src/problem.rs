@@ -1,5 +1,7 @@
 //! A trajectory of phases as an optimization problem: guesses in, timeseries out.
 
+mod params;
+
 use crate::error::DymosError;
 use crate::phase::PhaseLayout;
 use crate::simulate::{PhaseData, SimulateOptions, Simulation, simulate_phase};
@@ -300,8 +302,9 @@ impl OptimalControlProblem {
         Ok(self.problem.run_driver(solver, settings)?)
     }
 
-    /// The values of `name` (`time`, a state, control, `<control>_rate`, or an ODE output) at
-    /// every node of the phase, node-major (`size` entries per node).
+    /// The values of `name` (`time`, a state, control, `<control>_rate`, an ODE output, or a
+    /// parameter with [`include_timeseries`](crate::ParameterOptions::include_timeseries),
+    /// repeated) at every node of the phase, node-major (`size` entries per node).
     pub fn timeseries(&self, phase: &str, name: &str) -> Result<Vec<f64>, DymosError> {
         let l = self.layout(phase)?;
         if name == "time" {
@@ -335,10 +338,13 @@ impl OptimalControlProblem {
         if l.outputs.iter().any(|o| o.0 == name) {
             return Ok(self.problem.get_val(&l.path(&format!("rhs.{name}")))?);
         }
+        if let Some(v) = self.parameter_timeseries(l, name) {
+            return v;
+        }
         Err(DymosError::Phase {
             phase: phase.into(),
             variable: name.into(),
-            reason: "is not in the timeseries (time, states, controls, control rates, ODE outputs)"
+            reason: "is not in the timeseries (time, states, controls, control rates, ODE outputs, parameters with include_timeseries)"
                 .into(),
         })
     }
@@ -369,7 +375,9 @@ impl OptimalControlProblem {
     }
 
     /// Every phase's timeseries as named columns: `<phase>.time`, then each state, control,
-    /// control rate and ODE output (vector entries as `name[k]`), one value per node.
+    /// control rate, ODE output and parameter with
+    /// [`include_timeseries`](crate::ParameterOptions::include_timeseries) (vector entries
+    /// as `name[k]`), one value per node.
     pub fn timeseries_table(&self) -> Result<Vec<(String, Vec<f64>)>, DymosError> {
         let mut cols = Vec::new();
         for l in &self.layouts {
@@ -385,6 +393,12 @@ impl OptimalControlProblem {
                     .filter(|(n, _)| self.timeseries(&l.name, n).is_ok()),
             );
             vars.extend(l.outputs.iter().map(|(n, s, _)| (n.clone(), *s)));
+            vars.extend(
+                l.param_details
+                    .iter()
+                    .filter(|p| p.in_timeseries)
+                    .map(|p| (p.name.clone(), p.size)),
+            );
             for (name, size) in vars {
                 let v = self.timeseries(&l.name, &name)?;
                 for e in 0..size {

@@ -3,7 +3,7 @@
 use crate::error::DymosError;
 use crate::ode_system::OdeSystem;
 use crate::phase::{Bound, Loc, ParameterOptions, Phase, PhaseLayout, Transcribed};
-use crate::transcription::Linkage;
+use crate::transcription::add_linkage_systems;
 use dymos_model::{Constraint, DesignVar, Group, IndepVarComp};
 
 /// A phase whose ODE type is erased, as a trajectory holds it.
@@ -81,7 +81,9 @@ impl<O: OdeSystem> AnyPhase for Phase<O> {
 }
 
 /// `a_mult * a(loc_a) + b_mult * b(loc_b)` bounded, between two phases' variables
-/// (`time`, states, controls, control rates, ODE outputs).
+/// (`time`, states, controls, control rates, parameters, ODE outputs; a parameter has one
+/// value, so its `loc` does not matter). The bound's entries, scaling and
+/// [`linear`](Bound::linear) flag apply to the combination.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinkageConstraint {
     /// First phase.
@@ -300,6 +302,11 @@ impl Trajectory {
     pub(crate) fn fan_out_parameters(&mut self) -> Result<Vec<Vec<String>>, DymosError> {
         let mut users = Vec::new();
         for p in &self.params {
+            p.opts.check().map_err(|reason| DymosError::Phase {
+                phase: "(trajectory)".into(),
+                variable: p.name.clone(),
+                reason,
+            })?;
             let mut took = Vec::new();
             for ph in &mut self.phases {
                 if ph.connect_parameter(&p.name, &p.opts) {
@@ -393,10 +400,7 @@ pub(crate) fn add_trajectory_systems(
             }
         }
         if p.opts.opt && !p.opts.connected {
-            dvs.push((
-                format!("traj.parameters:{}", p.name),
-                DesignVar::new().bounds(p.opts.bounds.0, p.opts.bounds.1),
-            ));
+            dvs.push((format!("traj.parameters:{}", p.name), p.opts.design_var()));
         }
     }
     for (a, b, v) in &traj.connected {
@@ -433,75 +437,10 @@ pub(crate) fn add_trajectory_systems(
         };
         root.connect_indices(&format!("{a}.{path}"), &tgt, idx);
     }
-    for (k, c) in traj.all_linkages(layouts)?.iter().enumerate() {
-        let bad = |phase: &str, var: &str, reason: String| DymosError::Phase {
-            phase: phase.into(),
-            variable: var.into(),
-            reason,
-        };
-        let side = |phase: &str, var: &str, loc: Loc| {
-            let l = layouts
-                .iter()
-                .find(|l| l.name == phase)
-                .ok_or_else(|| DymosError::UnknownPhase(format!("{phase} (in a linkage)")))?;
-            let node = if loc == Loc::Initial {
-                0
-            } else {
-                l.ptau.len() - 1
-            };
-            let size = l.size_of(var).ok_or_else(|| {
-                bad(phase, var, "is not a variable of this phase, so it cannot be linked; link time, a state, control, control rate or ODE output".into())
-            })?;
-            let (path, idx) = l
-                .locate(var, Some(node))
-                .ok_or_else(|| bad(phase, var, "has no value at that node".into()))?;
-            Ok::<_, DymosError>((l, format!("{phase}.{path}"), idx, size))
-        };
-        let (la, pa, ia, sa) = side(&c.phase_a, &c.var_a, c.loc_a)?;
-        let (lb, pb, ib, sb) = side(&c.phase_b, &c.var_b, c.loc_b)?;
-        if sa != sb {
-            return Err(bad(
-                &c.phase_b,
-                &c.var_b,
-                format!(
-                    "has size {sb} but is linked to '{}' of phase '{}' with size {sa}; link variables of the same shape",
-                    c.var_a, c.phase_a
-                ),
-            ));
-        }
-        if la.is_fixed(&c.var_a, c.loc_a == Loc::Initial)
-            && lb.is_fixed(&c.var_b, c.loc_b == Loc::Initial)
-            && c.bound.lower == c.bound.upper
-        {
-            return Err(bad(
-                &c.phase_b,
-                &c.var_b,
-                format!(
-                    "is fixed at the linked end and so is '{}' of phase '{}': the linkage cannot be satisfied by the optimizer; free one of them",
-                    c.var_a, c.phase_a
-                ),
-            ));
-        }
-        let name = format!("link_{k}");
-        root.add_explicit(
-            &name,
-            Linkage {
-                size: sa,
-                a_mult: c.a_mult,
-                b_mult: c.b_mult,
-                units: la.units_of(&c.var_a),
-            },
-            &[],
-        );
-        root.connect_indices(&pa, &format!("{name}.a"), ia);
-        root.connect_indices(&pb, &format!("{name}.b"), ib);
-        cons.push((
-            format!("{name}.out"),
-            Constraint::new()
-                .lower(c.bound.lower)
-                .upper(c.bound.upper)
-                .scaler(1.0 / c.bound.ref_, 0.0),
-        ));
-    }
+    cons.extend(add_linkage_systems(
+        &traj.all_linkages(layouts)?,
+        layouts,
+        root,
+    )?);
     Ok((dvs, cons))
 }

@@ -2,7 +2,7 @@
 //! controls, ODE input connections, state design variables and continuity, time and
 //! parameter design variables, boundary and path constraints, the objective and the layout.
 
-use super::{Loc, Phase, PhaseLayout, StateOptions, Transcribed};
+use super::{Phase, PhaseLayout, StateOptions, Transcribed};
 use crate::error::DymosError;
 use crate::grid::GridData;
 use crate::ode_system::{OdeSignature, OdeSystem};
@@ -10,7 +10,7 @@ use crate::transcription::{
     ControlInterp, ControlRate2, Difference, Passthrough, Rate2Spec, SegmentMaps, StateAssemble,
     TimeComp,
 };
-use dymos_model::{Constraint, DesignVar, Group, IndepVarComp, Objective, VarSpec};
+use dymos_model::{Constraint, DesignVar, Group, IndepVarComp, VarSpec};
 
 /// Units of a rate: `units / time`. A unitless state takes its rate from any source
 /// without conversion.
@@ -310,6 +310,7 @@ impl<'a, O: OdeSystem> Build<'a, O> {
         let ph = self.ph;
         let m = nodes.len();
         for inp in &self.sig.inputs {
+            let is_static = inp.is_static;
             let inp = &inp.name;
             let tgt = format!("{ode}.{inp}");
             let feeds = |own: &str, targets: &Option<Vec<String>>| {
@@ -345,11 +346,13 @@ impl<'a, O: OdeSystem> Build<'a, O> {
                     flat(nodes.iter().copied(), o.size),
                 );
             } else if let Some((p, o)) = ph.params.iter().find(|(p, o)| feeds(p, &o.targets)) {
+                // A static input (no node dimension) takes the value once.
                 let sz = o.val.len();
+                let copies = if is_static { 1 } else { m };
                 self.g.connect_indices(
                     &format!("parameters:{p}"),
                     &tgt,
-                    (0..m).flat_map(|_| 0..sz).collect(),
+                    (0..copies).flat_map(|_| 0..sz).collect(),
                 );
             } else if inp == &ph.time.target {
                 self.g.connect_indices("t", &tgt, nodes.to_vec());
@@ -420,10 +423,7 @@ impl<'a, O: OdeSystem> Build<'a, O> {
         }
         for (p, o) in &ph.params {
             if o.opt && !o.connected {
-                self.dvs.push((
-                    format!("parameters:{p}"),
-                    DesignVar::new().bounds(o.bounds.0, o.bounds.1),
-                ));
+                self.dvs.push((format!("parameters:{p}"), o.design_var()));
             }
         }
     }
@@ -472,96 +472,18 @@ impl<'a, O: OdeSystem> Build<'a, O> {
                 return Ok((format!("{prefix}{c}.{out}"), pick(o.size, node)?));
             }
         }
+        // A parameter is one value for the whole phase, whatever the node.
+        if let Some((p, o)) = ph.params.iter().find(|(p, _)| p == name) {
+            return Ok((format!("parameters:{p}"), pick(o.val.len(), 0)?));
+        }
         if let Some(v) = self.sig.output(name) {
             return Ok((format!("rhs.{}", v.name), pick(v.size, node)?));
         }
         Err(self.err(
             name,
-            "is not a state, control, control rate, ODE output or 'time' of this phase".into(),
+            "is not a state, control, control rate, parameter, ODE output or 'time' of this phase"
+                .into(),
         ))
-    }
-
-    /// Initial and final boundary constraints (states on their design values).
-    pub fn boundary_constraints(&mut self) -> Result<(), DymosError> {
-        let ph = self.ph;
-        for b in &ph.boundary {
-            let node = if b.loc == Loc::Initial { 0 } else { self.n - 1 };
-            if let Some((_, o)) = ph.states.iter().find(|(s, _)| s == &b.name) {
-                let fixed = if b.loc == Loc::Initial {
-                    o.fix_initial
-                } else {
-                    o.fix_final
-                };
-                if fixed {
-                    return Err(self.err(
-                        &b.name,
-                        format!(
-                            "has a {:?} boundary constraint but its value there is fixed; remove one of them",
-                            b.loc
-                        ),
-                    ));
-                }
-            }
-            if b.bound.lower > b.bound.upper {
-                return Err(self.err(
-                    &b.name,
-                    "boundary constraint has lower > upper; swap them".into(),
-                ));
-            }
-            let (path, idx) = self.locate(&b.name, node, b.index, true)?;
-            let c = Constraint::new()
-                .lower(b.bound.lower)
-                .upper(b.bound.upper)
-                .scaler(1.0 / b.bound.ref_, 0.0)
-                .indices(idx);
-            self.cons.push((path, c));
-        }
-        Ok(())
-    }
-
-    /// Path constraints: states at `state_nodes`, everything else at `nodes`.
-    pub fn path_constraints(
-        &mut self,
-        state_nodes: &[usize],
-        nodes: &[usize],
-    ) -> Result<(), DymosError> {
-        let ph = self.ph;
-        for (name, bound) in &ph.path {
-            if bound.lower > bound.upper {
-                return Err(self.err(name, "path constraint has lower > upper; swap them".into()));
-            }
-            let at = if ph.states.iter().any(|(s, _)| s == name) {
-                state_nodes
-            } else {
-                nodes
-            };
-            let mut idx = Vec::new();
-            let mut path = String::new();
-            for &node in at {
-                let (p, i) = self.locate(name, node, None, false)?;
-                path = p;
-                idx.extend(i);
-            }
-            let c = Constraint::new()
-                .lower(bound.lower)
-                .upper(bound.upper)
-                .scaler(1.0 / bound.ref_, 0.0)
-                .indices(idx);
-            self.cons.push((path, c));
-        }
-        Ok(())
-    }
-
-    /// The objective, if the phase has one (states on their design values).
-    pub fn objective(&self) -> Result<Option<(String, Objective)>, DymosError> {
-        match &self.ph.objective {
-            None => Ok(None),
-            Some((name, loc, scaler)) => {
-                let node = if *loc == Loc::Initial { 0 } else { self.n - 1 };
-                let (path, idx) = self.locate(name, node, Some(0), true)?;
-                Ok(Some((path, Objective::new().scaler(*scaler).index(idx[0]))))
-            }
-        }
     }
 
     /// The finished phase.
@@ -603,6 +525,17 @@ impl<'a, O: OdeSystem> Build<'a, O> {
                 .iter()
                 .map(|(p, o)| (p.clone(), o.val.len()))
                 .collect(),
+            param_details: ph
+                .params
+                .iter()
+                .map(|(p, o)| super::layout::ParamLayout {
+                    name: p.clone(),
+                    size: o.val.len(),
+                    units: o.units.clone(),
+                    free: o.opt || o.connected,
+                    in_timeseries: o.include_timeseries,
+                })
+                .collect(),
             time_units: ph.time.units.clone(),
             state_all: self.state_all,
             fixed_states: ph
@@ -625,6 +558,7 @@ impl<'a, O: OdeSystem> Build<'a, O> {
             dvs: self.dvs,
             cons: self.cons,
             objective,
+            objective_label: ph.objective.first().map(|o| o.describe()),
             layout,
         })
     }

@@ -59,6 +59,10 @@ pub(super) fn transcribe<O: OdeSystem>(
             }
         } else if ph.controls.iter().any(|(m, _)| m == rs) {
             (format!("ci_{rs}.u"), flat(nodes.iter().copied(), o.size))
+        } else if ph.params.iter().any(|(m, _)| m == rs) {
+            // A parameter rate: the same value at every node.
+            let idx = nodes.iter().flat_map(|_| 0..o.size).collect();
+            (format!("parameters:{rs}"), idx)
         } else {
             ("t".into(), nodes.to_vec())
         }

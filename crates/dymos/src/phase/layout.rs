@@ -33,6 +33,20 @@ pub struct PhaseLayout {
     pub input_initial: Vec<String>,
     /// The segment of every node.
     pub node_segment: Vec<usize>,
+    /// Parameters' units and roles, in the order of `params`.
+    pub(crate) param_details: Vec<ParamLayout>,
+}
+
+/// What the timeseries and linkages need to know of a parameter.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct ParamLayout {
+    pub name: String,
+    pub size: usize,
+    pub units: Option<String>,
+    /// The optimizer can move it (optimized, or connected to a value that may be).
+    pub free: bool,
+    /// A column of the timeseries (`include_timeseries`).
+    pub in_timeseries: bool,
 }
 
 impl PhaseLayout {
@@ -51,6 +65,21 @@ impl PhaseLayout {
                 let base = name.strip_suffix("_rate2").or(name.strip_suffix("_rate"))?;
                 find(&self.controls, base)
             })
+            .or_else(|| self.param(name).map(|p| p.size))
+    }
+
+    /// Whether a variable is a linear function of the design values (time, a state, a
+    /// control or a parameter; not a control rate or an ODE output).
+    pub(crate) fn is_linear_var(&self, name: &str) -> bool {
+        name == "time"
+            || self.states.iter().any(|s| s.0 == name)
+            || self.controls.iter().any(|c| c.0 == name)
+            || self.param(name).is_some()
+    }
+
+    /// A parameter of the phase.
+    pub(crate) fn param(&self, name: &str) -> Option<&ParamLayout> {
+        self.param_details.iter().find(|p| p.name == name)
     }
 
     /// The model path (relative to the phase) and flat indices of a timeseries variable at
@@ -92,6 +121,11 @@ impl PhaseLayout {
         {
             return Some((format!("ci_{c}.u_rate"), flat(&nodes)));
         }
+        if self.outputs.iter().all(|o| o.0 != name) && self.param(name).is_some() {
+            // One value, repeated at every node asked for.
+            let idx = nodes.iter().flat_map(|_| 0..size).collect();
+            return Some((format!("parameters:{name}"), idx));
+        }
         Some((format!("rhs.{name}"), flat(&nodes)))
     }
 
@@ -104,13 +138,16 @@ impl PhaseLayout {
             let (fi, fd) = self.fixed_time;
             return if initial { fi } else { fi && fd };
         }
+        if let Some(p) = self.param(name) {
+            return !p.free;
+        }
         self.fixed_states
             .iter()
             .any(|(s, a, b)| s == name && if initial { *a } else { *b })
     }
 
     /// Units of a timeseries variable (`time`, a state, control, control rate or second
-    /// rate, or an ODE output); `None` when unitless or unknown.
+    /// rate, an ODE output or a parameter); `None` when unitless or unknown.
     pub fn units_of(&self, name: &str) -> Option<String> {
         let per = |u: &Option<String>, p: &str| match (u, &self.time_units) {
             (Some(u), Some(t)) => Some(format!("{u}/{t}{p}")),
@@ -133,7 +170,9 @@ impl PhaseLayout {
                 return per(u, "**2");
             }
         }
-        var(&self.outputs).flatten()
+        var(&self.outputs)
+            .flatten()
+            .or_else(|| self.param(name).and_then(|p| p.units.clone()))
     }
 
     /// The model path of a variable of this phase.

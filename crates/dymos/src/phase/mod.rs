@@ -2,27 +2,24 @@
 //! and transcription, and its constraints and objective.
 
 mod common;
+mod constraint;
+mod constraints;
 mod gauss_lobatto;
 mod layout;
 mod options;
+mod parameter;
 mod radau;
 
+pub use constraint::{Bound, Loc, ObjectiveOptions};
+pub(crate) use constraint::{BoundaryCon, PhaseObjective};
 pub use layout::PhaseLayout;
-pub use options::{Bound, ControlOptions, Loc, ParameterOptions, StateOptions, TimeOptions};
+pub use options::{ControlOptions, StateOptions, TimeOptions};
+pub use parameter::ParameterOptions;
 
 use crate::error::DymosError;
 use crate::grid::{GridSpec, Transcription};
 use crate::ode_system::{OdeSignature, OdeSystem};
 use dymos_model::{Constraint, DesignVar, Group, Objective};
-
-/// A boundary constraint.
-#[derive(Debug, Clone, PartialEq)]
-pub(crate) struct BoundaryCon {
-    pub name: String,
-    pub loc: Loc,
-    pub bound: Bound,
-    pub index: Option<usize>,
-}
 
 /// One phase of a trajectory, with its ODE (an [`Ode`](crate::Ode) or an
 /// [`OdeModel`](crate::OdeModel)).
@@ -52,7 +49,8 @@ pub struct Phase<O: OdeSystem> {
     pub(crate) params: Vec<(String, ParameterOptions)>,
     pub(crate) boundary: Vec<BoundaryCon>,
     pub(crate) path: Vec<(String, Bound)>,
-    pub(crate) objective: Option<(String, Loc, f64)>,
+    /// Every `add_objective` call (more than one is refused at transcription).
+    pub(crate) objective: Vec<PhaseObjective>,
 }
 
 /// What a transcribed phase contributes to the problem (names relative to the phase group).
@@ -61,6 +59,8 @@ pub(crate) struct Transcribed {
     pub dvs: Vec<(String, DesignVar)>,
     pub cons: Vec<(String, Constraint)>,
     pub objective: Option<(String, Objective)>,
+    /// The objective as the user named it (for messages).
+    pub objective_label: Option<String>,
     pub layout: PhaseLayout,
 }
 
@@ -77,7 +77,7 @@ impl<O: OdeSystem> Phase<O> {
             params: Vec::new(),
             boundary: Vec::new(),
             path: Vec::new(),
-            objective: None,
+            objective: Vec::new(),
         }
     }
     /// Set the time options.
@@ -100,8 +100,10 @@ impl<O: OdeSystem> Phase<O> {
         self.params.push((name.into(), o));
         self
     }
-    /// Constrain a state, control, ODE output or `time` at the initial or final node
-    /// (`index` picks an entry of a vector variable).
+    /// Constrain a state, control, control rate, parameter, ODE output or `time` at the
+    /// initial or final node. `index` picks one entry of a shaped variable (the same as
+    /// [`Bound::indices`] with one index; give one or the other); the bound's scaling and
+    /// [`linear`](Bound::linear) flag apply.
     pub fn add_boundary_constraint(
         &mut self,
         name: &str,
@@ -117,15 +119,33 @@ impl<O: OdeSystem> Phase<O> {
         });
         self
     }
-    /// Constrain a state, control or ODE output at every node.
+    /// Constrain a state, control, control rate, parameter or ODE output at every node
+    /// ([`Bound::indices`] picks entries of a shaped variable at each node). A parameter is
+    /// the same at every node, so it is constrained once.
     pub fn add_path_constraint(&mut self, name: &str, bound: Bound) -> &mut Self {
         self.path.push((name.into(), bound));
         self
     }
-    /// Minimize `scaler * value` of a state, control, ODE output or `time` at `loc`
-    /// (a negative scaler maximizes).
+    /// Minimize `scaler * value` of a state, control, parameter, ODE output or `time` at
+    /// `loc` (a negative scaler maximizes); entry 0 of a shaped variable. A phase (and a
+    /// problem) has one objective: a second call is refused when the problem is built, with
+    /// both named.
     pub fn add_objective(&mut self, name: &str, loc: Loc, scaler: f64) -> &mut Self {
-        self.objective = Some((name.into(), loc, scaler));
+        self.add_objective_with(name, loc, ObjectiveOptions::new().scaler(scaler, 0.0))
+    }
+    /// Minimize an entry of a variable at `loc`, with the entry and scaling of `opts`
+    /// (Dymos' `index`, `ref`, `ref0`, `scaler`, `adder`).
+    pub fn add_objective_with(
+        &mut self,
+        name: &str,
+        loc: Loc,
+        opts: ObjectiveOptions,
+    ) -> &mut Self {
+        self.objective.push(PhaseObjective {
+            name: name.into(),
+            loc,
+            opts,
+        });
         self
     }
     /// A state's options, to change them after [`add_state`](Self::add_state).
@@ -162,6 +182,8 @@ impl<O: OdeSystem> Phase<O> {
         if let Some((_, o)) = self.params.iter_mut().find(|(p, _)| p == name) {
             o.connected = true;
             o.opt = false;
+            o.include_timeseries |= opts.include_timeseries;
+            o.static_target |= opts.static_target;
             if o.units.is_none() {
                 o.units = opts.units.clone();
             }
@@ -173,16 +195,18 @@ impl<O: OdeSystem> Phase<O> {
         }
         let taken = self.states.iter().any(|(s, _)| s == name)
             || self.controls.iter().any(|(c, _)| c == name);
-        let used = self
-            .ode
-            .ode_signature()
-            .inputs
-            .iter()
-            .any(|v| v.name == name);
+        let sig = self.ode.ode_signature();
+        // An ODE input, a rate source, or a constrained / objective name that is no ODE output.
+        let used = sig.inputs.iter().any(|v| v.name == name)
+            || self.states.iter().any(|(_, o)| o.rate_source == name)
+            || (self.refers_to(name) && sig.output(name).is_none());
         if used && !taken {
+            // The trajectory's design variable carries the bounds and scaling.
             let mut o = opts.clone();
             o.connected = true;
             o.opt = false;
+            o.bounds = (f64::NEG_INFINITY, f64::INFINITY);
+            o.scale = constraint::Scale::default();
             self.params.push((name.into(), o));
             return true;
         }
@@ -193,7 +217,7 @@ impl<O: OdeSystem> Phase<O> {
     pub(crate) fn refers_to(&self, name: &str) -> bool {
         self.boundary.iter().any(|b| b.name == name)
             || self.path.iter().any(|(p, _)| p == name)
-            || self.objective.as_ref().is_some_and(|(o, _, _)| o == name)
+            || self.objective.iter().any(|o| o.name == name)
     }
 
     /// Check the phase's declarations against its ODE.
@@ -242,13 +266,17 @@ impl<O: OdeSystem> Phase<O> {
                     .controls
                     .iter()
                     .any(|(m, o)| m == rs && o.size == s.size)
+                || self
+                    .params
+                    .iter()
+                    .any(|(m, o)| m == rs && o.val.len() == s.size)
                 || (rs == "time" && s.size == 1);
             if !ok {
                 let outs: Vec<&str> = sig.outputs.iter().map(|o| o.name.as_str()).collect();
                 return Err(err(
                     n,
                     format!(
-                        "rate source '{rs}' is not an ODE output, state, control or 'time' of size {} (ODE outputs: {})",
+                        "rate source '{rs}' is not an ODE output, state, control, parameter or 'time' of size {} (ODE outputs: {})",
                         s.size,
                         outs.join(", ")
                     ),
@@ -317,6 +345,7 @@ impl<O: OdeSystem> Phase<O> {
                 }
             }
         }
+        self.validate_parameters(sig)?;
         let (lo, hi) = self.time.duration_bounds;
         if lo > hi {
             return Err(err(

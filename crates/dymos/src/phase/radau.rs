@@ -74,6 +74,10 @@ pub(super) fn transcribe<O: OdeSystem>(
             );
         } else if ph.controls.iter().any(|(m, _)| m == rs) {
             b.g.connect_indices(&format!("ci_{rs}.u"), &f, flat(col.iter().copied(), o.size));
+        } else if ph.params.iter().any(|(m, _)| m == rs) {
+            // A parameter rate: the same value at every collocation node.
+            let idx = col.iter().flat_map(|_| 0..o.size).collect();
+            b.g.connect_indices(&format!("parameters:{rs}"), &f, idx);
         } else {
             b.g.connect_indices("t", &f, col.clone());
         }

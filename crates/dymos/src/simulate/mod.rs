@@ -200,6 +200,13 @@ impl SegmentRhs<'_> {
                     let sz = m.controls[c].1;
                     self.control(c, 0, sz, t)?
                 }
+                Rate::Parameter(p) => self
+                    .data
+                    .params
+                    .iter()
+                    .find(|x| x.0 == p)
+                    .map(|x| x.1.clone())
+                    .ok_or_else(|| format!("parameter '{p}' has no value"))?,
                 Rate::Time => vec![1.0],
             };
             dy[off..off + size].copy_from_slice(&r);

@@ -28,6 +28,8 @@ pub(crate) enum Rate {
     State(usize),
     /// A control's values.
     Control(usize),
+    /// A parameter's value (read from the solved problem).
+    Parameter(String),
     /// Time.
     Time,
 }
@@ -145,6 +147,8 @@ impl<O: OdeSystem> Phase<O> {
                 Rate::State(m.1)
             } else if let Some(c) = self.controls.iter().position(|(c, _)| c == rs) {
                 Rate::Control(c)
+            } else if self.params.iter().any(|(p, _)| p == rs) {
+                Rate::Parameter(rs.clone())
             } else {
                 Rate::Time
             };

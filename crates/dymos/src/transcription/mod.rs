@@ -18,7 +18,7 @@ pub(crate) use control_rate2::{ControlRate2, Rate2Spec};
 pub(crate) use gl_defects::GlDefects;
 pub(crate) use gl_interp::{GlStateInterp, Interleave, gl_segments};
 pub(crate) use interp::SegmentMaps;
-pub(crate) use linkage::Linkage;
+pub(crate) use linkage::add_linkage_systems;
 pub(crate) use passthrough::Passthrough;
 pub(crate) use radau_collocation::RadauDefects;
 pub(crate) use state_assemble::StateAssemble;
