@@ -132,6 +132,12 @@ fn path_constraint_on_one_entry_of_a_vector_state() {
         // Only entry 1, once per node.
         let idx = c.indices.as_ref().unwrap();
         assert!(idx.iter().all(|k| k % 2 == 1), "{idx:?}");
+        // Reports and plots show the limit on that entry's column only.
+        let lim = p.timeseries_limits().unwrap();
+        let of = |c: &str| lim.iter().find(|l| l.column == c).unwrap().limits.clone();
+        assert_eq!(of("phase0.s[1]").len(), 1);
+        assert_eq!(of("phase0.s[1]")[0].upper, 0.5);
+        assert!(of("phase0.s[0]").is_empty());
     }
 }
 

@@ -96,10 +96,14 @@ impl<O: OdeSystem> Phase<O> {
             }
         }
         for (name, b) in &self.path {
-            limits.push((
-                name.clone(),
-                limit(LimitKind::PathConstraint, b.lower, b.upper),
-            ));
+            let l = limit(LimitKind::PathConstraint, b.lower, b.upper);
+            match b.indices.as_deref() {
+                // Only the constrained entries' columns (`name[k]`) of a shaped variable.
+                Some(ix) if self.per_node_size(name) > 1 => {
+                    limits.extend(ix.iter().map(|k| (format!("{name}[{k}]"), l)));
+                }
+                _ => limits.push((name.clone(), l)),
+            }
         }
         let n = self.grid.num_segments;
         let orders = match &self.grid.orders {
@@ -112,6 +116,22 @@ impl<O: OdeSystem> Phase<O> {
             segments: n,
             orders,
         }
+    }
+}
+
+impl<O: OdeSystem> Phase<O> {
+    /// Entries per node of a state, control, parameter or ODE output (1 when unknown).
+    fn per_node_size(&self, name: &str) -> usize {
+        if let Some((_, o)) = self.states.iter().find(|(n, _)| n == name) {
+            return o.size;
+        }
+        if let Some((_, o)) = self.controls.iter().find(|(n, _)| n == name) {
+            return o.size;
+        }
+        if let Some((_, o)) = self.params.iter().find(|(n, _)| n == name) {
+            return o.val.len();
+        }
+        self.ode.ode_signature().output(name).map_or(1, |v| v.size)
     }
 }
 
@@ -139,7 +159,7 @@ impl OptimalControlProblem {
                 .map(|(_, d)| {
                     d.limits
                         .iter()
-                        .filter(|(n, _)| n == name)
+                        .filter(|(n, _)| n == name || n == rest)
                         .map(|(_, l)| *l)
                         .collect()
                 })

@@ -1,6 +1,7 @@
 //! What both transcriptions build the same way: time and the independent variables,
 //! controls, ODE input connections, state design variables and continuity, time and
-//! parameter design variables, boundary and path constraints, the objective and the layout.
+//! parameter design variables, where a named quantity lives, and the layout (boundary and
+//! path constraints and the objective: `constraints.rs`).
 
 use super::{Phase, PhaseLayout, StateOptions, Transcribed};
 use crate::error::DymosError;
