@@ -77,6 +77,10 @@ pub(super) fn transcribe<O: OdeSystem>(
             b.g.connect_indices(&format!("ci_{rs}.u"), &f, flat(col.iter().copied(), o.size));
         } else if let Some(src) = super::polynomial::rate_source(ph, rs, o.size) {
             b.g.connect_indices(&src, &f, flat(col.iter().copied(), o.size));
+        } else if ph.params.iter().any(|(m, _)| m == rs) {
+            // A parameter rate: the same value at every collocation node.
+            let idx = col.iter().flat_map(|_| 0..o.size).collect();
+            b.g.connect_indices(&format!("parameters:{rs}"), &f, idx);
         } else {
             b.g.connect_indices("t", &f, col.clone());
         }

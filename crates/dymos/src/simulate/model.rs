@@ -32,6 +32,8 @@ pub(crate) enum Rate {
     Control(usize),
     /// A polynomial control's values.
     Polynomial(usize),
+    /// A parameter's value (read from the solved problem).
+    Parameter(String),
     /// Time.
     Time,
 }
@@ -155,6 +157,8 @@ impl<O: OdeSystem> Phase<O> {
                 Rate::Control(c)
             } else if let Some(c) = self.polynomial_controls.iter().position(|(c, _)| c == rs) {
                 Rate::Polynomial(c)
+            } else if self.params.iter().any(|(p, _)| p == rs) {
+                Rate::Parameter(rs.clone())
             } else {
                 Rate::Time
             };
