@@ -126,6 +126,9 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
     if let Some(w) = &summary.coloring_warning {
         eprintln!("warning: {w}");
     }
+    for w in &summary.setup_warnings {
+        eprintln!("warning: {w}");
+    }
     if args.quiet {
         output::print_one_line(&out, &summary);
     } else {

@@ -34,11 +34,11 @@ impl Ode for Brachistochrone {
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let grid = GridSpec::new(Transcription::Radau, 10, 3);
     let mut phase = Phase::new("phase0", Brachistochrone, grid);
-    phase.set_time_options(TimeOptions {
-        fix_initial: true,
-        duration_bounds: (0.5, 10.0),
-        ..Default::default()
-    });
+    phase.set_time_options(
+        TimeOptions::new()
+            .fix_initial(true)
+            .duration_bounds(0.5, 10.0),
+    );
     let fixed_ends = StateOptions::new("xdot")
         .units("m")
         .fix_initial(true)

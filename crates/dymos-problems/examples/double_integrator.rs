@@ -26,12 +26,12 @@ impl Ode for Effort {
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut phase = Phase::new("phase0", Effort, GridSpec::new(Transcription::Radau, 20, 3));
-    phase.set_time_options(TimeOptions {
-        fix_initial: true,
-        fix_duration: true,
-        duration: 1.0,
-        ..Default::default()
-    });
+    phase.set_time_options(
+        TimeOptions::new()
+            .fix_initial(true)
+            .fix_duration(true)
+            .duration(1.0),
+    );
     phase.add_state("x", StateOptions::new("v").units("m").fix_initial(true));
     phase.add_state(
         "v",

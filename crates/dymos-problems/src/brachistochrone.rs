@@ -44,12 +44,12 @@ pub fn phase(grid: GridSpec) -> Phase<BrachistochroneOde> {
 /// `xdot`, `ydot`, `vdot` out), e.g. an [`OdeModel`](dymos::OdeModel) group.
 pub fn phase_with<O: OdeSystem>(ode: O, grid: GridSpec) -> Phase<O> {
     let mut p = Phase::new("phase0", ode, grid);
-    p.set_time_options(TimeOptions {
-        fix_initial: true,
-        duration_bounds: (0.5, 10.0),
-        duration: 2.0,
-        ..Default::default()
-    });
+    p.set_time_options(
+        TimeOptions::new()
+            .fix_initial(true)
+            .duration_bounds(0.5, 10.0)
+            .duration(2.0),
+    );
     p.add_state(
         "x",
         StateOptions::new("xdot")

@@ -38,12 +38,12 @@ impl Ode for BrachistochroneVectorOde {
 /// The vector-state brachistochrone phase on this grid.
 pub fn phase(grid: GridSpec) -> Phase<BrachistochroneVectorOde> {
     let mut p = Phase::new("phase0", BrachistochroneVectorOde, grid);
-    p.set_time_options(TimeOptions {
-        fix_initial: true,
-        duration_bounds: (0.5, 10.0),
-        duration: 2.0,
-        ..Default::default()
-    });
+    p.set_time_options(
+        TimeOptions::new()
+            .fix_initial(true)
+            .duration_bounds(0.5, 10.0)
+            .duration(2.0),
+    );
     p.add_state(
         "pos",
         StateOptions::new("pos_dot")

@@ -82,12 +82,12 @@ fn state(rate: &str, units: &str) -> StateOptions {
 
 fn phases(grid_a: GridSpec, grid_d: GridSpec) -> (Phase<CannonballOde>, Phase<CannonballOde>) {
     let mut a = Phase::new("ascent", CannonballOde, grid_a);
-    a.set_time_options(TimeOptions {
-        fix_initial: true,
-        duration_bounds: (1.0, 100.0),
-        duration_ref: 100.0,
-        ..Default::default()
-    });
+    a.set_time_options(
+        TimeOptions::new()
+            .fix_initial(true)
+            .duration_bounds(1.0, 100.0)
+            .duration_ref(100.0),
+    );
     a.add_state("r", state("r_dot", "m").fix_initial(true).refs(0.0, 1000.0));
     a.add_state("h", state("h_dot", "m").fix_initial(true).refs(0.0, 1000.0));
     a.add_state("gam", state("gam_dot", "rad").fix_final(true));
@@ -100,13 +100,13 @@ fn phases(grid_a: GridSpec, grid_d: GridSpec) -> (Phase<CannonballOde>, Phase<Ca
     );
 
     let mut d = Phase::new("descent", CannonballOde, grid_d);
-    d.set_time_options(TimeOptions {
-        fix_initial: false,
-        initial_bounds: (0.5, 100.0),
-        duration_bounds: (0.5, 100.0),
-        duration_ref: 100.0,
-        ..Default::default()
-    });
+    d.set_time_options(
+        TimeOptions::new()
+            .fix_initial(false)
+            .initial_bounds(0.5, 100.0)
+            .duration_bounds(0.5, 100.0)
+            .duration_ref(100.0),
+    );
     d.add_state("r", state("r_dot", "m").refs(0.0, 1000.0));
     d.add_state("h", state("h_dot", "m").fix_final(true).refs(0.0, 1000.0));
     d.add_state("gam", state("gam_dot", "rad"));
@@ -229,12 +229,12 @@ pub fn matrix_problem(
     mode: DerivMode,
 ) -> Result<OptimalControlProblem, DymosError> {
     let mut ph = Phase::new("phase", MatrixCannonballOde, grid);
-    ph.set_time_options(TimeOptions {
-        fix_initial: true,
-        duration_bounds: (1.0, 5.0),
-        units: None,
-        ..Default::default()
-    });
+    ph.set_time_options(
+        TimeOptions::new()
+            .fix_initial(true)
+            .duration_bounds(1.0, 5.0)
+            .unitless(),
+    );
     ph.add_state(
         "z",
         StateOptions::new("zdot").shape(&[2, 2]).fix_initial(true),

@@ -41,13 +41,13 @@ pub fn default_grid() -> GridSpec {
 /// The double-integrator phase on this grid, with Dymos' options.
 pub fn phase(grid: GridSpec) -> Phase<DoubleIntegratorOde> {
     let mut p = Phase::new("phase0", DoubleIntegratorOde, grid);
-    p.set_time_options(TimeOptions {
-        fix_initial: true,
-        fix_duration: true,
-        initial: 0.0,
-        duration: 1.0,
-        ..Default::default()
-    });
+    p.set_time_options(
+        TimeOptions::new()
+            .fix_initial(true)
+            .fix_duration(true)
+            .initial(0.0)
+            .duration(1.0),
+    );
     p.add_state("x", StateOptions::new("v").units("m").fix_initial(true));
     p.add_state(
         "v",

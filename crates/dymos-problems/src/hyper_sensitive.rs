@@ -41,13 +41,13 @@ impl Ode for HyperSensitiveOde {
 /// The hyper-sensitive phase on this grid.
 pub fn phase(grid: GridSpec) -> Phase<HyperSensitiveOde> {
     let mut p = Phase::new("phase0", HyperSensitiveOde, grid);
-    p.set_time_options(TimeOptions {
-        fix_initial: true,
-        fix_duration: true,
-        initial: 0.0,
-        duration: T_F,
-        ..Default::default()
-    });
+    p.set_time_options(
+        TimeOptions::new()
+            .fix_initial(true)
+            .fix_duration(true)
+            .initial(0.0)
+            .duration(T_F),
+    );
     p.add_state(
         "x",
         StateOptions::new("xdot").fix_initial(true).fix_final(true),

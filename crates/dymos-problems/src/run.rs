@@ -237,6 +237,9 @@ pub struct RunSummary {
     pub coloring_source: String,
     /// Why a coloring cache file was not used (or written), when it was not.
     pub coloring_warning: Option<String>,
+    /// The optimal-control problem's set-up warnings
+    /// ([`OptimalControlProblem::warnings`](dymos::OptimalControlProblem::warnings)).
+    pub setup_warnings: Vec<String>,
     /// The total-Jacobian coloring (with its pattern), filled by a
     /// [`RunOptions::setup_only`] run.
     pub coloring: Option<dymos_model::Coloring>,
@@ -316,7 +319,9 @@ pub fn solve_oc(
         None => transcription_settings(opts),
     };
     if opts.setup_only {
-        return drive(name, oc.problem_mut(), &tuned, t_start);
+        let mut s = drive(name, oc.problem_mut(), &tuned, t_start)?;
+        s.setup_warnings = oc.warnings().to_vec();
+        return Ok(s);
     }
     let mut s = match &opts.refine {
         None => drive(name, oc.problem_mut(), &tuned, t_start)?,
@@ -331,6 +336,7 @@ pub fn solve_oc(
         refined.push(("refine_max_err".to_string(), kept));
         refined.push(("refine_passes".to_string(), r.passes.len() as f64));
     }
+    s.setup_warnings = oc.warnings().to_vec();
     s.values = values(&oc).map_err(|e| ProblemError::Dymos(e.to_string()))?;
     s.values.extend(refined);
     s.timeseries = oc
@@ -534,6 +540,7 @@ fn drive(
         totals_s: r.totals_s,
         coloring_source: source,
         coloring_warning: warning,
+        setup_warnings: Vec::new(),
         coloring: None,
         refine: None,
     })
@@ -577,6 +584,7 @@ fn setup_summary(
         totals_s: 0.0,
         coloring_source,
         coloring_warning,
+        setup_warnings: Vec::new(),
         coloring: problem.total_coloring().cloned(),
         timeseries_limits: Vec::new(),
         phases: Vec::new(),

@@ -39,12 +39,12 @@ fn solve(
     x_defect_ref: f64,
 ) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
     let mut ph = Phase::new("p", Lq, grid);
-    ph.set_time_options(TimeOptions {
-        fix_initial: true,
-        fix_duration: true,
-        duration: 1.0,
-        ..Default::default()
-    });
+    ph.set_time_options(
+        TimeOptions::new()
+            .fix_initial(true)
+            .fix_duration(true)
+            .duration(1.0),
+    );
     ph.add_state(
         "x",
         StateOptions::new("xdot")

@@ -72,12 +72,12 @@ fn descent(
     edit: impl FnOnce(&mut Phase<BrachistochroneOde>),
 ) -> String {
     let mut p = Phase::new("descent", BrachistochroneOde, grid);
-    p.set_time_options(TimeOptions {
-        fix_initial: true,
-        duration_bounds: (0.5, 10.0),
-        duration: 2.0,
-        ..Default::default()
-    });
+    p.set_time_options(
+        TimeOptions::new()
+            .fix_initial(true)
+            .duration_bounds(0.5, 10.0)
+            .duration(2.0),
+    );
     p.add_state(
         "x",
         StateOptions::new("xdot")

@@ -107,11 +107,7 @@ impl Ode for Rotation {
 fn matrix_state_and_time_rate_source() {
     for t in BOTH {
         let mut ph = Phase::new("phase0", Rotation, GridSpec::new(t, 10, 3));
-        ph.set_time_options(TimeOptions {
-            fix_duration: true,
-            duration: 1.0,
-            ..Default::default()
-        });
+        ph.set_time_options(TimeOptions::new().fix_duration(true).duration(1.0));
         ph.add_state(
             "X",
             StateOptions::new("Xdot").shape(&[2, 2]).fix_initial(true),
@@ -155,12 +151,12 @@ impl Ode for Integrator {
 fn control_rates_of_a_quadratic() {
     for t in BOTH {
         let mut ph = Phase::new("phase0", Integrator, GridSpec::new(t, 4, 3));
-        ph.set_time_options(TimeOptions {
-            fix_duration: true,
-            initial: 0.5,
-            duration: 2.0,
-            ..Default::default()
-        });
+        ph.set_time_options(
+            TimeOptions::new()
+                .fix_duration(true)
+                .initial(0.5)
+                .duration(2.0),
+        );
         ph.add_state("x", StateOptions::new("xdot").fix_initial(true));
         ph.add_control("u", ControlOptions::new().rate2_continuity(true));
         ph.add_objective("x", Loc::Final, 1.0);
@@ -311,10 +307,7 @@ fn fixed_and_non_optimized_controls() {
 #[test]
 fn nothing_to_optimize_is_an_error() {
     let mut ph = Phase::new("p", Integrator, GridSpec::new(Transcription::Radau, 3, 3));
-    ph.set_time_options(TimeOptions {
-        fix_duration: true,
-        ..Default::default()
-    });
+    ph.set_time_options(TimeOptions::new().fix_duration(true));
     ph.add_state(
         "x",
         StateOptions::new("xdot").fix_initial(true).fix_final(true),

@@ -130,12 +130,12 @@ fn the_estimate_vanishes_on_a_polynomial_solution() {
     }
     for t in [Transcription::Radau, Transcription::GaussLobatto] {
         let mut p = Phase::new("p", Lin, GridSpec::new(t, 4, 3));
-        p.set_time_options(TimeOptions {
-            fix_initial: true,
-            fix_duration: true,
-            duration: 1.0,
-            ..Default::default()
-        });
+        p.set_time_options(
+            TimeOptions::new()
+                .fix_initial(true)
+                .fix_duration(true)
+                .duration(1.0),
+        );
         p.add_state(
             "x",
             StateOptions::new("u").fix_initial(true).fix_final(true),

@@ -116,11 +116,7 @@ impl Ode for Blowup {
 #[test]
 fn a_failing_ode_returns_a_status_and_the_nodes_reached() {
     let mut ph = Phase::new("p", Blowup, GridSpec::new(Transcription::Radau, 4, 3));
-    ph.set_time_options(TimeOptions {
-        fix_duration: true,
-        duration: 2.0,
-        ..Default::default()
-    });
+    ph.set_time_options(TimeOptions::new().fix_duration(true).duration(2.0));
     ph.add_state("x", StateOptions::new("xdot").fix_initial(true));
     ph.add_objective("x", Loc::Final, 1.0);
     let mut traj = Trajectory::new();

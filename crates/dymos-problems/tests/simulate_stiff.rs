@@ -34,11 +34,7 @@ impl Ode for Stiff {
 #[test]
 fn bdf_simulates_a_stiff_phase_with_far_fewer_evaluations() {
     let mut ph = Phase::new("p", Stiff, GridSpec::new(Transcription::Radau, 10, 3));
-    ph.set_time_options(TimeOptions {
-        fix_duration: true,
-        duration: 2.0,
-        ..Default::default()
-    });
+    ph.set_time_options(TimeOptions::new().fix_duration(true).duration(2.0));
     ph.add_state("x", StateOptions::new("xdot").fix_initial(true));
     ph.add_state("J", StateOptions::new("Jdot").fix_initial(true));
     ph.add_control("u", ControlOptions::new());

@@ -17,15 +17,15 @@ use dymos_problems::{RunOptions, by_name};
 
 fn half(name: &str, t: Transcription, first: bool) -> Phase<BrachistochroneOde> {
     let mut p = Phase::new(name, BrachistochroneOde, GridSpec::new(t, 6, 3));
-    p.set_time_options(TimeOptions {
-        fix_initial: first,
-        fix_duration: first,
-        initial: if first { 0.0 } else { 0.9 },
-        duration: 0.9,
-        initial_bounds: (0.0, 5.0),
-        duration_bounds: (0.1, 5.0),
-        ..Default::default()
-    });
+    p.set_time_options(
+        TimeOptions::new()
+            .fix_initial(first)
+            .fix_duration(first)
+            .initial(if first { 0.0 } else { 0.9 })
+            .duration(0.9)
+            .initial_bounds(0.0, 5.0)
+            .duration_bounds(0.1, 5.0),
+    );
     for (s, rate, u) in [("x", "xdot", "m"), ("y", "ydot", "m"), ("v", "vdot", "m/s")] {
         let mut o = StateOptions::new(rate).units(u);
         if first {

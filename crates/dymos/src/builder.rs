@@ -152,6 +152,7 @@ impl ProblemBuilder {
         let mut root = Group::new();
         let mut parts = Vec::new();
         let mut names: Vec<String> = Vec::new();
+        let mut warnings = Vec::new();
         for ph in &self.traj.phases {
             let name = ph.phase_name().to_string();
             if names.contains(&name) || self.systems.iter().any(|s| s.0 == name) {
@@ -164,6 +165,7 @@ impl ProblemBuilder {
             }
             names.push(name.clone());
             let TranscribedPhase(t) = ph.transcribe_any()?;
+            warnings.extend(t.warnings);
             root.add_group(&name, t.group, &[]);
             parts.push((name, t.dvs, t.cons, t.objective, t.layout));
         }
@@ -236,6 +238,7 @@ impl ProblemBuilder {
             std::mem::take(&mut self.traj.phases),
         );
         oc.set_source(source);
+        oc.warnings = warnings;
         Ok(oc)
     }
 

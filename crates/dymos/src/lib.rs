@@ -47,7 +47,8 @@ pub use limits::{ColumnLimits, Limit, LimitKind, PhaseLimits, PhaseSummary};
 pub use ode::Ode;
 pub use ode_system::{OdeModel, OdeSignature, OdeSystem, OdeVar};
 pub use phase::{
-    Bound, ControlOptions, Loc, ParameterOptions, Phase, PhaseLayout, StateOptions, TimeOptions,
+    Bound, ControlOptions, ElementBounds, Loc, ParameterOptions, Phase, PhaseLayout, StateOptions,
+    TimeOptions,
 };
 pub use problem::OptimalControlProblem;
 pub use simulate::{PhaseSimulation, SimMethod, SimStatus, SimulateOptions, Simulation};

@@ -15,6 +15,8 @@ pub struct OptimalControlProblem {
     /// What the problem was built from, to re-transcribe on new grids (`None` when it holds
     /// systems beside the trajectory).
     source: Option<crate::builder::ProblemBuilder>,
+    /// Set-up warnings (see [`warnings`](Self::warnings)).
+    pub(crate) warnings: Vec<String>,
 }
 
 impl OptimalControlProblem {
@@ -34,7 +36,15 @@ impl OptimalControlProblem {
             layouts,
             phases,
             source: None,
+            warnings: Vec::new(),
         }
+    }
+
+    /// What the set-up found likely ill-posed but did not refuse, one sentence each naming
+    /// the phase, the variable and the option (e.g. a minimum-time phase whose duration has
+    /// no lower bound, which is unbounded below). Empty when nothing was found.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
     }
 
     pub(crate) fn set_source(&mut self, source: Option<crate::builder::ProblemBuilder>) {

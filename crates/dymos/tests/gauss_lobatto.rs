@@ -34,12 +34,12 @@ impl Ode for BrachistochroneOde {
 
 fn problem(grid: GridSpec) -> OptimalControlProblem {
     let mut p = Phase::new("phase0", BrachistochroneOde, grid);
-    p.set_time_options(TimeOptions {
-        fix_initial: true,
-        duration_bounds: (0.5, 10.0),
-        duration: 2.0,
-        ..Default::default()
-    });
+    p.set_time_options(
+        TimeOptions::new()
+            .fix_initial(true)
+            .duration_bounds(0.5, 10.0)
+            .duration(2.0),
+    );
     for (s, rate, units, fix_final) in [
         ("x", "xdot", "m", true),
         ("y", "ydot", "m", true),

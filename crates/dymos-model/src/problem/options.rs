@@ -53,6 +53,11 @@ pub struct DesignVar {
     pub scaling: Scaling,
     /// Flat indices of the variable to optimize (`None`: all).
     pub indices: Option<Vec<usize>>,
+    /// Bounds per optimized entry (unscaled), overriding `lower` and `upper`: one
+    /// `(lower, upper)` pair per entry of `indices` (or of the variable when `indices` is
+    /// `None`), so a vector variable can be bounded differently entry by entry. A length
+    /// that does not match is refused at setup.
+    pub bounds_per_index: Option<Vec<(f64, f64)>>,
 }
 
 impl Default for DesignVar {
@@ -62,6 +67,7 @@ impl Default for DesignVar {
             upper: f64::INFINITY,
             scaling: Scaling::default(),
             indices: None,
+            bounds_per_index: None,
         }
     }
 }
@@ -101,6 +107,20 @@ impl DesignVar {
     pub fn indices(mut self, indices: Vec<usize>) -> Self {
         self.indices = Some(indices);
         self
+    }
+    /// Bound each optimized entry separately: one `(lower, upper)` pair per entry of
+    /// [`indices`](Self::indices) (or of the whole variable), in that order. Replaces the
+    /// common [`bounds`](Self::bounds).
+    pub fn bounds_per_index(mut self, bounds: Vec<(f64, f64)>) -> Self {
+        self.bounds_per_index = Some(bounds);
+        self
+    }
+    /// The unscaled bounds of the `k`-th optimized entry.
+    pub(crate) fn bounds_of(&self, k: usize) -> (f64, f64) {
+        match &self.bounds_per_index {
+            Some(b) => b[k],
+            None => (self.lower, self.upper),
+        }
     }
 }
 

@@ -73,17 +73,12 @@ impl Layout {
                     model.comps[out.comp].path
                 )));
             }
-            if dv.lower > dv.upper {
-                return Err(ModelError::BadProblem(format!(
-                    "design variable '{name}' has lower {} > upper {}; swap them",
-                    dv.lower, dv.upper
-                )));
-            }
             let idx: Vec<usize> = dv
                 .indices
                 .clone()
                 .unwrap_or_else(|| (0..out.size).collect());
-            for &k in &idx {
+            check_dv_bounds(name, dv, idx.len())?;
+            for (pos, &k) in idx.iter().enumerate() {
                 if k >= out.size {
                     return Err(ModelError::BadProblem(format!(
                         "design variable '{name}' index {k} is out of range (size {})",
@@ -96,7 +91,8 @@ impl Layout {
                         "design variable '{name}' entry {k} is already a design variable (added twice?)"
                     )));
                 }
-                let (lo, hi) = dv.scaling.bounds(dv.lower, dv.upper);
+                let (lo, hi) = dv.bounds_of(pos);
+                let (lo, hi) = dv.scaling.bounds(lo, hi);
                 x_u.push(u);
                 x_scale.push(dv.scaling);
                 x_lb.push(lo);
@@ -203,6 +199,47 @@ impl Layout {
         self.last_lin = None;
         self.last_z = None;
     }
+}
+
+/// A design variable's bounds: not NaN, lower <= upper, and as many per-index bounds as
+/// optimized entries (`n`).
+fn check_dv_bounds(name: &str, dv: &DesignVar, n: usize) -> Result<(), ModelError> {
+    let bad = |what: String| {
+        Err(ModelError::BadProblem(format!(
+            "design variable '{name}' {what}"
+        )))
+    };
+    let pairs: Vec<(f64, f64)> = match &dv.bounds_per_index {
+        Some(b) if b.len() != n => {
+            return bad(format!(
+                "has {} per-index bounds for {n} optimized entries; give one (lower, upper) per entry",
+                b.len()
+            ));
+        }
+        Some(b) => b.clone(),
+        None => vec![(dv.lower, dv.upper)],
+    };
+    let sc = dv.scaling;
+    if sc.scaler == 0.0 || !sc.scaler.is_finite() || !sc.adder.is_finite() {
+        return bad(format!(
+            "has scaler {} and adder {} (ref equal to ref0, or a zero or non-finite scaling); give ref != ref0 or a finite non-zero scaler",
+            sc.scaler, sc.adder
+        ));
+    }
+    for (k, &(lo, hi)) in pairs.iter().enumerate() {
+        let at = if dv.bounds_per_index.is_some() {
+            format!(" at optimized entry {k}")
+        } else {
+            String::new()
+        };
+        if lo.is_nan() || hi.is_nan() {
+            return bad(format!("has a NaN bound{at}; give a number or an infinity"));
+        }
+        if lo > hi {
+            return bad(format!("has lower {lo} > upper {hi}{at}; swap them"));
+        }
+    }
+    Ok(())
 }
 
 /// A response's source output and the map from its flat entries to the output's entries.

@@ -33,13 +33,13 @@ fn energy(h: f64, v: f64) -> f64 {
 /// minimize the final time.
 pub fn phase(grid: GridSpec) -> Phase<OdeModel> {
     let mut p = Phase::new("phase0", energy_climb_ode(), grid);
-    p.set_time_options(TimeOptions {
-        fix_initial: true,
-        duration_bounds: (50.0, 400.0),
-        duration: 300.0,
-        duration_ref: 100.0,
-        ..Default::default()
-    });
+    p.set_time_options(
+        TimeOptions::new()
+            .fix_initial(true)
+            .duration_bounds(50.0, 400.0)
+            .duration(300.0)
+            .duration_ref(100.0),
+    );
     p.add_state(
         "E",
         StateOptions::new("E_dot")

@@ -20,13 +20,13 @@ pub(crate) const H_F: f64 = 20_000.0;
 /// constraints 100 m <= h <= 20 km, 0.1 <= Mach <= 1.8; minimize the final time.
 pub fn phase(grid: GridSpec) -> Phase<MinTimeClimbOde> {
     let mut p = Phase::new("phase0", MinTimeClimbOde::default(), grid);
-    p.set_time_options(TimeOptions {
-        fix_initial: true,
-        duration_bounds: (50.0, 400.0),
-        duration: 350.0,
-        duration_ref: 100.0,
-        ..Default::default()
-    });
+    p.set_time_options(
+        TimeOptions::new()
+            .fix_initial(true)
+            .duration_bounds(50.0, 400.0)
+            .duration(350.0)
+            .duration_ref(100.0),
+    );
     let state = |rate: &str, units: &str, lo: f64, hi: f64, r: f64| {
         StateOptions::new(rate)
             .units(units)

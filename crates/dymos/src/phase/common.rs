@@ -2,14 +2,13 @@
 //! controls, ODE input connections, state design variables and continuity, time and
 //! parameter design variables, boundary and path constraints, the objective and the layout.
 
+use super::controls::control_default_values;
+use super::states::state_default_values;
 use super::{Loc, Phase, PhaseLayout, StateOptions, Transcribed};
 use crate::error::DymosError;
 use crate::grid::GridData;
 use crate::ode_system::{OdeSignature, OdeSystem};
-use crate::transcription::{
-    ControlInterp, ControlRate2, Difference, Passthrough, Rate2Spec, SegmentMaps, StateAssemble,
-    TimeComp,
-};
+use crate::transcription::{Passthrough, StateAssemble, TimeComp};
 use dymos_model::{Constraint, DesignVar, Group, IndepVarComp, Objective, VarSpec};
 
 /// Units of a rate: `units / time`. A unitless state takes its rate from any source
@@ -17,15 +16,6 @@ use dymos_model::{Constraint, DesignVar, Group, IndepVarComp, Objective, VarSpec
 pub(super) fn rate_units(units: &Option<String>, time: &Option<String>) -> Option<String> {
     match (units, time) {
         (Some(u), Some(t)) => Some(format!("({u})/({t})")),
-        (None, _) => None,
-        (Some(u), None) => Some(u.clone()),
-    }
-}
-
-/// Units of a second rate: `units / time**2`.
-fn rate2_units(units: &Option<String>, time: &Option<String>) -> Option<String> {
-    match (units, time) {
-        (Some(u), Some(t)) => Some(format!("({u})/({t})**2")),
         (None, _) => None,
         (Some(u), None) => Some(u.clone()),
     }
@@ -125,11 +115,11 @@ impl<'a, O: OdeSystem> Build<'a, O> {
         with_units(ivc.add_output("t_duration", 1).val(&[t.duration]), &t.units);
         for (s, o) in &ph.states {
             let v = ivc.add_output(&state_design_name(s, o), n_si * o.size);
-            with_units(v.val(&[o.default_guess()]), &o.units);
+            with_units(v.val(&state_default_values(o, n_si)), &o.units);
         }
         for (c, o) in &ph.controls {
             let v = ivc.add_output(&format!("controls:{c}"), n_ci * o.size);
-            with_units(v.val(&[o.default_guess()]), &o.units);
+            with_units(v.val(&control_default_values(o, n_ci)), &o.units);
         }
         for (p, o) in ph.params.iter().filter(|(_, o)| !o.connected) {
             let v = ivc.add_output(&format!("parameters:{p}"), o.val.len());
@@ -181,122 +171,6 @@ impl<'a, O: OdeSystem> Build<'a, O> {
             },
             &["*"],
         );
-    }
-
-    /// Controls: values and rates at every node, continuity constraints (value continuity
-    /// only when `value_continuity`: a compressed Gauss-Lobatto grid shares the values),
-    /// design variables.
-    pub fn controls(&mut self, value_continuity: bool) -> Result<(), DymosError> {
-        let (ph, n) = (self.ph, self.n);
-        let all: Vec<usize> = (0..n).collect();
-        let tu = &ph.time.units;
-        let cdisc = self.grid.control_disc_indices().to_vec();
-        let cmap = self.grid.control_input_map().to_vec();
-        let n_ci = self.grid.num_control_inputs();
-        for (c, o) in &ph.controls {
-            let maps = SegmentMaps::new(&self.grid, &cdisc, &all).map_err(|e| self.grid_err(e))?;
-            let ru = rate_units(&o.units, tu);
-            let name = format!("ci_{c}");
-            let interp = ControlInterp::new(
-                maps,
-                n_ci,
-                n,
-                cmap.clone(),
-                o.size,
-                o.units.clone(),
-                ru.clone(),
-            );
-            self.g.add_explicit(&name, interp, &[]);
-            self.g
-                .connect(&format!("controls:{c}"), &format!("{name}.u_in"));
-            self.g.connect("dt_dstau", &format!("{name}.dt_dstau"));
-            let needs_rate2 = o.rate2_continuity
-                || self
-                    .sig
-                    .inputs
-                    .iter()
-                    .any(|v| v.name == format!("{c}_rate2"))
-                || ph.refers_to(&format!("{c}_rate2"));
-            if needs_rate2 {
-                let r2 = ControlRate2::new(Rate2Spec {
-                    grid: &self.grid,
-                    from_nodes: &cdisc,
-                    input_of: cmap.clone(),
-                    n_in: n_ci,
-                    size: o.size,
-                    units: o.units.clone(),
-                    rate2_units: rate2_units(&o.units, tu),
-                })
-                .map_err(|e| self.grid_err(e))?;
-                self.g.add_explicit(&format!("ci2_{c}"), r2, &[]);
-                self.g
-                    .connect(&format!("controls:{c}"), &format!("ci2_{c}.u_in"));
-                self.g.connect("dt_dstau", &format!("ci2_{c}.dt_dstau"));
-            }
-            // A control held at its value (opt = false) has nothing to constrain.
-            if !self.boundaries.is_empty() && o.opt {
-                let kinds = [
-                    (
-                        o.continuity && value_continuity,
-                        "cont",
-                        "u",
-                        o.units.clone(),
-                    ),
-                    (o.rate_continuity, "rate_cont", "u_rate", ru.clone()),
-                    (
-                        o.rate2_continuity,
-                        "rate2_cont",
-                        "u_rate2",
-                        rate2_units(&o.units, tu),
-                    ),
-                ];
-                for (on, prefix, out, units) in kinds {
-                    if !on {
-                        continue;
-                    }
-                    let src = if out == "u_rate2" {
-                        format!("ci2_{c}.u_rate2")
-                    } else {
-                        format!("{name}.{out}")
-                    };
-                    let d = Difference {
-                        n,
-                        size: o.size,
-                        pairs: self.boundaries.clone(),
-                        units,
-                    };
-                    self.g.add_explicit(&format!("{prefix}_{c}"), d, &[]);
-                    self.g.connect(&src, &format!("{prefix}_{c}.a"));
-                    self.cons.push((
-                        format!("{prefix}_{c}.diff"),
-                        Constraint::equals(0.0).scaler(1.0 / o.ref_, 0.0),
-                    ));
-                }
-            }
-            if o.opt {
-                let last = cmap[cdisc.len() - 1];
-                if o.fix_final && cdisc[cdisc.len() - 1] != n - 1 {
-                    return Err(self.err(
-                        c,
-                        "fix_final on a control needs a control value at the phase's last node, which the Radau transcription does not have (its end value is interpolated); use a final boundary constraint on the control instead".into(),
-                    ));
-                }
-                let idx: Vec<usize> = (0..n_ci)
-                    .filter(|&k| !((o.fix_initial && k == 0) || (o.fix_final && k == last)))
-                    .flat_map(|k| (0..o.size).map(move |e| k * o.size + e))
-                    .collect();
-                if !idx.is_empty() {
-                    self.dvs.push((
-                        format!("controls:{c}"),
-                        DesignVar::new()
-                            .bounds(o.lower, o.upper)
-                            .refs(o.ref0, o.ref_)
-                            .indices(idx),
-                    ));
-                }
-            }
-        }
-        Ok(())
     }
 
     /// Feed the ODE instance `ode` (evaluated at `nodes`) by name; `state_src` gives the
@@ -357,57 +231,15 @@ impl<'a, O: OdeSystem> Build<'a, O> {
         }
     }
 
-    /// A state's design variable (without its fixed ends) and, on an uncompressed grid,
-    /// its continuity across segment boundaries.
-    pub fn state_dvs_and_continuity(&mut self, s: &str, o: &StateOptions) {
-        let n_si = self.grid.num_state_inputs();
-        if !self.grid.compressed() && !self.boundaries.is_empty() {
-            let pairs = self
-                .boundaries
-                .iter()
-                .map(|&(a, b)| (self.input_of_node[a], self.input_of_node[b]))
-                .collect();
-            self.g.add_explicit(
-                &format!("state_cont_{s}"),
-                Difference {
-                    n: n_si,
-                    size: o.size,
-                    pairs,
-                    units: o.units.clone(),
-                },
-                &[],
-            );
-            self.g
-                .connect(&format!("states:{s}"), &format!("state_cont_{s}.a"));
-            self.cons.push((
-                format!("state_cont_{s}.diff"),
-                Constraint::equals(0.0).scaler(1.0 / o.ref_, 0.0),
-            ));
-        }
-        let last = self.input_of_node[self.n - 1];
-        let first_fixed = o.fix_initial || o.input_initial;
-        let idx: Vec<usize> = (0..n_si)
-            .filter(|&k| !((first_fixed && k == 0) || (o.fix_final && k == last)))
-            .flat_map(|k| (0..o.size).map(move |e| k * o.size + e))
-            .collect();
-        if !idx.is_empty() {
-            self.dvs.push((
-                state_design_name(s, o),
-                DesignVar::new()
-                    .bounds(o.lower, o.upper)
-                    .refs(o.ref0, o.ref_)
-                    .indices(idx),
-            ));
-        }
-    }
-
     /// Initial time, duration and optimized parameters as design variables.
     pub fn time_and_parameter_dvs(&mut self) {
         let (ph, t) = (self.ph, &self.ph.time);
         if !t.fix_initial && !t.input_initial {
             self.dvs.push((
                 "t_initial".into(),
-                DesignVar::new().bounds(t.initial_bounds.0, t.initial_bounds.1),
+                DesignVar::new()
+                    .bounds(t.initial_bounds.0, t.initial_bounds.1)
+                    .refs(t.initial_ref0, t.initial_ref),
             ));
         }
         if !t.fix_duration {
@@ -415,7 +247,7 @@ impl<'a, O: OdeSystem> Build<'a, O> {
                 "t_duration".into(),
                 DesignVar::new()
                     .bounds(t.duration_bounds.0, t.duration_bounds.1)
-                    .refs(0.0, t.duration_ref),
+                    .refs(t.duration_ref0, t.duration_ref),
             ));
         }
         for (p, o) in &ph.params {
@@ -487,10 +319,16 @@ impl<'a, O: OdeSystem> Build<'a, O> {
         for b in &ph.boundary {
             let node = if b.loc == Loc::Initial { 0 } else { self.n - 1 };
             if let Some((_, o)) = ph.states.iter().find(|(s, _)| s == &b.name) {
-                let fixed = if b.loc == Loc::Initial {
-                    o.fix_initial
-                } else {
-                    o.fix_final
+                let fixed_at = |e: usize| {
+                    if b.loc == Loc::Initial {
+                        o.initial_fixed(e)
+                    } else {
+                        o.final_fixed(e)
+                    }
+                };
+                let fixed = match b.index {
+                    Some(e) => fixed_at(e),
+                    None => (0..o.size).any(fixed_at),
                 };
                 if fixed {
                     return Err(self.err(
@@ -608,7 +446,7 @@ impl<'a, O: OdeSystem> Build<'a, O> {
             fixed_states: ph
                 .states
                 .iter()
-                .map(|(s, o)| (s.clone(), o.fix_initial, o.fix_final))
+                .map(|(s, o)| (s.clone(), o.all_fixed(true), o.all_fixed(false)))
                 .collect(),
             fixed_time: (ph.time.fix_initial, ph.time.fix_duration),
             node_segment: self.grid.node_segment().to_vec(),
@@ -621,6 +459,7 @@ impl<'a, O: OdeSystem> Build<'a, O> {
                 .collect(),
         };
         Ok(Transcribed {
+            warnings: ph.warnings(),
             group: self.g,
             dvs: self.dvs,
             cons: self.cons,

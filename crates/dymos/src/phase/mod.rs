@@ -2,17 +2,26 @@
 //! and transcription, and its constraints and objective.
 
 mod common;
+mod control_options;
+mod controls;
 mod gauss_lobatto;
 mod layout;
 mod options;
 mod radau;
+mod state_options;
+mod states;
+mod time_options;
+mod validate;
 
+pub use control_options::ControlOptions;
 pub use layout::PhaseLayout;
-pub use options::{Bound, ControlOptions, Loc, ParameterOptions, StateOptions, TimeOptions};
+pub use options::{Bound, Loc, ParameterOptions};
+pub use state_options::{ElementBounds, StateOptions};
+pub use time_options::TimeOptions;
 
 use crate::error::DymosError;
 use crate::grid::{GridSpec, Transcription};
-use crate::ode_system::{OdeSignature, OdeSystem};
+use crate::ode_system::OdeSystem;
 use dymos_model::{Constraint, DesignVar, Group, Objective};
 
 /// A boundary constraint.
@@ -57,6 +66,8 @@ pub struct Phase<O: OdeSystem> {
 
 /// What a transcribed phase contributes to the problem (names relative to the phase group).
 pub(crate) struct Transcribed {
+    /// What builds but is likely ill-posed (see `Phase::warnings`).
+    pub warnings: Vec<String>,
     pub group: Group,
     pub dvs: Vec<(String, DesignVar)>,
     pub cons: Vec<(String, Constraint)>,
@@ -194,137 +205,6 @@ impl<O: OdeSystem> Phase<O> {
         self.boundary.iter().any(|b| b.name == name)
             || self.path.iter().any(|(p, _)| p == name)
             || self.objective.as_ref().is_some_and(|(o, _, _)| o == name)
-    }
-
-    /// Check the phase's declarations against its ODE.
-    fn validate(&self, sig: &OdeSignature) -> Result<(), DymosError> {
-        let err = |variable: &str, reason: String| DymosError::Phase {
-            phase: self.name.clone(),
-            variable: variable.to_string(),
-            reason,
-        };
-        let mut names: Vec<&str> = vec!["time"];
-        for n in self
-            .states
-            .iter()
-            .map(|s| &s.0)
-            .chain(self.controls.iter().map(|c| &c.0))
-            .chain(self.params.iter().map(|p| &p.0))
-        {
-            if names.contains(&n.as_str()) {
-                return Err(err(
-                    n,
-                    "is declared twice (as state, control, parameter or 'time'); rename one".into(),
-                ));
-            }
-            names.push(n);
-        }
-        for (n, s) in &self.states {
-            if s.size == 0 {
-                return Err(err(n, "has size 0; give a size of at least 1".into()));
-            }
-            if s.lower > s.upper {
-                return Err(err(
-                    n,
-                    format!(
-                        "has lower bound {} > upper bound {}; swap them",
-                        s.lower, s.upper
-                    ),
-                ));
-            }
-            let rs = &s.rate_source;
-            let ok = sig
-                .outputs
-                .iter()
-                .any(|o| &o.name == rs && o.size == s.size)
-                || self.states.iter().any(|(m, o)| m == rs && o.size == s.size)
-                || self
-                    .controls
-                    .iter()
-                    .any(|(m, o)| m == rs && o.size == s.size)
-                || (rs == "time" && s.size == 1);
-            if !ok {
-                let outs: Vec<&str> = sig.outputs.iter().map(|o| o.name.as_str()).collect();
-                return Err(err(
-                    n,
-                    format!(
-                        "rate source '{rs}' is not an ODE output, state, control or 'time' of size {} (ODE outputs: {})",
-                        s.size,
-                        outs.join(", ")
-                    ),
-                ));
-            }
-        }
-        for (n, c) in &self.controls {
-            if c.size == 0 {
-                return Err(err(n, "has size 0; give a size of at least 1".into()));
-            }
-            if c.lower > c.upper {
-                return Err(err(
-                    n,
-                    format!(
-                        "has lower bound {} > upper bound {}; swap them",
-                        c.lower, c.upper
-                    ),
-                ));
-            }
-        }
-        for v in &sig.inputs {
-            let (inp, size) = (&v.name, &v.size);
-            let fed =
-                |targets: &Option<Vec<String>>| targets.as_ref().is_some_and(|t| t.contains(inp));
-            let known = names.contains(&inp.as_str())
-                || self.controls.iter().any(|(c, o)| {
-                    inp == &format!("{c}_rate")
-                        || inp == &format!("{c}_rate2")
-                        || fed(&o.targets)
-                        || fed(&o.rate_targets)
-                })
-                || self.states.iter().any(|(_, o)| fed(&o.targets))
-                || self.params.iter().any(|(_, o)| fed(&o.targets))
-                || inp == &self.time.target;
-            if !known {
-                return Err(err(inp, "is an ODE input that is not a state, control, control rate, parameter or time; add a parameter of that name".into()));
-            }
-            let feeds = |own: &str, targets: &Option<Vec<String>>| {
-                targets.as_ref().map_or(own == inp, |t| t.contains(inp))
-            };
-            let sizes = self
-                .states
-                .iter()
-                .filter(|(n, o)| feeds(n, &o.targets))
-                .map(|(n, o)| (n.as_str(), o.size))
-                .chain(
-                    self.controls
-                        .iter()
-                        .filter(|(n, o)| feeds(n, &o.targets))
-                        .map(|(n, o)| (n.as_str(), o.size)),
-                )
-                .chain(
-                    self.params
-                        .iter()
-                        .filter(|(n, o)| feeds(n, &o.targets))
-                        .map(|(n, o)| (n.as_str(), o.val.len())),
-                );
-            for (n, sz) in sizes {
-                if sz != *size {
-                    return Err(err(
-                        n,
-                        format!(
-                            "has size {sz} but the ODE input '{inp}' it feeds has size {size} per node; make the shapes agree"
-                        ),
-                    ));
-                }
-            }
-        }
-        let (lo, hi) = self.time.duration_bounds;
-        if lo > hi {
-            return Err(err(
-                "time",
-                format!("duration bounds ({lo}, {hi}) have lower > upper; swap them"),
-            ));
-        }
-        Ok(())
     }
 
     /// Turn the phase into model systems, design variables and constraints.

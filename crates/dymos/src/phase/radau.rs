@@ -78,10 +78,9 @@ pub(super) fn transcribe<O: OdeSystem>(
             b.g.connect_indices("t", &f, col.clone());
         }
         b.g.connect_indices("dt_dstau", &format!("{name}.dt_dstau"), col.clone());
-        let dref = o.defect_ref.unwrap_or(o.ref_);
         b.cons.push((
             format!("{name}.defect"),
-            Constraint::equals(0.0).scaler(1.0 / dref, 0.0),
+            Constraint::equals(0.0).scaler(o.defect_multiplier(), 0.0),
         ));
         b.state_dvs_and_continuity(s, o);
     }
