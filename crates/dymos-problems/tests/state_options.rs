@@ -26,8 +26,8 @@ impl Ode for Energy {
     fn compute<D: Scalar>(&self, i: &AdVals<D>, o: &mut AdValsMut<D>) {
         let u = &i["u"];
         let mut j = u[0] * u[0];
-        for k in 1..self.0 {
-            j += u[k] * u[k];
+        for &uk in u.iter().take(self.0).skip(1) {
+            j += uk * uk;
         }
         o.set("Jdot", j * 0.5);
     }
