@@ -156,6 +156,7 @@ impl ProblemBuilder {
         let mut parts = Vec::new();
         let mut layouts = Vec::new();
         let mut names: Vec<String> = Vec::new();
+        let mut warnings = Vec::new();
         for ph in &self.traj.phases {
             let name = ph.phase_name().to_string();
             if names.contains(&name) || self.systems.iter().any(|s| s.0 == name) {
@@ -168,6 +169,7 @@ impl ProblemBuilder {
             }
             names.push(name.clone());
             let TranscribedPhase(t) = ph.transcribe_any()?;
+            warnings.extend(t.warnings);
             root.add_group(&name, t.group, &[]);
             layouts.push(t.layout);
             parts.push((name, t.dvs, t.cons, t.objective, t.objective_label));
@@ -260,6 +262,7 @@ impl ProblemBuilder {
             std::mem::take(&mut self.traj.phases),
         );
         oc.set_source(source);
+        oc.warnings = warnings;
         oc.apply_phase_guesses()?;
         Ok(oc)
     }

@@ -79,10 +79,18 @@ impl<O: OdeSystem> Build<'_, O> {
         for b in &ph.boundary {
             let node = if b.loc == Loc::Initial { 0 } else { self.n - 1 };
             if let Some((_, o)) = ph.states.iter().find(|(s, _)| s == &b.name) {
-                let fixed = if b.loc == Loc::Initial {
-                    o.fix_initial
-                } else {
-                    o.fix_final
+                let fixed_at = |e: usize| {
+                    if b.loc == Loc::Initial {
+                        o.initial_fixed(e)
+                    } else {
+                        o.final_fixed(e)
+                    }
+                };
+                // Only the constrained entries matter when some ends are fixed per element.
+                let fixed = match (b.index, &b.bound.indices) {
+                    (Some(e), _) => fixed_at(e),
+                    (None, Some(idx)) => idx.iter().any(|&e| fixed_at(e)),
+                    (None, None) => (0..o.size).any(fixed_at),
                 };
                 if fixed {
                     return Err(self.err(
