@@ -144,9 +144,7 @@ impl ProblemBuilder {
     pub fn build(mut self, mode: DerivMode) -> Result<OptimalControlProblem, DymosError> {
         let source = self.try_clone();
         if self.traj.phases.is_empty() {
-            return Err(DymosError::UnknownPhase(
-                "(the trajectory has no phases; add one with Trajectory::add_phase)".into(),
-            ));
+            return Err(DymosError::NoPhases);
         }
         let users = self.traj.fan_out_parameters()?;
         let mut root = Group::new();
@@ -222,6 +220,9 @@ impl ProblemBuilder {
         problem.setup()?;
         let (n_x, n_eq) = equality_count(&mut problem)?;
         if n_eq > n_x {
+            if let Some(e) = rate_continuity_excess(&problem, n_x, n_eq) {
+                return Err(e);
+            }
             return Err(DymosError::Phase {
                 phase: names.join(", "),
                 variable: "degrees of freedom".into(),
@@ -303,6 +304,65 @@ impl ProblemBuilder {
 }
 
 /// The number of design variables and of equality constraints of a set-up problem.
+/// When the equality constraints outnumber the design variables and dropping the control
+/// rate-continuity constraints (`<phase>.rate_cont_<control>.diff`, and the second-rate
+/// ones) would make them fit, the error that names those controls and the option: the
+/// common cause is a grid of low order (Radau order 1 has one control value per segment
+/// beyond the shared end, too few for value and rate continuity at every boundary).
+fn rate_continuity_excess(p: &Problem, n_x: usize, n_eq: usize) -> Option<DymosError> {
+    let (_, g_names) = p.nlp_names()?;
+    // (phase, control, option, rows), in the order the constraints appear.
+    let mut found: Vec<(String, String, &'static str, usize)> = Vec::new();
+    for (name, _) in g_names {
+        let Some(body) = name.strip_suffix(".diff") else {
+            continue;
+        };
+        let Some((phase, comp)) = body.rsplit_once('.') else {
+            continue;
+        };
+        let (option, control) = if let Some(c) = comp.strip_prefix("rate2_cont_") {
+            ("rate2_continuity", c)
+        } else if let Some(c) = comp.strip_prefix("rate_cont_") {
+            ("rate_continuity", c)
+        } else {
+            continue;
+        };
+        match found
+            .iter_mut()
+            .find(|f| f.0 == phase && f.1 == control && f.2 == option)
+        {
+            Some(f) => f.3 += 1,
+            None => found.push((phase.into(), control.into(), option, 1)),
+        }
+    }
+    let rows: usize = found.iter().map(|f| f.3).sum();
+    if found.is_empty() || n_eq - rows > n_x {
+        return None;
+    }
+    let phases: Vec<String> = found.iter().fold(Vec::new(), |mut v, f| {
+        if !v.contains(&f.0) {
+            v.push(f.0.clone());
+        }
+        v
+    });
+    let what: Vec<String> = found
+        .iter()
+        .map(|(_, c, o, r)| format!("control '{c}': {o} adds {r} equality constraints"))
+        .collect();
+    Some(DymosError::Phase {
+        phase: phases.join(", "),
+        variable: found
+            .iter()
+            .map(|f| f.1.clone())
+            .collect::<Vec<_>>()
+            .join(", "),
+        reason: format!(
+            "{}, and with them the {n_eq} equality constraints outnumber the {n_x} design variables: the segments have too few control values for rate continuity at every segment boundary (as on a Radau grid of order 1); turn it off with ControlOptions::new().continuity(true, false) (rate_continuity = false), or raise the segment order (e.g. GridSpec::radau(n, 3))",
+            what.join("; ")
+        ),
+    })
+}
+
 fn equality_count(p: &mut Problem) -> Result<(usize, usize), DymosError> {
     use dymos_nlp::Nlp;
     let nlp = p.nlp()?;

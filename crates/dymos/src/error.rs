@@ -141,4 +141,9 @@ pub enum DymosError {
     /// No phase of that name.
     #[error("no phase named '{0}' in the trajectory")]
     UnknownPhase(String),
+    /// The trajectory was built without any phase: there is nothing to transcribe.
+    #[error(
+        "the trajectory has no phases: add one with Trajectory::add_phase before building the problem"
+    )]
+    NoPhases,
 }

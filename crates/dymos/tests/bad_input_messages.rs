@@ -1,0 +1,59 @@
+//! Bad input through the library that used to give a misleading message: each test checks
+//! that the error names the offending item (issue 14, "Bad input, found by trying").
+
+use dymos::prelude::*;
+
+/// `x' = u`: one state driven by one control.
+#[derive(Clone)]
+struct Rhs;
+
+impl Ode for Rhs {
+    fn setup(&self, s: &mut AdSetup) {
+        s.add_input("u", 1);
+        s.add_output("xdot", 1);
+    }
+    fn compute<D: Scalar>(&self, i: &AdVals<D>, o: &mut AdValsMut<D>) {
+        o.set("xdot", i["u"][0]);
+    }
+}
+
+fn phase(grid: GridSpec, control: ControlOptions) -> Phase<Rhs> {
+    let mut ph = Phase::new("climb", Rhs, grid);
+    ph.add_state("x", StateOptions::new("xdot").fix_initial(true));
+    ph.add_control("u", control.bounds(-1.0, 1.0));
+    ph.add_objective("x", Loc::Final, -1.0);
+    ph
+}
+
+#[test]
+fn a_trajectory_without_phases_is_a_no_phases_error() {
+    let e = OptimalControlProblem::new(Trajectory::new(), DerivMode::Auto)
+        .err()
+        .expect("an empty trajectory is refused");
+    assert_eq!(e, DymosError::NoPhases);
+    let msg = e.to_string();
+    assert!(
+        msg.contains("no phases") && msg.contains("add_phase") && !msg.contains("no phase named"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn rate_continuity_on_radau_order_1_names_the_control_and_the_option() {
+    let mut traj = Trajectory::new();
+    traj.add_phase(phase(GridSpec::radau(10, 1), ControlOptions::new()));
+    let msg = OptimalControlProblem::new(traj, DerivMode::Auto)
+        .err()
+        .expect("rate continuity cannot hold on order-1 segments")
+        .to_string();
+    for part in ["climb", "'u'", "rate_continuity", "continuity(true, false)"] {
+        assert!(msg.contains(part), "'{msg}' lacks '{part}'");
+    }
+    // The fix the message gives works: without rate continuity the same grid sets up.
+    let mut traj = Trajectory::new();
+    traj.add_phase(phase(
+        GridSpec::radau(10, 1),
+        ControlOptions::new().continuity(true, false),
+    ));
+    OptimalControlProblem::new(traj, DerivMode::Auto).expect("value continuity alone fits");
+}
