@@ -24,6 +24,14 @@ pub enum RecorderError {
         /// What is missing or wrong.
         reason: String,
     },
+    /// A directory was given where the recording file is needed.
+    #[error(
+        "case file {path}: is a directory, not a dymos-rs case recording; give the recording file itself, the FILE of `--record FILE`"
+    )]
+    IsADirectory {
+        /// The directory.
+        path: String,
+    },
     /// The recording has a schema version this build does not read.
     #[error(
         "case file {path}: recording schema version {found}, but this build reads version {supported}; re-record it with this dymos-rs"

@@ -20,11 +20,20 @@ impl CaseReader {
     pub fn open(path: impl AsRef<Path>) -> Result<Self> {
         let p = path.as_ref();
         let name = p.display().to_string();
+        let not = |reason: &str| RecorderError::NotARecording {
+            path: name.clone(),
+            reason: reason.into(),
+        };
+        if p.is_dir() {
+            return Err(RecorderError::IsADirectory { path: name });
+        }
         if !p.is_file() {
-            return Err(RecorderError::NotARecording {
-                path: name,
-                reason: "no such file".into(),
-            });
+            return Err(not("no such file"));
+        }
+        if p.metadata().is_ok_and(|m| m.len() == 0) {
+            return Err(not(
+                "the file is empty: nothing was ever written to it (a recording holds its tables from the moment it appears)",
+            ));
         }
         // Read-write when allowed, so that the log of a killed writer is recovered;
         // SQLite falls back to read-only for a write-protected file.
@@ -55,11 +64,15 @@ impl CaseReader {
                     reason: format!("its meta table says '{format}'"),
                 });
             }
+            Err(rusqlite::Error::SqliteFailure(f, _))
+                if f.code == rusqlite::ErrorCode::NotADatabase =>
+            {
+                return Err(not("it is not an SQLite database"));
+            }
             Err(e) => {
-                return Err(RecorderError::NotARecording {
-                    path: name,
-                    reason: e.to_string(),
-                });
+                return Err(not(&format!(
+                    "an SQLite database without the recorder's meta table: {e}"
+                )));
             }
         }
         Ok(CaseReader { conn, path: name })

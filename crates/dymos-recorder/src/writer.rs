@@ -20,29 +20,92 @@ pub struct CaseRecorder {
 
 impl CaseRecorder {
     /// Create a new recording at `path` (and its missing parent directories), replacing
-    /// any file there (and its `-wal`/`-shm`).
+    /// any file there (and its `-wal`/`-shm`), as Dymos' (OpenMDAO's) `SqliteRecorder`
+    /// replaces an existing case file. Refusing to replace a file that is not a recording
+    /// is the caller's choice (the CLI's `--force`).
+    ///
+    /// The schema is written to a temporary file beside `path` that is renamed into place
+    /// once committed, so a process killed at any moment leaves either no file (or the old
+    /// one) or a recording with its tables, never an empty file.
     pub fn create(path: impl AsRef<Path>) -> Result<Self> {
-        let p = path.as_ref();
+        Self::create_inner(path.as_ref(), None)
+    }
+
+    /// [`create`](Self::create), with what the run is (see [`record_run`](Self::record_run))
+    /// in the same first commit: a file that exists at all says which run it belongs to.
+    pub fn create_for_run(path: impl AsRef<Path>, run: &RunInfo) -> Result<Self> {
+        Self::create_inner(path.as_ref(), Some(run))
+    }
+
+    fn create_inner(p: &Path, run: Option<&RunInfo>) -> Result<Self> {
         let name = p.display().to_string();
-        if let Some(dir) = p.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir).map_err(|e| RecorderError::Invalid {
-                path: name.clone(),
-                reason: format!("cannot create the directory {}: {e}", dir.display()),
-            })?;
+        let invalid = |reason: String| RecorderError::Invalid {
+            path: name.clone(),
+            reason,
+        };
+        if p.is_dir() {
+            return Err(RecorderError::IsADirectory { path: name });
         }
-        for suffix in ["", "-wal", "-shm"] {
-            let f = format!("{}{suffix}", p.display());
-            match std::fs::remove_file(&f) {
-                Ok(()) => {}
-                Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
-                Err(e) => {
-                    return Err(RecorderError::Invalid {
-                        path: name,
-                        reason: format!("cannot replace the existing file {f}: {e}"),
-                    });
-                }
+        let dir = p
+            .parent()
+            .filter(|d| !d.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
+        if let Some(file) = dir.ancestors().find(|a| a.exists() && !a.is_dir()) {
+            return Err(invalid(format!(
+                "{} is a file, not a directory, so the recording cannot be created under it",
+                file.display()
+            )));
+        }
+        std::fs::create_dir_all(dir).map_err(|e| {
+            invalid(format!(
+                "cannot create the directory {}: {e}",
+                dir.display()
+            ))
+        })?;
+        let file_name = p
+            .file_name()
+            .ok_or_else(|| invalid("the path has no file name".into()))?;
+        let tmp = dir.join(format!(
+            ".{}.{}.creating",
+            file_name.to_string_lossy(),
+            std::process::id()
+        ));
+        let _ = std::fs::remove_file(&tmp);
+        {
+            // A rollback journal (not WAL) while the file is private, so that it is one
+            // self-contained file when it is renamed.
+            let conn = Connection::open(&tmp).map_err(|source| RecorderError::Open {
+                path: name.clone(),
+                source,
+            })?;
+            conn.execute_batch(&format!(
+                "BEGIN; {CREATE} INSERT INTO meta (format, version) VALUES ('{FORMAT}', {SCHEMA_VERSION}); COMMIT;"
+            ))
+            .map_err(sql_err(&name, "creating the tables"))?;
+            let mut rec = CaseRecorder {
+                conn,
+                path: name.clone(),
+            };
+            if let Some(run) = run {
+                rec.record_run(run)?;
             }
         }
+        // The old recording's log must not be applied to the new file.
+        for suffix in ["-wal", "-shm"] {
+            let f = format!("{}{suffix}", p.display());
+            if std::fs::symlink_metadata(&f).is_ok() {
+                std::fs::remove_file(&f).map_err(|e| {
+                    let _ = std::fs::remove_file(&tmp);
+                    invalid(format!(
+                        "cannot remove {f}, the log of the recording being replaced: {e}"
+                    ))
+                })?;
+            }
+        }
+        std::fs::rename(&tmp, p).map_err(|e| {
+            let _ = std::fs::remove_file(&tmp);
+            invalid(format!("cannot put the new recording in place: {e}"))
+        })?;
         let conn = Connection::open(p).map_err(|source| RecorderError::Open {
             path: name.clone(),
             source,
@@ -51,10 +114,6 @@ impl CaseRecorder {
             .map_err(sql_err(&name, "setting WAL mode"))?;
         conn.pragma_update(None, "synchronous", "NORMAL")
             .map_err(sql_err(&name, "setting synchronous mode"))?;
-        conn.execute_batch(&format!(
-            "BEGIN; {CREATE} INSERT INTO meta (format, version) VALUES ('{FORMAT}', {SCHEMA_VERSION}); COMMIT;"
-        ))
-        .map_err(sql_err(&name, "creating the tables"))?;
         Ok(CaseRecorder { conn, path: name })
     }
 
