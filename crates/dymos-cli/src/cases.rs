@@ -29,6 +29,12 @@ pub fn cases(args: CasesArgs) -> Result<Outcome> {
         Some(CaseId::Iteration(n)) => {
             let Some(it) = r.iteration(n)? else {
                 let count = r.iteration_count()?;
+                if count == 0 {
+                    bail!(
+                        "{}: no iteration recorded: the run was killed before its first iteration (or is still setting up)",
+                        args.file.display()
+                    );
+                }
                 bail!(
                     "{}: no iteration {n} recorded ({count} iterations: 0..{}); see `dymos cases {} --iterations`",
                     args.file.display(),
@@ -52,7 +58,10 @@ pub fn cases(args: CasesArgs) -> Result<Outcome> {
         }
         None => {
             let its = r.iterations()?;
-            if args.iterations {
+            let fin = r.final_case()?;
+            if its.is_empty() && fin.is_none() {
+                text += "iterations    none: the run was killed before its first iteration (or is still setting up)\n";
+            } else if args.iterations {
                 text += &iterations_table(&its);
             } else {
                 let _ = writeln!(
@@ -68,7 +77,7 @@ pub fn cases(args: CasesArgs) -> Result<Outcome> {
                 "iterations".into(),
                 Value::Array(its.iter().map(iteration_json).collect()),
             );
-            match r.final_case()? {
+            match fin {
                 Some(f) => {
                     text += &final_text(&f, false);
                     js.insert("final".into(), final_json(&f));

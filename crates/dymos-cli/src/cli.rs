@@ -120,11 +120,17 @@ pub struct RunArgs {
     pub derivatives: Derivatives,
 
     /// Convergence tolerance.
-    #[arg(long, default_value_t = 1e-8)]
+    #[arg(long, default_value_t = 1e-8, allow_negative_numbers = true)]
     pub tol: f64,
 
-    /// Iteration limit.
-    #[arg(long = "max-iter", default_value_t = 500)]
+    /// Iteration limit (a whole number, 0 or more).
+    #[arg(
+        long = "max-iter",
+        value_name = "N",
+        default_value_t = 500,
+        allow_negative_numbers = true,
+        value_parser = count("--max-iter", "iterations")
+    )]
     pub max_iter: usize,
 
     /// Second derivatives: exact Hessian of the Lagrangian, or limited-memory BFGS.
@@ -163,9 +169,15 @@ pub struct RunArgs {
 
     /// Record every solver iteration (design variables, constraints, objective,
     /// infeasibilities), the final case with its timeseries, and the simulation (with
-    /// `--simulate`) to this SQLite file; a killed run leaves every completed iteration.
+    /// `--simulate`) to this SQLite file; a killed run leaves every iteration it printed.
+    /// An existing recording at FILE is replaced, as Dymos' recorder replaces its case
+    /// file; any other existing file is refused unless `--force`.
     #[arg(long, value_name = "FILE")]
     pub record: Option<PathBuf>,
+
+    /// With `--record FILE`: replace FILE even when it exists and is not a recording.
+    #[arg(long, requires = "record")]
+    pub force: bool,
 
     /// Start from the final case of this recording: its timeseries, interpolated by time
     /// onto the current grid, become the initial guess of every phase's states and controls.
@@ -188,7 +200,8 @@ pub struct RunArgs {
         long = "refine-tol",
         value_name = "TOL",
         default_value_t = 1e-6,
-        requires = "refine"
+        requires = "refine",
+        allow_negative_numbers = true
     )]
     pub refine_tol: f64,
 
@@ -207,7 +220,9 @@ pub struct RunArgs {
         long = "refine-max-passes",
         value_name = "N",
         default_value_t = 10,
-        requires = "refine"
+        requires = "refine",
+        allow_negative_numbers = true,
+        value_parser = count("--refine-max-passes", "passes")
     )]
     pub refine_max_passes: usize,
 
@@ -270,6 +285,21 @@ pub enum Hessian {
     /// Limited-memory BFGS.
     #[value(alias = "limited-memory")]
     Lbfgs,
+}
+
+/// The parser of a count option: a whole number, 0 or more, or a message that names the
+/// option and says so (clap's own message for `-1` suggests `-- -1`, which does not work).
+fn count(
+    option: &'static str,
+    what: &'static str,
+) -> impl Fn(&str) -> Result<usize, String> + Clone {
+    move |s: &str| {
+        s.trim().parse::<usize>().map_err(|_| {
+            format!(
+                "{option} needs a whole number of {what}, 0 or more (for example {option} 100), not '{s}'"
+            )
+        })
+    }
 }
 
 /// Misuse found while splitting the command line.

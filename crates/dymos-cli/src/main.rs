@@ -9,6 +9,7 @@ mod cli;
 mod coloring;
 mod files;
 mod output;
+mod preflight;
 mod record;
 mod redirect;
 mod report;
@@ -22,7 +23,7 @@ fn main() -> ExitCode {
         Ok(run::Outcome::Success) => ExitCode::SUCCESS,
         Ok(run::Outcome::NotConverged) => ExitCode::from(2),
         Err(e) => {
-            eprintln!("error: {e:#}");
+            eprintln!("error: {}", message(&e));
             ExitCode::from(1)
         }
     }
@@ -50,5 +51,47 @@ fn real_main() -> anyhow::Result<run::Outcome> {
             args.extra = extra;
             coloring::coloring(args)
         }
+    }
+}
+
+/// The error and its causes joined by `: `, leaving out a cause whose text the message
+/// already holds (an error that prints its source, like `writing x: <OS error>`, would
+/// otherwise show the OS error twice).
+fn message(e: &anyhow::Error) -> String {
+    let mut text = String::new();
+    for cause in e.chain() {
+        let c = cause.to_string();
+        if text.contains(&c) {
+            continue;
+        }
+        if !text.is_empty() {
+            text += ": ";
+        }
+        text += &c;
+    }
+    text
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// An error that prints its source (the plot writer's `writing DIR: <OS error>`) shows
+    /// the OS error once, with the context added above it.
+    #[test]
+    fn an_os_error_is_shown_once() {
+        let io = std::io::Error::from_raw_os_error(17);
+        let os = io.to_string();
+        let e = anyhow::Error::new(dymos_plot::PlotError::Io {
+            path: "plots.png".into(),
+            source: io,
+        })
+        .context("--plot plots.png");
+        let text = message(&e);
+        assert_eq!(text.matches(&os).count(), 1, "{text}");
+        assert!(
+            text.starts_with("--plot plots.png: writing plots.png: "),
+            "{text}"
+        );
     }
 }

@@ -4,7 +4,7 @@
 use anyhow::{Context, Result, bail};
 use dymos_model::Iterate;
 use dymos_nlp::IterationStats;
-use dymos_problems::{IterateCallback, RestartGuess, RunSummary};
+use dymos_problems::{IterateCallback, IterationCallback, RestartGuess, RunSummary};
 use dymos_recorder::{CaseReader, CaseRecorder, Column, FinalCase, IterationCase, RunInfo};
 use std::path::Path;
 use std::sync::{Arc, Mutex};
@@ -25,10 +25,10 @@ struct Inner {
 }
 
 impl Recording {
-    /// Create the file (replacing an old one) and record what the run is.
+    /// Create the file (replacing an old recording; `crate::preflight` has refused any
+    /// other file unless `--force`) with what the run is in its first commit.
     pub fn create(path: &Path, run: RunInfo) -> Result<Self> {
-        let mut rec = CaseRecorder::create(path)?;
-        rec.record_run(&run)?;
+        let rec = CaseRecorder::create_for_run(path, &run).context("--record")?;
         Ok(Recording {
             inner: Arc::new(Mutex::new(Inner {
                 rec,
@@ -39,14 +39,16 @@ impl Recording {
         })
     }
 
-    /// The callback that records every iteration, committed before the solver goes on.
-    pub fn callback(&self) -> IterateCallback {
+    /// The callback that records every iteration, committed before the solver goes on,
+    /// and only then calls `then` (the live log): a line on the screen is an iteration on
+    /// disk, whenever the run is killed.
+    pub fn callback(&self, then: Option<IterationCallback>) -> IterateCallback {
         let inner = self.inner.clone();
         IterateCallback::new(move |st: &IterationStats, at: &Iterate<'_>| {
             if let Ok(mut i) = inner.lock() {
                 i.iteration(st, at);
             }
-            true
+            then.as_ref().is_none_or(|cb| cb.call(st))
         })
     }
 
@@ -126,7 +128,7 @@ impl Inner {
 
 /// The recorded final case of `path` as a restart guess.
 pub fn restart_guess(path: &Path) -> Result<RestartGuess> {
-    let r = CaseReader::open(path)?;
+    let r = CaseReader::open(path).context("--restart")?;
     let Some(fin) = r.final_case()? else {
         bail!(
             "--restart {}: the recording has no final case (the run did not finish); restart from a finished recording",
@@ -181,4 +183,63 @@ pub fn run_info(args: &crate::cli::RunArgs) -> Result<RunInfo> {
         x_names: Vec::new(),
         g_names: Vec::new(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn run() -> RunInfo {
+        RunInfo {
+            problem: "p".into(),
+            solver: "s".into(),
+            deriv_mode: "auto".into(),
+            options: Vec::new(),
+            dymos_version: "0".into(),
+            started_unix_s: 0.0,
+            x_names: Vec::new(),
+            g_names: Vec::new(),
+        }
+    }
+
+    /// The live log is called only after the iteration it prints is committed: a second
+    /// connection, opened from inside the printer, already reads it.
+    #[test]
+    fn an_iteration_is_on_disk_before_it_is_printed() {
+        let dir = std::env::temp_dir().join(format!("dymos-rec-order-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let path = dir.join("cases.db");
+        let rec = Recording::create(&path, run()).unwrap();
+        // The run is in the file from the start, before any iteration.
+        let r = CaseReader::open(&path).unwrap();
+        assert_eq!(r.run_info().unwrap().unwrap().problem, "p");
+        assert_eq!(r.iteration_count().unwrap(), 0);
+        let seen = Arc::new(Mutex::new(Vec::new()));
+        let printer = {
+            let (seen, path) = (seen.clone(), path.clone());
+            IterationCallback::new(move |st| {
+                let n = CaseReader::open(&path).unwrap().iteration_count().unwrap();
+                seen.lock().unwrap().push((st.iter, n));
+                true
+            })
+        };
+        let cb = rec.callback(Some(printer));
+        let names = vec![("x".to_string(), 0)];
+        for k in 0..3 {
+            let st = IterationStats {
+                iter: k,
+                ..Default::default()
+            };
+            let at = Iterate {
+                x: &[1.0],
+                g: &[],
+                evaluated: true,
+                x_names: &names,
+                g_names: &[],
+            };
+            assert!(cb.call(&st, &at));
+        }
+        assert_eq!(*seen.lock().unwrap(), [(0, 1), (1, 2), (2, 3)]);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }

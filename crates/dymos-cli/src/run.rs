@@ -63,6 +63,7 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
     if !(args.tol.is_finite() && args.tol > 0.0) {
         bail!("--tol must be a positive number, got {}", args.tol);
     }
+    crate::preflight::check(&args, problem.name())?;
     let json_stdout = args.json.as_deref().is_some_and(|p| p.as_os_str() == "-");
     let out = Out::new(json_stdout);
     // Lines the live log printed (a backend that reports no live iterations gets its
@@ -110,7 +111,10 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
         )?),
         None => None,
     };
-    opts.on_iterate = recording.as_ref().map(|r| r.callback());
+    // The recorder commits an iteration before the live log prints it.
+    opts.on_iterate = recording
+        .as_ref()
+        .map(|r| r.callback(opts.on_iteration.take()));
     if args.compare_derivatives {
         return compare(problem, &opts, &out);
     }
