@@ -217,7 +217,9 @@ impl ProblemBuilder {
             });
         }
         problem.set_deriv_mode(mode)?;
-        problem.setup()?;
+        problem
+            .setup()
+            .map_err(|e| timeseries_connection_error(e, &self.conns, &layouts))?;
         let (n_x, n_eq) = equality_count(&mut problem)?;
         if n_eq > n_x {
             if let Some(e) = rate_continuity_excess(&problem, n_x, n_eq) {
@@ -304,6 +306,42 @@ impl ProblemBuilder {
 }
 
 /// The number of design variables and of equality constraints of a set-up problem.
+/// A connection error whose source is the model path of a timeseries variable connected
+/// with [`ProblemBuilder::connect_timeseries`], told with the variable's own name (`time`,
+/// not the internal path `t`) and the call that made it; other errors pass through.
+fn timeseries_connection_error(
+    e: dymos_model::ModelError,
+    conns: &[Conn],
+    layouts: &[crate::PhaseLayout],
+) -> DymosError {
+    if let dymos_model::ModelError::BadConnection {
+        src, tgt, reason, ..
+    } = &e
+    {
+        for c in conns {
+            let Conn::Timeseries { phase, var, tgt: t } = c else {
+                continue;
+            };
+            let Some(l) = layouts.iter().find(|l| &l.name == phase) else {
+                continue;
+            };
+            let Some((path, _)) = l.locate(var, None) else {
+                continue;
+            };
+            if t == tgt && *src == format!("{phase}.{path}") {
+                return DymosError::Phase {
+                    phase: phase.clone(),
+                    variable: var.clone(),
+                    reason: format!(
+                        "connect_timeseries(\"{phase}\", \"{var}\", \"{tgt}\") cannot connect it: {reason}"
+                    ),
+                };
+            }
+        }
+    }
+    e.into()
+}
+
 /// When the equality constraints outnumber the design variables and dropping the control
 /// rate-continuity constraints (`<phase>.rate_cont_<control>.diff`, and the second-rate
 /// ones) would make them fit, the error that names those controls and the option: the

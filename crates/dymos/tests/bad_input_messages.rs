@@ -57,3 +57,24 @@ fn rate_continuity_on_radau_order_1_names_the_control_and_the_option() {
     ));
     OptimalControlProblem::new(traj, DerivMode::Auto).expect("value continuity alone fits");
 }
+
+#[test]
+fn a_bad_timeseries_connection_of_time_names_time_not_the_internal_path() {
+    let mut traj = Trajectory::new();
+    traj.add_phase(phase(GridSpec::radau(3, 3), ControlOptions::new()));
+    let mut b = ProblemBuilder::new(traj);
+    b.connect_timeseries("climb", "time", "post.t_in");
+    let e = b
+        .build(DerivMode::Auto)
+        .err()
+        .expect("there is no system 'post'");
+    assert!(
+        matches!(&e, DymosError::Phase { phase, variable, .. } if phase == "climb" && variable == "time"),
+        "{e:?}"
+    );
+    let msg = e.to_string();
+    for part in ["variable 'time'", "connect_timeseries", "post.t_in"] {
+        assert!(msg.contains(part), "'{msg}' lacks '{part}'");
+    }
+    assert!(!msg.contains("'climb.t'"), "{msg}");
+}
