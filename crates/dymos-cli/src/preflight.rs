@@ -41,14 +41,15 @@ pub fn check(args: &RunArgs, problem: &str) -> Result<()> {
 /// Dymos' recorder replaces its case file), any other existing file only with `--force`.
 pub fn record_target(p: &Path, force: bool) -> Result<()> {
     file_target("--record", p)?;
-    if p.exists() && !force {
-        if let Err(e) = CaseReader::open(p) {
-            bail!(
-                "--record {}: the file exists and is not a dymos-rs recording ({}); refusing to overwrite it: choose another file, or pass --force to replace it",
-                p.display(),
-                reason(&e)
-            );
-        }
+    if p.exists()
+        && !force
+        && let Err(e) = CaseReader::open(p)
+    {
+        bail!(
+            "--record {}: the file exists and is not a dymos-rs recording ({}); refusing to overwrite it: choose another file, or pass --force to replace it",
+            p.display(),
+            reason(&e)
+        );
     }
     Ok(())
 }
