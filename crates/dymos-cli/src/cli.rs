@@ -119,6 +119,13 @@ pub struct RunArgs {
     #[arg(long = "derivatives", value_enum, default_value_t = Derivatives::Auto)]
     pub derivatives: Derivatives,
 
+    /// A backend option by the backend's own name (IPOPT's names for pounce and ipopt),
+    /// repeatable: `--option linear_solver=ma57`. VALUE is read as an integer, else a
+    /// number, else a string. An option the backend refuses is an error naming it, with
+    /// the backend's reason.
+    #[arg(long = "option", value_name = "NAME=VALUE")]
+    pub option: Vec<String>,
+
     /// Convergence tolerance.
     #[arg(long, default_value_t = 1e-8)]
     pub tol: f64,

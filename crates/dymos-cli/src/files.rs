@@ -67,11 +67,9 @@ pub fn write_timeseries(dir: &Path, s: &RunSummary) -> Result<PathBuf> {
 pub fn write_simulation(dir: &Path, s: &RunSummary) -> Result<PathBuf> {
     std::fs::create_dir_all(dir)
         .with_context(|| format!("creating the output directory {}", dir.display()))?;
-    let sim = RunSummary {
-        timeseries: s.sim_timeseries.clone(),
-        timeseries_units: Vec::new(),
-        ..s.clone()
-    };
+    let mut sim = s.clone();
+    sim.timeseries = s.sim_timeseries.clone();
+    sim.timeseries_units = Vec::new();
     let path = dir.join("simulation.csv");
     std::fs::write(&path, timeseries_csv(&sim))
         .with_context(|| format!("writing {}", path.display()))?;

@@ -163,6 +163,10 @@ pub fn run_info(args: &crate::cli::RunArgs) -> Result<RunInfo> {
         ),
         ("simulate".into(), args.simulate.to_string()),
     ];
+    options.extend(args.option.iter().map(|o| {
+        let (k, v) = o.split_once('=').unwrap_or((o.as_str(), ""));
+        (format!("option.{k}"), v.to_string())
+    }));
     if let Some(p) = &args.restart {
         options.push(("restart".into(), p.display().to_string()));
     }

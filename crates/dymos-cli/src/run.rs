@@ -3,7 +3,7 @@
 use crate::cli::{Hessian, RunArgs};
 use crate::output::{self, Out};
 use anyhow::{Context, Result, bail};
-use dymos_nlp::{HessianMode, NlpSettings};
+use dymos_nlp::{HessianMode, NlpSettings, OptionValue};
 use dymos_problems::{BuiltinProblem, IterationCallback, ProblemError, RunOptions};
 use std::io::Write;
 use std::sync::Arc;
@@ -79,6 +79,7 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
                 Hessian::Exact => HessianMode::Exact,
                 Hessian::Lbfgs => HessianMode::LimitedMemory,
             },
+            options: backend_options(&args.option)?,
             ..NlpSettings::default()
         },
         extra: args.extra.clone(),
@@ -276,6 +277,31 @@ fn write_plots(
         ));
     }
     Ok(())
+}
+
+/// The `--option NAME=VALUE` backend options: each value an integer, else a number, else
+/// a string (the backend checks names, types and ranges when the solve starts).
+pub fn backend_options(given: &[String]) -> Result<Vec<(String, OptionValue)>> {
+    given
+        .iter()
+        .map(|o| {
+            let Some((name, value)) = o.split_once('=') else {
+                bail!("--option {o}: expected NAME=VALUE, e.g. --option mu_strategy=adaptive");
+            };
+            let (name, value) = (name.trim(), value.trim());
+            if name.is_empty() || value.is_empty() {
+                bail!("--option {o}: expected NAME=VALUE with both parts non-empty");
+            }
+            let v = if let Ok(i) = value.parse::<i64>() {
+                OptionValue::Int(i)
+            } else if let Ok(x) = value.parse::<f64>() {
+                OptionValue::Num(x)
+            } else {
+                OptionValue::Str(value.to_string())
+            };
+            Ok((name.to_string(), v))
+        })
+        .collect()
 }
 
 /// Reject problem options the problem does not declare, naming the ones it does.

@@ -327,3 +327,64 @@ fn refine_meets_the_tolerance_on_hyper_sensitive_and_brachistochrone() {
     let o = dymos(&["run", "hyper-sensitive", "--refine", "--refine-method", "x"]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
 }
+
+#[test]
+fn a_refused_backend_option_is_named_with_the_backends_reason() {
+    if !String::from_utf8_lossy(&dymos(&["solvers"]).stdout).contains("pounce") {
+        return; // the refusals below are pounce's
+    }
+    // Accepted when set, refused when the solve starts: pounce implements FERAL and MA57.
+    let o = dymos(&[
+        "run",
+        "hs071",
+        "--solver",
+        "pounce",
+        "--option",
+        "linear_solver=mumps",
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let e = stderr(&o);
+    assert!(
+        e.contains("'linear_solver'") && e.contains("not implemented") && !e.contains("(options)"),
+        "{e}"
+    );
+    // Refused when set: an unknown name.
+    let o = dymos(&["run", "hs071", "--solver", "pounce", "--option", "foo=bar"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let e = stderr(&o);
+    assert!(e.contains("'foo'") && e.contains("Unknown option"), "{e}");
+    // A malformed --option.
+    let o = dymos(&["run", "hs071", "--option", "foo"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("NAME=VALUE"), "{}", stderr(&o));
+}
+
+#[test]
+fn a_maximization_shows_the_maximum_in_the_table_the_log_and_the_json() {
+    // The double integrator maximizes x_f = 0.25 (known-answers.md).
+    let v = run_json(&["double-integrator", "--no-files"]);
+    assert!((objective(&v) - 0.25).abs() < 1e-6, "{v}");
+    let o = dymos(&["run", "double-integrator", "--no-files"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let out = String::from_utf8_lossy(&o.stdout);
+    let row = out
+        .lines()
+        .find(|l| l.starts_with("objective "))
+        .expect("an objective row");
+    let shown: f64 = row.split_whitespace().nth(1).unwrap().parse().unwrap();
+    assert!((shown - 0.25).abs() < 1e-6, "{row}");
+    // The last line of the iteration log: `iter objective ...`.
+    let last = out
+        .lines()
+        .take_while(|l| !l.starts_with("problem "))
+        .filter(|l| {
+            l.split_whitespace()
+                .next()
+                .is_some_and(|w| w.parse::<usize>().is_ok())
+        })
+        .last()
+        .expect("an iteration log");
+    let logged: f64 = last.split_whitespace().nth(1).unwrap().parse().unwrap();
+    assert!((logged - 0.25).abs() < 1e-6, "{last}");
+    assert!(out.contains("status        optimal"), "{out}");
+}

@@ -80,7 +80,7 @@ fn main() {
             let (lo, hi) = (runs_of[0].time.total, runs_of[runs_of.len() - 1].time.total);
             let peer = |t: Option<f64>| t.map_or("-".into(), |t| format!("{t} ({:.1}x)", t / med));
             println!(
-                "| {name} | {grid} | {} | {:?} | {} | {:.2} | {med:.3} ({lo:.3}-{hi:.3}) | {:.3} ({:.3}) | {:.3} | {} | {} |",
+                "| {name} | {grid} | {} | {} | {} | {:.2} | {med:.3} ({lo:.3}-{hi:.3}) | {:.3} ({:.3}) | {:.3} | {} | {} |",
                 if cached { "cached" } else { "computed" },
                 s.status,
                 s.iterations,

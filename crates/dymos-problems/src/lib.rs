@@ -17,7 +17,6 @@
 //! | `energy-climb` | t_f within 2% of 278.6 s | paper III.B (energy-state approximation) |
 //! | `hyper-sensitive` | J = 1.67309, u(0) = -0.62132, u(10) = 2.41421 (with `--refine`) | closed form (x'' = 2x) |
 
-pub mod active;
 pub mod brachistochrone;
 pub mod brachistochrone_vector;
 pub mod cannonball;
@@ -29,16 +28,20 @@ pub mod hyper_sensitive;
 pub mod length_constrained;
 pub mod min_time_climb;
 pub mod paraboloid;
-mod restart;
 mod run;
 pub mod sellar;
 pub mod trapezoid;
 
-pub use restart::{RestartGuess, apply_restart};
+pub use dymos::run::{RestartGuess, apply_restart};
 pub use run::{
     BuiltinProblem, IterateCallback, IterationCallback, ProblemError, RunOptions, RunSummary,
     SetupCallback, SetupInfo, Timings, solve_and_summarize, solve_oc,
 };
+
+/// The active constraints of a solution (now [`dymos::run`]'s), under their old path.
+pub mod active {
+    pub use dymos::run::{ActiveConstraint, ActiveKind, Side, active_constraints};
+}
 
 /// Every built-in problem, in listing order.
 pub fn all() -> Vec<&'static dyn BuiltinProblem> {

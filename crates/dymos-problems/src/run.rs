@@ -1,108 +1,15 @@
-//! Running a built-in problem: options in, summary out.
+//! Running a built-in problem: options in, summary out. The solve, refinement,
+//! simulation and summary are the library's ([`dymos::run_problem`]); this layer turns the
+//! command line's options into [`RunSettings`] and adds the problem's name and its named
+//! results.
 
-use dymos_model::{DerivMode, DriverResult, HessianSource, Iterate, ModelError, Problem};
-use dymos_nlp::{IterationStats, NlpSettings, Status};
+use dymos::run::{RestartGuess, RunResult, RunSettings};
+use dymos_model::{DerivMode, ModelError, Problem};
+use dymos_nlp::NlpSettings;
 use std::collections::BTreeMap;
-use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
-/// A function called after every solver iteration with its statistics, while the solve
-/// runs (the CLI's live iteration table, a recorder). Returning `false` asks the solver to
-/// stop (status `user_stop`). Cheap to clone: clones share the one function.
-#[derive(Clone)]
-pub struct IterationCallback(Arc<Mutex<IterationFn>>);
-
-/// The function behind an [`IterationCallback`].
-type IterationFn = dyn FnMut(&IterationStats) -> bool + Send;
-
-impl IterationCallback {
-    /// Wrap `f`.
-    pub fn new(f: impl FnMut(&IterationStats) -> bool + Send + 'static) -> Self {
-        IterationCallback(Arc::new(Mutex::new(f)))
-    }
-
-    /// Call the function (a poisoned lock, from an earlier panic inside it, stops the solve).
-    pub fn call(&self, stats: &IterationStats) -> bool {
-        match self.0.lock() {
-            Ok(mut f) => f(stats),
-            Err(_) => false,
-        }
-    }
-}
-
-/// What setup produced, reported once it is done and before the solve starts.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SetupInfo {
-    /// Number of NLP variables.
-    pub n_vars: usize,
-    /// Number of NLP constraints.
-    pub n_cons: usize,
-    /// Forward and reverse colors.
-    pub colors: (usize, usize),
-    /// Seconds since building the problem began (including coloring).
-    pub setup_s: f64,
-    /// Seconds in sparsity and coloring.
-    pub coloring_s: f64,
-}
-
-/// A function called once setup (with coloring) is done, before the solve (the CLI's
-/// progress line). Cheap to clone.
-#[derive(Clone)]
-pub struct SetupCallback(Arc<dyn Fn(&SetupInfo) + Send + Sync>);
-
-impl SetupCallback {
-    /// Wrap `f`.
-    pub fn new(f: impl Fn(&SetupInfo) + Send + Sync + 'static) -> Self {
-        SetupCallback(Arc::new(f))
-    }
-
-    /// Call the function.
-    pub fn call(&self, info: &SetupInfo) {
-        (self.0)(info)
-    }
-}
-
-impl std::fmt::Debug for SetupCallback {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str("SetupCallback(..)")
-    }
-}
-
-/// A function called after every solver iteration with its statistics and the current
-/// iterate (design variables and constraints in model units, with their names): what a
-/// case recorder stores. Returning `false` stops the solve, like [`IterationCallback`].
-#[derive(Clone)]
-pub struct IterateCallback(Arc<Mutex<IterateFn>>);
-
-/// The function behind an [`IterateCallback`].
-type IterateFn = dyn FnMut(&IterationStats, &Iterate<'_>) -> bool + Send;
-
-impl IterateCallback {
-    /// Wrap `f`.
-    pub fn new(f: impl FnMut(&IterationStats, &Iterate<'_>) -> bool + Send + 'static) -> Self {
-        IterateCallback(Arc::new(Mutex::new(f)))
-    }
-
-    /// Call the function (a poisoned lock stops the solve).
-    pub fn call(&self, stats: &IterationStats, at: &Iterate<'_>) -> bool {
-        match self.0.lock() {
-            Ok(mut f) => f(stats, at),
-            Err(_) => false,
-        }
-    }
-}
-
-impl std::fmt::Debug for IterateCallback {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str("IterateCallback(..)")
-    }
-}
-
-impl std::fmt::Debug for IterationCallback {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str("IterationCallback(..)")
-    }
-}
+pub use dymos::run::{IterateCallback, IterationCallback, SetupCallback, SetupInfo, Timings};
 
 /// How to run a built-in problem.
 #[derive(Debug, Clone)]
@@ -122,19 +29,19 @@ pub struct RunOptions {
     /// Called after every solver iteration with the current iterate too (a recorder).
     pub on_iterate: Option<IterateCallback>,
     /// Start an optimal-control solve from this recorded solution, interpolated onto the
-    /// current grid, instead of the problem's own guess (see [`crate::apply_restart`]).
-    pub restart: Option<crate::RestartGuess>,
+    /// current grid, instead of the problem's own guess (see [`dymos::run::apply_restart`]).
+    pub restart: Option<RestartGuess>,
     /// After an optimal-control solve, simulate the trajectory explicitly and report the
     /// worst state mismatch as `values.sim_max_err` (and the simulated states).
     pub simulate: bool,
     /// Build and set up the problem (sparsity and coloring) but do not solve it: the
     /// summary then has status `user_stop`, no iterations, and the total-Jacobian
-    /// coloring in [`RunSummary::coloring`] (what `dymos coloring` shows).
+    /// coloring in [`RunResult::coloring`] (what `dymos coloring` shows).
     pub setup_only: bool,
     /// Refine the grid of an optimal-control problem (see [`dymos::refine`]): solve,
     /// estimate the segment errors, re-transcribe and re-solve until the tolerance is met
     /// or a limit is hit; reported as `values.refine_max_err`, `values.refine_passes` and
-    /// [`RunSummary::refine`].
+    /// [`RunResult::refine`].
     pub refine: Option<dymos::refine::RefineOptions>,
 }
 
@@ -169,80 +76,64 @@ impl RunOptions {
     }
 }
 
-/// Wall times of a run, in seconds.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Timings {
-    /// Building and setting up the model (including coloring).
-    pub setup: f64,
-    /// The total-Jacobian coloring, or reading it from the cache (part of setup).
-    pub coloring: f64,
-    /// The total-Jacobian sparsity pattern (part of setup).
-    pub sparsity: f64,
-    /// The solve.
-    pub solve: f64,
-    /// Everything.
-    pub total: f64,
+impl RunOptions {
+    /// The library's settings for these options (the observers are shared, not copied).
+    pub fn run_settings(&self) -> RunSettings {
+        RunSettings {
+            solver: self.solver.clone(),
+            nlp: self.settings.clone(),
+            refine: self.refine.clone(),
+            simulate: self.simulate.then(dymos::SimulateOptions::default),
+            restart: self.restart.clone(),
+            setup_only: self.setup_only,
+            on_iteration: self.on_iteration.clone(),
+            on_iterate: self.on_iterate.clone(),
+            on_setup: self.on_setup.clone(),
+            ..RunSettings::default()
+        }
+    }
 }
 
-/// What a run of a built-in problem reports.
+/// What a run of a built-in problem reports: the library's [`RunResult`] (reached through
+/// `Deref`, so `summary.status` reads the result's status), the problem's name and its
+/// named results.
 #[derive(Debug, Clone)]
 pub struct RunSummary {
     /// The problem's name.
     pub problem: String,
-    /// How the solve ended.
-    pub status: Status,
-    /// The (unscaled) objective.
-    pub objective: f64,
-    /// Solver iterations.
-    pub iterations: usize,
-    /// Number of NLP variables.
-    pub n_vars: usize,
-    /// Number of NLP constraints.
-    pub n_cons: usize,
-    /// Forward and reverse colors.
-    pub colors: (usize, usize),
-    /// Times.
-    pub time: Timings,
-    /// The backend used.
-    pub solver: String,
-    /// The derivative mode used.
-    pub deriv_mode: DerivMode,
-    /// Exact or limited-memory Hessian (with the reason).
-    pub hessian: String,
-    /// Named results (for example `t_f`).
+    /// Named results (for example `t_f`), with `sim_max_err`, `refine_max_err` and
+    /// `refine_passes` when the run simulated or refined.
     pub values: Vec<(String, f64)>,
-    /// Per-iteration statistics.
-    pub history: Vec<IterationStats>,
-    /// Timeseries of optimal-control problems: `(column name, values at every node)`, the
-    /// time column first; empty for plain NLPs.
-    pub timeseries: Vec<(String, Vec<f64>)>,
-    /// The simulated states at the solution's nodes (`<phase>.time`, `<phase>.<state>`),
-    /// when the run asked for a simulation.
+    /// The simulated states as named columns ([`RunResult::simulation_table`]), when the
+    /// run asked for a simulation.
     pub sim_timeseries: Vec<(String, Vec<f64>)>,
-    /// The units of each timeseries column (same order as `timeseries`; `None` when the
-    /// variable has none or they are not known).
-    pub timeseries_units: Vec<Option<String>>,
-    /// The limits of each timeseries column (same order as `timeseries`): state and control
-    /// bounds and path-constraint limits; empty for plain NLPs.
-    pub timeseries_limits: Vec<dymos::ColumnLimits>,
-    /// The phases' transcriptions and grids; empty for plain NLPs.
-    pub phases: Vec<dymos::PhaseSummary>,
-    /// The inequality constraints and variable bounds on their limits at the solution.
-    pub active_constraints: Vec<crate::active::ActiveConstraint>,
-    /// Total-Jacobian evaluations and their time.
-    pub n_totals: usize,
-    /// Seconds in total derivatives.
-    pub totals_s: f64,
-    /// Where the coloring came from: `computed`, `cached (memory)` or `cached (<file>)`.
-    pub coloring_source: String,
-    /// Why a coloring cache file was not used (or written), when it was not.
-    pub coloring_warning: Option<String>,
-    /// The total-Jacobian coloring (with its pattern), filled by a
-    /// [`RunOptions::setup_only`] run.
-    pub coloring: Option<dymos_model::Coloring>,
-    /// The grid refinement's passes and outcome, when the run refined (the rest of the
-    /// summary is the kept pass's).
-    pub refine: Option<dymos::refine::RefineReport>,
+    /// The library's result.
+    pub result: RunResult,
+}
+
+impl std::ops::Deref for RunSummary {
+    type Target = RunResult;
+    fn deref(&self) -> &RunResult {
+        &self.result
+    }
+}
+
+impl std::ops::DerefMut for RunSummary {
+    fn deref_mut(&mut self) -> &mut RunResult {
+        &mut self.result
+    }
+}
+
+impl RunSummary {
+    /// A summary of `result` for problem `name`, without named values.
+    pub fn new(name: &str, result: RunResult) -> Self {
+        RunSummary {
+            problem: name.to_string(),
+            values: Vec::new(),
+            sim_timeseries: result.simulation_table(),
+            result,
+        }
+    }
 }
 
 /// Errors of the problems crate: bad options or a model error.
@@ -276,8 +167,19 @@ pub enum ProblemError {
     Dymos(String),
 }
 
-/// Set up `problem`, solve it with `opts`, and summarize; `values` reads the named results
-/// from the solved problem. `t_start` is when building the problem began.
+impl From<dymos::DymosError> for ProblemError {
+    fn from(e: dymos::DymosError) -> Self {
+        match e {
+            dymos::DymosError::Solver(e) => ProblemError::Solver(e),
+            dymos::DymosError::Model(e) => ProblemError::Model(e),
+            other => ProblemError::Dymos(other.to_string()),
+        }
+    }
+}
+
+/// Set up `problem`, solve it with `opts` ([`dymos::run::run_model`]), and summarize;
+/// `values` reads the named results from the solved problem. `t_start` is when building
+/// the problem began.
 pub fn solve_and_summarize(
     name: &str,
     mut problem: Problem,
@@ -292,7 +194,8 @@ pub fn solve_and_summarize(
     }
     problem.set_deriv_mode(opts.deriv_mode)?;
     problem.setup()?;
-    let mut s = drive(name, &mut problem, opts, t_start)?;
+    let r = dymos::run::run_model(&mut problem, &opts.run_settings(), t_start)?;
+    let mut s = RunSummary::new(name, r);
     if opts.setup_only {
         return Ok(s);
     }
@@ -300,7 +203,9 @@ pub fn solve_and_summarize(
     Ok(s)
 }
 
-/// Solve a set-up optimal-control problem and summarize, like [`solve_and_summarize`].
+/// Solve a set-up optimal-control problem with [`dymos::run_problem`] and summarize, like
+/// [`solve_and_summarize`]: the named results of `values`, then `refine_max_err` and
+/// `refine_passes` after a refinement and `sim_max_err` after a simulation.
 pub fn solve_oc(
     name: &str,
     mut oc: dymos::OptimalControlProblem,
@@ -308,281 +213,26 @@ pub fn solve_oc(
     t_start: Instant,
     values: impl Fn(&dymos::OptimalControlProblem) -> Result<Vec<(String, f64)>, dymos::DymosError>,
 ) -> Result<RunSummary, ProblemError> {
-    if let Some(guess) = &opts.restart {
-        crate::restart::apply_restart(&mut oc, guess)?;
-    }
-    let tuned = match &opts.restart {
-        Some(_) => transcription_settings(&crate::restart::warm_start_settings(opts)),
-        None => transcription_settings(opts),
-    };
+    let r = dymos::run::run_problem_since(&mut oc, &opts.run_settings(), t_start)?;
+    let mut s = RunSummary::new(name, r);
     if opts.setup_only {
-        return drive(name, oc.problem_mut(), &tuned, t_start);
+        return Ok(s);
     }
-    let mut s = match &opts.refine {
-        None => drive(name, oc.problem_mut(), &tuned, t_start)?,
-        Some(ro) => refine_oc(name, &mut oc, &tuned, ro, t_start)?,
-    };
-    let mut refined = Vec::new();
-    if let Some(r) = &s.refine {
+    s.values = values(&oc)?;
+    if let Some(r) = &s.result.refine {
         let kept = r
             .passes
             .get(r.best_pass)
             .map_or(f64::INFINITY, |p| p.max_error);
-        refined.push(("refine_max_err".to_string(), kept));
-        refined.push(("refine_passes".to_string(), r.passes.len() as f64));
+        s.values.push(("refine_max_err".to_string(), kept));
+        s.values
+            .push(("refine_passes".to_string(), r.passes.len() as f64));
     }
-    s.values = values(&oc).map_err(|e| ProblemError::Dymos(e.to_string()))?;
-    s.values.extend(refined);
-    s.timeseries = oc
-        .timeseries_table()
-        .map_err(|e| ProblemError::Dymos(e.to_string()))?;
-    if opts.simulate {
-        let sim = oc
-            .simulate(&dymos::SimulateOptions::default())
-            .map_err(|e| ProblemError::Dymos(e.to_string()))?;
-        s.values.push(("sim_max_err".into(), sim.max_error()));
-        for ph in &sim.phases {
-            s.sim_timeseries
-                .push((format!("{}.time", ph.phase), ph.time.clone()));
-            for (name, v) in &ph.states {
-                let size = v.len() / ph.time.len().max(1);
-                for e in 0..size {
-                    let label = if size == 1 {
-                        format!("{}.{name}", ph.phase)
-                    } else {
-                        format!("{}.{name}[{e}]", ph.phase)
-                    };
-                    s.sim_timeseries
-                        .push((label, v.iter().skip(e).step_by(size).copied().collect()));
-                }
-            }
-        }
-    }
-    s.timeseries_units = oc
-        .timeseries_table_units()
-        .map_err(|e| ProblemError::Dymos(e.to_string()))?
-        .into_iter()
-        .map(|(_, u)| u)
-        .collect();
-    s.timeseries_limits = oc
-        .timeseries_limits()
-        .map_err(|e| ProblemError::Dymos(e.to_string()))?;
-    s.phases = oc.phase_summaries();
-    // Costate estimates from the defect multipliers (objective units per state units),
-    // when the solver returned multipliers.
-    if let Ok(costates) = oc.costate_table() {
-        s.timeseries_units.extend(costates.iter().map(|_| None));
-        s.timeseries_limits
-            .extend(costates.iter().map(|(column, _)| dymos::ColumnLimits {
-                column: column.clone(),
-                limits: Vec::new(),
-            }));
-        s.timeseries.extend(costates);
+    if let Some(sim) = &s.result.simulation {
+        let e = sim.max_error();
+        s.values.push(("sim_max_err".into(), e));
     }
     Ok(s)
-}
-
-/// Refine `oc` (the refinement hook of [`solve_oc`]): every pass is driven like a plain
-/// solve; the summary is the kept pass's, with the report attached.
-fn refine_oc(
-    name: &str,
-    oc: &mut dymos::OptimalControlProblem,
-    opts: &RunOptions,
-    ro: &dymos::refine::RefineOptions,
-    t_start: Instant,
-) -> Result<RunSummary, ProblemError> {
-    let mut sums: Vec<RunSummary> = Vec::new();
-    let mut failure: Option<ProblemError> = None;
-    let report = dymos::refine::refine(
-        oc,
-        |p| match drive(name, p.problem_mut(), opts, t_start) {
-            Ok(s) => {
-                let info = dymos::refine::SolveInfo {
-                    success: s.status.is_success(),
-                    iterations: s.iterations,
-                    status: s.status.as_str().to_string(),
-                };
-                sums.push(s);
-                Ok(info)
-            }
-            Err(e) => {
-                let msg = e.to_string();
-                failure = Some(e);
-                Err(dymos::DymosError::Phase {
-                    phase: "(refinement)".into(),
-                    variable: "solve".into(),
-                    reason: msg,
-                })
-            }
-        },
-        ro,
-    );
-    let report = match (report, failure) {
-        (Ok(r), _) => r,
-        (Err(_), Some(e)) => return Err(e),
-        (Err(e), None) => return Err(ProblemError::Dymos(e.to_string())),
-    };
-    let k = report.best_pass.min(sums.len().saturating_sub(1));
-    let mut s = sums
-        .into_iter()
-        .nth(k)
-        .ok_or_else(|| ProblemError::Dymos("the refinement ran no solve".into()))?;
-    s.time.total = t_start.elapsed().as_secs_f64();
-    s.refine = Some(report);
-    Ok(s)
-}
-
-/// The interior-point options that suit collocation problems, unless the caller chose
-/// them: the adaptive barrier update (`mu_strategy = adaptive`) and no iterative refinement
-/// in the KKT solves (`feral_refine = no`). Measured over the built-in optimal-control
-/// problems (BENCHMARKS.md): the same optima with fewer iterations on 9 of 10 (the
-/// length-constrained brachistochrone 18 -> 10, Gauss-Lobatto 50x3 15 -> 11,
-/// min-time-climb GL 15x3 28 -> 21), more on one (min-time-climb Radau 50x3, 23 -> 30).
-/// Only for the pounce backend (the default), whose option names these are.
-pub fn transcription_settings(opts: &RunOptions) -> RunOptions {
-    let mut o = opts.clone();
-    let backend = dymos_nlp::solver_by_name(&opts.solver).map(|s| s.name().to_string());
-    if backend.as_deref() != Ok("pounce") {
-        return o;
-    }
-    for (k, v) in [("mu_strategy", "adaptive"), ("feral_refine", "no")] {
-        if !o.settings.options.iter().any(|(n, _)| n == k) {
-            o.settings
-                .options
-                .push((k.into(), dymos_nlp::OptionValue::Str(v.into())));
-        }
-    }
-    o
-}
-
-/// Run the driver on a set-up problem and fill the summary (without values).
-fn drive(
-    name: &str,
-    problem: &mut Problem,
-    opts: &RunOptions,
-    t_start: Instant,
-) -> Result<RunSummary, ProblemError> {
-    let setup = t_start.elapsed().as_secs_f64();
-    let solver = dymos_nlp::solver_by_name(&opts.solver)?;
-    if let Some(cb) = &opts.on_setup {
-        let (n_vars, n_cons) = problem.nlp_size().unwrap_or((0, 0));
-        cb.call(&SetupInfo {
-            n_vars,
-            n_cons,
-            colors: problem.colors().unwrap_or((0, 0)),
-            setup_s: setup,
-            coloring_s: problem.coloring_time_s(),
-        });
-    }
-    let (source, warning) = problem
-        .coloring_source()
-        .map(|(s, w)| (s.to_string(), w.map(str::to_string)))
-        .unwrap_or_default();
-    if opts.setup_only {
-        return Ok(setup_summary(
-            name,
-            problem,
-            solver.name(),
-            setup,
-            t_start,
-            source,
-            warning,
-        ));
-    }
-    let r: DriverResult = if opts.on_iteration.is_some() || opts.on_iterate.is_some() {
-        let mut f = |st: &IterationStats, at: &Iterate<'_>| {
-            let a = opts.on_iteration.as_ref().is_none_or(|cb| cb.call(st));
-            let b = opts.on_iterate.as_ref().is_none_or(|cb| cb.call(st, at));
-            a && b
-        };
-        problem.run_driver_observed(&*solver, &opts.settings, Some(&mut f))?
-    } else {
-        problem.run_driver(&*solver, &opts.settings)?
-    };
-    let hessian = match &r.hessian {
-        HessianSource::Exact => "exact".to_string(),
-        HessianSource::LimitedMemory(why) => format!("limited-memory ({why})"),
-    };
-    let active_constraints = crate::active::active_constraints(problem, &r.solution);
-    Ok(RunSummary {
-        problem: name.to_string(),
-        status: r.solution.status,
-        objective: r.objective,
-        iterations: r.solution.iterations,
-        n_vars: r.n_vars,
-        n_cons: r.n_cons,
-        colors: r.colors,
-        time: Timings {
-            setup,
-            coloring: r.coloring_s,
-            sparsity: r.sparsity_s,
-            solve: r.solve_s,
-            total: t_start.elapsed().as_secs_f64(),
-        },
-        solver: solver.name().to_string(),
-        deriv_mode: problem.deriv_mode(),
-        hessian,
-        values: Vec::new(),
-        timeseries: Vec::new(),
-        timeseries_units: Vec::new(),
-        sim_timeseries: Vec::new(),
-        timeseries_limits: Vec::new(),
-        phases: Vec::new(),
-        active_constraints,
-        history: r.solution.history.clone(),
-        n_totals: r.n_totals,
-        totals_s: r.totals_s,
-        coloring_source: source,
-        coloring_warning: warning,
-        coloring: None,
-        refine: None,
-    })
-}
-
-/// The summary of a set-up problem that is not solved ([`RunOptions::setup_only`]).
-fn setup_summary(
-    name: &str,
-    problem: &Problem,
-    solver: &str,
-    setup: f64,
-    t_start: Instant,
-    coloring_source: String,
-    coloring_warning: Option<String>,
-) -> RunSummary {
-    let (n_vars, n_cons) = problem.nlp_size().unwrap_or((0, 0));
-    RunSummary {
-        problem: name.to_string(),
-        status: Status::UserStop,
-        objective: f64::NAN,
-        iterations: 0,
-        n_vars,
-        n_cons,
-        colors: problem.colors().unwrap_or((0, 0)),
-        time: Timings {
-            setup,
-            coloring: problem.coloring_time_s(),
-            sparsity: problem.sparsity_time_s(),
-            solve: 0.0,
-            total: t_start.elapsed().as_secs_f64(),
-        },
-        solver: solver.to_string(),
-        deriv_mode: problem.deriv_mode(),
-        hessian: String::new(),
-        values: Vec::new(),
-        history: Vec::new(),
-        timeseries: Vec::new(),
-        sim_timeseries: Vec::new(),
-        timeseries_units: Vec::new(),
-        n_totals: 0,
-        totals_s: 0.0,
-        coloring_source,
-        coloring_warning,
-        coloring: problem.total_coloring().cloned(),
-        timeseries_limits: Vec::new(),
-        phases: Vec::new(),
-        active_constraints: Vec::new(),
-        refine: None,
-    }
 }
 
 /// A built-in problem, runnable from the CLI, tests and benchmarks.
@@ -602,7 +252,9 @@ pub trait BuiltinProblem: Sync {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use dymos_nlp::Status;
     use std::sync::atomic::{AtomicUsize, Ordering};
+    use std::sync::{Arc, Mutex};
 
     #[test]
     fn the_iterate_callback_ends_at_the_known_solution() {
@@ -655,7 +307,7 @@ mod tests {
             ..RunOptions::default()
         };
         let s = crate::by_name("hs071").unwrap().run(&stop).unwrap();
-        assert_eq!(s.status, Status::UserStop, "{:?}", s.status);
+        assert_eq!(s.status, Status::UserStop, "{}", s.status);
         assert!(s.iterations <= 3, "{} iterations", s.iterations);
     }
 }

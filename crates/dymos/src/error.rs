@@ -141,4 +141,7 @@ pub enum DymosError {
     /// No phase of that name.
     #[error("no phase named '{0}' in the trajectory")]
     UnknownPhase(String),
+    /// The solver backend is unknown, or refused a setting (named, with its reason).
+    #[error(transparent)]
+    Solver(#[from] dymos_nlp::NlpError),
 }

@@ -37,6 +37,7 @@ mod ode_system;
 mod phase;
 mod problem;
 pub mod refine;
+pub mod run;
 pub mod simulate;
 mod trajectory;
 mod transcription;
@@ -50,5 +51,6 @@ pub use phase::{
     Bound, ControlOptions, Loc, ParameterOptions, Phase, PhaseLayout, StateOptions, TimeOptions,
 };
 pub use problem::OptimalControlProblem;
+pub use run::{RunResult, RunSettings, run_problem};
 pub use simulate::{PhaseSimulation, SimMethod, SimStatus, SimulateOptions, Simulation};
 pub use trajectory::{AnyPhase, LinkageConstraint, Trajectory, TranscribedPhase};

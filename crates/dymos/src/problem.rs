@@ -291,13 +291,18 @@ impl OptimalControlProblem {
         Ok(())
     }
 
-    /// Solve.
+    /// Solve, with `settings` plus the collocation defaults of
+    /// [`collocation_settings`](crate::run::collocation_settings) (the settings
+    /// [`run_problem`](crate::run_problem) and the `dymos` command use; options set in
+    /// `settings` win). To hand the backend exactly `settings`, call
+    /// [`Problem::run_driver`] on [`problem_mut`](Self::problem_mut).
     pub fn run_driver(
         &mut self,
         solver: &dyn NlpSolver,
         settings: &NlpSettings,
     ) -> Result<DriverResult, DymosError> {
-        Ok(self.problem.run_driver(solver, settings)?)
+        let tuned = crate::run::collocation_settings(solver.name(), settings);
+        Ok(self.problem.run_driver(solver, &tuned)?)
     }
 
     /// The values of `name` (`time`, a state, control, `<control>_rate`, or an ODE output) at

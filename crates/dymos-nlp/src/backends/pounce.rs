@@ -163,6 +163,9 @@ fn solve_with_pounce(
     app.initialize()
         .map_err(|e| invalid_setting("(initialize)", e.message))?;
     configure(&mut app, settings, exact)?;
+    if let Some(e) = solve_time_refusal(&app, settings) {
+        return Err(e);
+    }
     let sequential = data.n + data.m < PARALLEL_KKT_MIN;
     install_linear_solver(&mut app, sequential);
     install_restoration(&mut app, sequential);
@@ -192,9 +195,17 @@ fn solve_with_pounce(
         (std::mem::replace(&mut a.data, empty_data()), fin)
     };
     if status == ApplicationReturnStatus::InvalidOption {
+        // A refusal the checks of `solve_time_refusal` do not cover: name the options
+        // the caller set, since one of them (or their combination) is the cause.
+        let names: Vec<&str> = settings.options.iter().map(|(n, _)| n.as_str()).collect();
+        let name = if names.is_empty() {
+            "(options)".to_string()
+        } else {
+            names.join(", ")
+        };
         return Err(invalid_setting(
-            "(options)",
-            "pounce rejected the option set at solve time (Invalid_Option)",
+            &name,
+            "pounce rejected the option set at solve time (Invalid_Option; its reason is printed on stderr)",
         ));
     }
     let mut raw = RawResult {
@@ -212,6 +223,46 @@ fn solve_with_pounce(
         raw.z_u = f.z_u;
     }
     Ok(finish("pounce", &data, ev, raw))
+}
+
+/// The refusals pounce makes only when the solve starts (after every option was accepted
+/// one by one), checked up front so that the error names the option and carries pounce's
+/// reason: a `linear_solver` it does not implement, an option or option value naming a
+/// feature it does not implement, an options file or a convex-engine knob this entry
+/// point cannot honour.
+fn solve_time_refusal(app: &IpoptApplication, settings: &NlpSettings) -> Option<NlpError> {
+    if let Some(v) = app.unimplemented_linear_solver() {
+        return Some(invalid_setting(
+            "linear_solver",
+            IpoptApplication::unimplemented_linear_solver_message(&v),
+        ));
+    }
+    let msg = app
+        .unimplemented_option_refusal()
+        .or_else(|| app.unimplemented_option_value_refusal())
+        .or_else(|| app.unhonored_option_file_name())
+        .or_else(|| app.unhonored_convex_option())?;
+    Some(invalid_setting(&refused_name(&msg, settings), msg))
+}
+
+/// The option of `settings` that pounce's refusal `msg` names (as `` `name` `` or
+/// `` `name=value` ``), or every option set when it names none of them.
+fn refused_name(msg: &str, settings: &NlpSettings) -> String {
+    let lower = msg.to_ascii_lowercase();
+    let named = settings.options.iter().find(|(n, _)| {
+        let n = n.to_ascii_lowercase();
+        lower.contains(&format!("`{n}`")) || lower.contains(&format!("`{n}="))
+    });
+    match named {
+        Some((n, _)) => n.clone(),
+        None if settings.options.is_empty() => "(options)".into(),
+        None => settings
+            .options
+            .iter()
+            .map(|(n, _)| n.as_str())
+            .collect::<Vec<_>>()
+            .join(", "),
+    }
 }
 
 fn empty_data() -> ProblemData {

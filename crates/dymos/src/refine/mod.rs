@@ -122,7 +122,7 @@ impl From<&dymos_model::DriverResult> for SolveInfo {
         SolveInfo {
             success: r.solution.status.is_success(),
             iterations: r.solution.iterations,
-            status: format!("{:?}", r.solution.status),
+            status: r.solution.status.to_string(),
         }
     }
 }

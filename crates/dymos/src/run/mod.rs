@@ -1,0 +1,172 @@
+//! The front door of a solve: [`run_problem`] does what Dymos' `dymos.run_problem` does
+//! (restart from a recorded solution, solve, optional grid refinement, simulation) and
+//! returns one [`RunResult`].
+//!
+//! Recording and plotting stay outside this crate: a recorder or a live iteration table
+//! plugs in through the observers of [`RunSettings`] ([`IterationCallback`],
+//! [`IterateCallback`], [`SetupCallback`]), and a restart takes the recorded timeseries as
+//! data ([`RestartGuess`]); `dymos-recorder` reads and writes the file.
+//!
+//! # Example
+//!
+//! The double integrator (`x'' = u`, `|u| <= 1`, from rest to rest in 1 s, maximize the
+//! distance): bang-bang with the switch at `t = 0.5`, so `x_f = 1/4`.
+//!
+//! ```
+//! use dymos::grid::{GridSpec, Transcription};
+//! use dymos::{ControlOptions, Loc, Ode, OptimalControlProblem, Phase, RunSettings,
+//!     StateOptions, TimeOptions, Trajectory};
+//! use dymos_model::{AdSetup, AdVals, AdValsMut, DerivMode, Scalar};
+//!
+//! /// The rates come from the phase's variables; the ODE only reports `u**2`.
+//! struct Accel;
+//! impl Ode for Accel {
+//!     fn setup(&self, s: &mut AdSetup) {
+//!         s.add_input("u", 1);
+//!         s.add_output("u_sq", 1);
+//!         s.depends("u_sq", &["u"]);
+//!     }
+//!     fn compute<D: Scalar>(&self, i: &AdVals<D>, o: &mut AdValsMut<D>) {
+//!         let u = i.scalar("u");
+//!         o.set("u_sq", u * u);
+//!     }
+//! }
+//!
+//! let mut p = Phase::new("phase0", Accel, GridSpec::new(Transcription::Radau, 20, 3));
+//! p.set_time_options(TimeOptions {
+//!     fix_initial: true,
+//!     fix_duration: true,
+//!     duration: 1.0,
+//!     ..Default::default()
+//! });
+//! p.add_state("x", StateOptions::new("v").fix_initial(true));
+//! p.add_state("v", StateOptions::new("u").fix_initial(true).fix_final(true));
+//! p.add_control("u", ControlOptions::new().bounds(-1.0, 1.0).continuity(false, false));
+//! p.add_objective("x", Loc::Final, -1.0); // a negative scaler maximizes
+//! let mut traj = Trajectory::new();
+//! traj.add_phase(p);
+//! let mut oc = OptimalControlProblem::new(traj, DerivMode::Auto)?;
+//! oc.set_time("phase0", 0.0, 1.0)?;
+//! oc.set_linear_guess("phase0", "u", &[1.0], &[-1.0])?;
+//!
+//! let r = dymos::run_problem(&mut oc, &RunSettings::new())?;
+//! assert!(r.is_success(), "{}", r.status);
+//! // The maximum itself, not the negated value the solver minimized.
+//! assert!((r.objective - 0.25).abs() < 1e-6, "{}", r.objective);
+//! let x = r.column("phase0.x").unwrap();
+//! assert!((x[x.len() - 1] - 0.25).abs() < 1e-6);
+//! # Ok::<(), dymos::DymosError>(())
+//! ```
+
+mod active;
+mod drive;
+mod observe;
+mod restart;
+mod result;
+mod settings;
+
+pub use active::{ActiveConstraint, ActiveKind, Side, active_constraints};
+pub use observe::{IterateCallback, IterationCallback, SetupCallback, SetupInfo};
+pub use restart::{RestartGuess, apply_restart, warm_start_settings};
+pub use result::{RunResult, Timings};
+pub use settings::{RunSettings, collocation_settings};
+
+use crate::error::DymosError;
+use crate::problem::OptimalControlProblem;
+use dymos_model::Problem;
+use std::time::Instant;
+
+/// Solve `oc` as Dymos' `run_problem` does: start from `settings.restart` when given,
+/// solve (with the collocation defaults of [`collocation_settings`] unless turned off),
+/// refine the grid when `settings.refine` asks for it (`oc` then ends on the kept pass's
+/// grid), simulate when `settings.simulate` asks for it, and collect the timeseries (with
+/// units, limits and costate estimates), the active constraints and the timings.
+///
+/// A solve that ends without converging is not an error: its [`RunResult::status`] says
+/// how it ended. Errors are an unknown backend, a refused solver option (named, with the
+/// backend's reason), a restart that does not fit the problem, or a failed model
+/// evaluation outside the solver.
+pub fn run_problem(
+    oc: &mut OptimalControlProblem,
+    settings: &RunSettings,
+) -> Result<RunResult, DymosError> {
+    run_problem_since(oc, settings, Instant::now())
+}
+
+/// [`run_problem`] whose setup time counts from `t_start` (when building the problem
+/// began), so that [`Timings::setup`] includes the transcription and the coloring.
+pub fn run_problem_since(
+    oc: &mut OptimalControlProblem,
+    settings: &RunSettings,
+    t_start: Instant,
+) -> Result<RunResult, DymosError> {
+    let solver = dymos_nlp::solver_by_name(&settings.solver)?;
+    if let Some(guess) = &settings.restart {
+        apply_restart(oc, guess)?;
+    }
+    let mut nlp = match &settings.restart {
+        Some(_) => warm_start_settings(solver.name(), &settings.nlp),
+        None => settings.nlp.clone(),
+    };
+    if settings.collocation_defaults {
+        nlp = collocation_settings(solver.name(), &nlp);
+    }
+    if settings.setup_only {
+        return drive::drive(oc.problem_mut(), &*solver, &nlp, settings, t_start);
+    }
+    let mut r = match &settings.refine {
+        None => drive::drive(oc.problem_mut(), &*solver, &nlp, settings, t_start)?,
+        Some(ro) => drive::refine_oc(oc, &*solver, &nlp, settings, ro, t_start)?,
+    };
+    r.timeseries = oc.timeseries_table()?;
+    r.timeseries_units = oc
+        .timeseries_table_units()?
+        .into_iter()
+        .map(|(_, u)| u)
+        .collect();
+    r.timeseries_limits = oc.timeseries_limits()?;
+    r.phases = oc.phase_summaries();
+    // Costate estimates from the defect multipliers (objective units per state units),
+    // when the solver returned multipliers.
+    if let Ok(costates) = oc.costate_table() {
+        r.timeseries_units.extend(costates.iter().map(|_| None));
+        r.timeseries_limits
+            .extend(costates.iter().map(|(column, _)| crate::ColumnLimits {
+                column: column.clone(),
+                limits: Vec::new(),
+            }));
+        r.timeseries.extend(costates);
+    }
+    if let Some(opts) = &settings.simulate {
+        r.simulation = Some(oc.simulate(opts)?);
+    }
+    Ok(r)
+}
+
+/// Solve a set-up model problem that is not an optimal-control problem (an MDO problem of
+/// `dymos-model`), with the backend, settings and observers of `settings`; its timeseries
+/// stay empty. The setup time counts from `t_start`. A restart, a refinement or a
+/// simulation is an error here (they need phases), and the collocation defaults are not
+/// applied.
+pub fn run_model(
+    problem: &mut Problem,
+    settings: &RunSettings,
+    t_start: Instant,
+) -> Result<RunResult, DymosError> {
+    let refused = [
+        (settings.restart.is_some(), "restart"),
+        (settings.refine.is_some(), "refine"),
+        (settings.simulate.is_some(), "simulate"),
+    ];
+    if let Some((_, what)) = refused.iter().find(|(on, _)| *on) {
+        return Err(DymosError::Phase {
+            phase: "(none)".into(),
+            variable: (*what).into(),
+            reason: format!(
+                "a {what} applies to optimal-control problems only (this problem has no phases); drop it"
+            ),
+        });
+    }
+    let solver = dymos_nlp::solver_by_name(&settings.solver)?;
+    drive::drive(problem, &*solver, &settings.nlp, settings, t_start)
+}

@@ -1,0 +1,174 @@
+//! What a run does: the backend and its settings, and the optional steps around the solve
+//! (restart, grid refinement, simulation), with the observers that watch it.
+
+use super::observe::{IterateCallback, IterationCallback, SetupCallback};
+use super::restart::RestartGuess;
+use crate::refine::RefineOptions;
+use crate::simulate::SimulateOptions;
+use dymos_nlp::{NlpSettings, OptionValue};
+
+/// How [`run_problem`](super::run_problem) runs a problem: Dymos' `run_problem` arguments
+/// (`refine_iteration_limit`, `simulate`, `restart`) plus the solver's settings.
+///
+/// The default solves once with the default backend, its default settings plus the
+/// collocation defaults of [`collocation_settings`] (the same settings the `dymos` command
+/// uses), and neither refines nor simulates.
+///
+/// ```
+/// use dymos::run::RunSettings;
+/// let s = RunSettings::new().solver("pounce").simulate(true);
+/// assert_eq!(s.solver, "pounce");
+/// assert!(s.simulate.is_some() && s.refine.is_none());
+/// ```
+#[derive(Debug, Clone)]
+pub struct RunSettings {
+    /// Backend name (`"default"`, `"pounce"`, `"ripopt"`, `"ipopt"`; see
+    /// [`dymos_nlp::solver_by_name`]).
+    pub solver: String,
+    /// Solver settings (tolerance, iteration limit, print level, Hessian mode, backend
+    /// options). Backend options given here win over the collocation defaults.
+    pub nlp: NlpSettings,
+    /// Add the collocation defaults of [`collocation_settings`] to [`nlp`](Self::nlp)
+    /// (default `true`; `false` hands the backend exactly `nlp`).
+    pub collocation_defaults: bool,
+    /// Refine the grid of an optimal-control problem (see [`crate::refine`]): solve,
+    /// estimate the segment errors, re-transcribe and re-solve until the tolerance is met
+    /// or a limit is hit (Dymos' `refine_iteration_limit`).
+    pub refine: Option<RefineOptions>,
+    /// After the solve, simulate the trajectory explicitly with these options (Dymos'
+    /// `simulate=True`).
+    pub simulate: Option<SimulateOptions>,
+    /// Start from this recorded solution, interpolated onto the current grid, instead of
+    /// the problem's own guess (Dymos' `restart`), with the warm-start options of
+    /// [`warm_start_settings`](super::warm_start_settings).
+    pub restart: Option<RestartGuess>,
+    /// Set up the problem (sparsity and coloring) but do not solve it: the result then has
+    /// status `user_stop`, no iterations, and the total-Jacobian coloring in
+    /// [`RunResult::coloring`](super::RunResult::coloring).
+    pub setup_only: bool,
+    /// Called after every solver iteration, while the solve runs.
+    pub on_iteration: Option<IterationCallback>,
+    /// Called after every solver iteration with the current iterate too (a recorder).
+    pub on_iterate: Option<IterateCallback>,
+    /// Called once setup is done, before the solve.
+    pub on_setup: Option<SetupCallback>,
+}
+
+impl Default for RunSettings {
+    fn default() -> Self {
+        RunSettings {
+            solver: "default".into(),
+            nlp: NlpSettings::default(),
+            collocation_defaults: true,
+            refine: None,
+            simulate: None,
+            restart: None,
+            setup_only: false,
+            on_iteration: None,
+            on_iterate: None,
+            on_setup: None,
+        }
+    }
+}
+
+impl RunSettings {
+    /// The defaults (see [`RunSettings`]).
+    pub fn new() -> Self {
+        Self::default()
+    }
+    /// Use this backend.
+    pub fn solver(mut self, name: &str) -> Self {
+        self.solver = name.into();
+        self
+    }
+    /// Use these solver settings.
+    pub fn nlp(mut self, nlp: NlpSettings) -> Self {
+        self.nlp = nlp;
+        self
+    }
+    /// Whether to add the collocation defaults (see [`collocation_settings`]).
+    pub fn collocation_defaults(mut self, on: bool) -> Self {
+        self.collocation_defaults = on;
+        self
+    }
+    /// Refine the grid with these options.
+    pub fn refine(mut self, opts: RefineOptions) -> Self {
+        self.refine = Some(opts);
+        self
+    }
+    /// Simulate after the solve (`true`: with the default [`SimulateOptions`]).
+    pub fn simulate(mut self, on: bool) -> Self {
+        self.simulate = on.then(SimulateOptions::default);
+        self
+    }
+    /// Simulate after the solve with these options.
+    pub fn simulate_with(mut self, opts: SimulateOptions) -> Self {
+        self.simulate = Some(opts);
+        self
+    }
+    /// Start from this recorded solution.
+    pub fn restart(mut self, guess: RestartGuess) -> Self {
+        self.restart = Some(guess);
+        self
+    }
+    /// Set up only, without solving.
+    pub fn setup_only(mut self, on: bool) -> Self {
+        self.setup_only = on;
+        self
+    }
+    /// Call `cb` after every solver iteration.
+    pub fn on_iteration(mut self, cb: IterationCallback) -> Self {
+        self.on_iteration = Some(cb);
+        self
+    }
+    /// Call `cb` after every solver iteration, with the iterate.
+    pub fn on_iterate(mut self, cb: IterateCallback) -> Self {
+        self.on_iterate = Some(cb);
+        self
+    }
+    /// Call `cb` once setup is done.
+    pub fn on_setup(mut self, cb: SetupCallback) -> Self {
+        self.on_setup = Some(cb);
+        self
+    }
+}
+
+/// The interior-point options that suit collocation problems, added to `settings` unless
+/// the caller chose them: the adaptive barrier update (`mu_strategy = adaptive`) and no
+/// iterative refinement in the KKT solves (`feral_refine = no`). Measured over the
+/// built-in optimal-control problems (BENCHMARKS.md): the same optima with fewer
+/// iterations on 9 of 10 (the length-constrained brachistochrone 18 -> 10, Gauss-Lobatto
+/// 50x3 15 -> 11, min-time-climb GL 15x3 28 -> 21), more on one (min-time-climb Radau
+/// 50x3, 23 -> 30). Only for the pounce backend (`backend` is the resolved backend's
+/// name, e.g. [`NlpSolver::name`](dymos_nlp::NlpSolver::name)), whose option names these
+/// are; other backends get `settings` unchanged.
+///
+/// [`run_problem`](super::run_problem) and
+/// [`OptimalControlProblem::run_driver`](crate::OptimalControlProblem::run_driver) apply
+/// them, so the library and the `dymos` command solve with the same settings.
+///
+/// ```
+/// use dymos_nlp::{NlpSettings, OptionValue};
+/// let s = dymos::run::collocation_settings("pounce", &NlpSettings::default());
+/// assert!(s.options.contains(&("mu_strategy".into(), OptionValue::Str("adaptive".into()))));
+/// // A choice of the caller's is kept.
+/// let mine = NlpSettings {
+///     options: vec![("mu_strategy".into(), OptionValue::Str("monotone".into()))],
+///     ..NlpSettings::default()
+/// };
+/// let s = dymos::run::collocation_settings("pounce", &mine);
+/// assert_eq!(s.options.iter().filter(|(n, _)| n == "mu_strategy").count(), 1);
+/// assert_eq!(dymos::run::collocation_settings("ripopt", &mine), mine);
+/// ```
+pub fn collocation_settings(backend: &str, settings: &NlpSettings) -> NlpSettings {
+    let mut o = settings.clone();
+    if backend != "pounce" {
+        return o;
+    }
+    for (k, v) in [("mu_strategy", "adaptive"), ("feral_refine", "no")] {
+        if !o.options.iter().any(|(n, _)| n == k) {
+            o.options.push((k.into(), OptionValue::Str(v.into())));
+        }
+    }
+    o
+}
