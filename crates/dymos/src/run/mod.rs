@@ -19,6 +19,7 @@
 //! use dymos_model::{AdSetup, AdVals, AdValsMut, DerivMode, Scalar};
 //!
 //! /// The rates come from the phase's variables; the ODE only reports `u**2`.
+//! #[derive(Clone)]
 //! struct Accel;
 //! impl Ode for Accel {
 //!     fn setup(&self, s: &mut AdSetup) {
