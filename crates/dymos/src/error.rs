@@ -146,4 +146,7 @@ pub enum DymosError {
         "the trajectory has no phases: add one with Trajectory::add_phase before building the problem"
     )]
     NoPhases,
+    /// The solver backend is unknown, or refused a setting (named, with its reason).
+    #[error(transparent)]
+    Solver(#[from] dymos_nlp::NlpError),
 }

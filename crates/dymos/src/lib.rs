@@ -130,6 +130,7 @@ mod phase;
 pub mod prelude;
 mod problem;
 pub mod refine;
+pub mod run;
 pub mod simulate;
 mod trajectory;
 mod transcription;
@@ -147,6 +148,7 @@ pub use phase::{
     PhaseLayout, PolynomialControlOptions, StateOptions, TimeOptions,
 };
 pub use problem::OptimalControlProblem;
+pub use run::{RunResult, RunSettings, run_problem};
 pub use simulate::{PhaseSimulation, SimMethod, SimStatus, SimulateOptions, Simulation};
 pub use trajectory::{AnyPhase, LinkageConstraint, Trajectory, TranscribedPhase};
 
