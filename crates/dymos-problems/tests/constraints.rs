@@ -65,11 +65,7 @@ impl Ode for VectorDoubleIntegrator {
 
 fn speed_limited(t: Transcription) -> Phase<VectorDoubleIntegrator> {
     let mut ph = Phase::new("phase0", VectorDoubleIntegrator, GridSpec::new(t, 8, 3));
-    ph.set_time_options(TimeOptions {
-        fix_duration: true,
-        duration: 2.0,
-        ..Default::default()
-    });
+    ph.set_time_options(TimeOptions::new().fix_duration(true).duration(2.0));
     ph.add_state("s", StateOptions::new("sdot").size(2).fix_initial(true));
     ph.add_control(
         "u",
@@ -168,11 +164,7 @@ fn objective_on_an_entry_of_a_vector_state() {
     // that ends horizontally, x_f = g T^2 / pi, a drop of 2 g T^2 / pi^2.
     for t in BOTH {
         let mut ph = Phase::new("phase0", BrachistochroneYx, GridSpec::new(t, 20, 3));
-        ph.set_time_options(TimeOptions {
-            fix_duration: true,
-            duration: 2.0,
-            ..Default::default()
-        });
+        ph.set_time_options(TimeOptions::new().fix_duration(true).duration(2.0));
         ph.add_state(
             "pos",
             StateOptions::new("pos_dot")
@@ -224,11 +216,7 @@ fn objective_on_an_entry_of_a_vector_state() {
 
 fn free_height(t: Transcription) -> Phase<BrachistochroneVectorOde> {
     let mut ph = Phase::new("phase0", BrachistochroneVectorOde, GridSpec::new(t, 20, 3));
-    ph.set_time_options(TimeOptions {
-        duration: 2.0,
-        duration_bounds: (0.5, 10.0),
-        ..Default::default()
-    });
+    ph.set_time_options(TimeOptions::new().duration(2.0).duration_bounds(0.5, 10.0));
     ph.add_state(
         "pos",
         StateOptions::new("pos_dot")
@@ -291,11 +279,7 @@ fn boundary_constraint_on_one_entry_of_a_vector_state() {
 /// The brachistochrone with the final x free (for a boundary constraint on it).
 fn brachistochrone_free_x(grid: GridSpec) -> Phase<BrachistochroneOde> {
     let mut p = Phase::new("phase0", BrachistochroneOde, grid);
-    p.set_time_options(TimeOptions {
-        duration_bounds: (0.5, 10.0),
-        duration: 2.0,
-        ..Default::default()
-    });
+    p.set_time_options(TimeOptions::new().duration_bounds(0.5, 10.0).duration(2.0));
     p.add_state("x", StateOptions::new("xdot").units("m").fix_initial(true));
     p.add_state(
         "y",
@@ -496,13 +480,13 @@ fn linkage_scaling_and_errors() {
         a.add_path_constraint("s", Bound::upper(0.5).indices(&[1]));
         let grid = GridSpec::new(Transcription::Radau, 8, 3);
         let mut b2 = Phase::new("phase1", VectorDoubleIntegrator, grid);
-        b2.set_time_options(TimeOptions {
-            fix_initial: false,
-            initial: 2.0,
-            fix_duration: true,
-            duration: 2.0,
-            ..Default::default()
-        });
+        b2.set_time_options(
+            TimeOptions::new()
+                .fix_initial(false)
+                .initial(2.0)
+                .fix_duration(true)
+                .duration(2.0),
+        );
         b2.add_state("s", StateOptions::new("sdot").size(2));
         b2.add_control(
             "u",

@@ -92,11 +92,7 @@ fn double_integrator_problem(ph: Phase<ScaledDoubleIntegrator>) -> OptimalContro
 }
 
 fn free_time() -> TimeOptions {
-    TimeOptions {
-        duration: 1.5,
-        duration_bounds: (0.1, 10.0),
-        ..Default::default()
-    }
+    TimeOptions::new().duration(1.5).duration_bounds(0.1, 10.0)
 }
 
 #[test]
@@ -137,11 +133,7 @@ fn parameter_in_a_boundary_constraint() {
 fn parameter_as_the_objective() {
     // The least authority that moves the mass by 1 in T = 2 from rest to rest: 4 d / T^2 = 1.
     for t in BOTH {
-        let time = TimeOptions {
-            fix_duration: true,
-            duration: 2.0,
-            ..Default::default()
-        };
+        let time = TimeOptions::new().fix_duration(true).duration(2.0);
         // `optimize(lower, upper)` still works (here only a lower bound).
         let a = ParameterOptions::new(&[3.0]).optimize(0.0, f64::INFINITY);
         let mut ph = double_integrator(t, time, a);
@@ -231,11 +223,7 @@ fn optimized_parameter_with_refs_and_no_bounds() {
         ),
     ] {
         let mut ph = Phase::new("phase0", ReadsX, GridSpec::new(Transcription::Radau, 3, 3));
-        ph.set_time_options(TimeOptions {
-            fix_duration: true,
-            duration: 2.0,
-            ..Default::default()
-        });
+        ph.set_time_options(TimeOptions::new().fix_duration(true).duration(2.0));
         ph.add_state("x", StateOptions::new("p").units("m").fix_initial(true));
         ph.add_boundary_constraint("x", Loc::Final, Bound::equals(5.0), None);
         ph.add_parameter("p", opts.units("m/s"));
@@ -280,11 +268,7 @@ fn parameter_linked_to_a_state_of_another_phase() {
     // phase1: y' = q over 1 s from 0 to y_f = 3, so q = 3; linked to x_f of phase0, where
     // x' = u over 1 s from 0 at least energy: u = 3 throughout, J = 9.
     for t in BOTH {
-        let fixed = || TimeOptions {
-            fix_duration: true,
-            duration: 1.0,
-            ..Default::default()
-        };
+        let fixed = || TimeOptions::new().fix_duration(true).duration(1.0);
         let mut p0 = Phase::new("phase0", Energy, GridSpec::new(t, 4, 3));
         p0.set_time_options(fixed());
         p0.add_state("x", StateOptions::new("xdot").fix_initial(true));

@@ -25,12 +25,12 @@ fn solve(p: &mut OptimalControlProblem) {
 /// polynomial control of this order.
 fn brachistochrone(t: Transcription, order: usize) -> OptimalControlProblem {
     let mut p = Phase::new("phase0", BrachistochroneOde, GridSpec::new(t, 10, 3));
-    p.set_time_options(TimeOptions {
-        fix_initial: true,
-        duration_bounds: (0.5, 10.0),
-        duration: 2.0,
-        ..Default::default()
-    });
+    p.set_time_options(
+        TimeOptions::new()
+            .fix_initial(true)
+            .duration_bounds(0.5, 10.0)
+            .duration(2.0),
+    );
     let st = |rate: &str, u: &str| StateOptions::new(rate).units(u).fix_initial(true);
     p.add_state("x", st("xdot", "m").fix_final(true));
     p.add_state("y", st("ydot", "m").fix_final(true));
@@ -135,13 +135,13 @@ impl Ode for DoubleIntegrator {
 
 fn double_integrator(t: Transcription, u: PolynomialControlOptions) -> Phase<DoubleIntegrator> {
     let mut p = Phase::new("p", DoubleIntegrator, GridSpec::new(t, 4, 3));
-    p.set_time_options(TimeOptions {
-        fix_initial: true,
-        fix_duration: true,
-        duration: 1.0,
-        units: None,
-        ..Default::default()
-    });
+    p.set_time_options(
+        TimeOptions::new()
+            .fix_initial(true)
+            .fix_duration(true)
+            .duration(1.0)
+            .unitless(),
+    );
     p.add_state("x", StateOptions::new("xdot").fix_initial(true));
     p.add_state("v", StateOptions::new("u").fix_initial(true));
     p.add_state("J", StateOptions::new("jdot").fix_initial(true));
@@ -192,13 +192,13 @@ fn path_constraint_on_a_polynomial_control_rate_binds() {
     // the fastest is T = 12^(1/3), where the constraint holds with equality everywhere.
     for t in BOTH {
         let mut p = double_integrator(t, PolynomialControlOptions::new(1));
-        p.set_time_options(TimeOptions {
-            fix_initial: true,
-            duration: 3.0,
-            duration_bounds: (0.5, 10.0),
-            units: None,
-            ..Default::default()
-        });
+        p.set_time_options(
+            TimeOptions::new()
+                .fix_initial(true)
+                .duration(3.0)
+                .duration_bounds(0.5, 10.0)
+                .unitless(),
+        );
         p.add_boundary_constraint("x", Loc::Final, Bound::equals(1.0), None);
         p.add_boundary_constraint("v", Loc::Final, Bound::equals(0.0), None);
         p.add_path_constraint("u_rate", Bound::lower(-1.0));

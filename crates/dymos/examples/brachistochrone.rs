@@ -29,10 +29,7 @@ impl Ode for Brachistochrone {
 /// Pose, solve and print the brachistochrone on Dymos' Radau grid of 10 segments of order 3.
 pub fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut phase = Phase::new("phase0", Brachistochrone, GridSpec::radau(10, 3));
-    phase.set_time_options(TimeOptions {
-        duration_bounds: (0.5, 10.0),
-        ..Default::default()
-    });
+    phase.set_time_options(TimeOptions::new().duration_bounds(0.5, 10.0));
     let fixed = |rate: &str, units: &str| StateOptions::new(rate).units(units).fix_initial(true);
     phase.add_state("x", fixed("xdot", "m").fix_final(true));
     phase.add_state("y", fixed("ydot", "m").fix_final(true));

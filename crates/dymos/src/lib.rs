@@ -71,7 +71,7 @@
 //! }
 //!
 //! let mut phase = Phase::new("phase0", DoubleIntegrator, GridSpec::radau(4, 3));
-//! phase.set_time_options(TimeOptions { fix_duration: true, ..Default::default() });
+//! phase.set_time_options(TimeOptions::new().fix_duration(true));
 //! phase.add_state("x", StateOptions::new("v").units("m").fix_initial(true));
 //! phase.add_state("v", StateOptions::new("u").units("m/s").fix_initial(true).fix_final(true));
 //! phase.add_control("u", ControlOptions::new().units("m/s**2").bounds(-1.0, 1.0).continuity(false, false));

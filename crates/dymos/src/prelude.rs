@@ -10,16 +10,18 @@
 //! |---|---|
 //! | the ODE | [`Ode`], [`OdeModel`], [`AdSetup`], [`AdVals`], [`AdValsMut`], [`Scalar`] |
 //! | the grid | [`GridSpec`], [`Transcription`] |
-//! | a phase | [`Phase`], [`StateOptions`], [`ControlOptions`], [`PolynomialControlOptions`], [`ParameterOptions`], [`TimeOptions`], [`Bound`], [`Loc`], [`Interp`] (guesses) |
+//! | a phase | [`Phase`], [`StateOptions`], [`ElementBounds`], [`ControlOptions`], [`PolynomialControlOptions`], [`ParameterOptions`], [`TimeOptions`], [`Bound`], [`Loc`], [`ObjectiveOptions`], [`Interp`] (guesses) |
 //! | a trajectory | [`Trajectory`], [`PhaseHandle`], [`LinkageConstraint`] |
 //! | the problem | [`OptimalControlProblem`], [`ProblemBuilder`], [`DerivMode`], [`DymosError`], [`SimulateOptions`] |
+//! | the run call | [`run_problem`], [`RunSettings`], [`RunResult`] |
 //! | the solver | [`default_solver`], [`solver_by_name`], [`NlpSettings`], [`HessianMode`], [`Status`] |
 
 pub use crate::grid::{GridSpec, Transcription};
 pub use crate::{
-    Bound, ControlOptions, DymosError, Interp, LinkageConstraint, Loc, Ode, OdeModel,
-    OptimalControlProblem, ParameterOptions, Phase, PhaseHandle, PolynomialControlOptions,
-    ProblemBuilder, SimulateOptions, StateOptions, TimeOptions, Trajectory,
+    Bound, ControlOptions, DymosError, ElementBounds, Interp, LinkageConstraint, Loc,
+    ObjectiveOptions, Ode, OdeModel, OptimalControlProblem, ParameterOptions, Phase, PhaseHandle,
+    PolynomialControlOptions, ProblemBuilder, RunResult, RunSettings, SimulateOptions,
+    StateOptions, TimeOptions, Trajectory, run_problem,
 };
 pub use dymos_model::{AdSetup, AdVals, AdValsMut, DerivMode, Scalar};
 pub use dymos_nlp::{HessianMode, NlpSettings, Status, default_solver, solver_by_name};

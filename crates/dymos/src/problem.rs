@@ -35,7 +35,7 @@ use dymos_nlp::{NlpSettings, NlpSolver};
 ///     }
 /// }
 /// let mut phase = Phase::new("go", DoubleIntegrator, GridSpec::radau(4, 3));
-/// phase.set_time_options(TimeOptions { duration_bounds: (0.5, 5.0), ..Default::default() });
+/// phase.set_time_options(TimeOptions::new().duration_bounds(0.5, 5.0));
 /// let rest = |rate: &str, units: &str| StateOptions::new(rate).units(units).fix_initial(true).fix_final(true);
 /// phase.add_state("x", rest("v", "m"));
 /// phase.add_state("v", rest("u", "m/s"));

@@ -172,7 +172,7 @@ pub(crate) struct TrajParameter {
 /// // `first`: the start is fixed (at rest at 0); otherwise the end is (at rest).
 /// let phase = |name: &str, first: bool| {
 ///     let mut p = Phase::new(name, DoubleIntegrator, GridSpec::radau(2, 3));
-///     p.set_time_options(TimeOptions { fix_duration: true, ..Default::default() });
+///     p.set_time_options(TimeOptions::new().fix_duration(true));
 ///     p.add_state("x", StateOptions::new("v").fix_initial(first));
 ///     p.add_state("v", StateOptions::new("u").fix_initial(first).fix_final(!first));
 ///     p.add_control("u", ControlOptions::new().bounds(-1.0, 1.0));

@@ -78,3 +78,52 @@ fn a_bad_timeseries_connection_of_time_names_time_not_the_internal_path() {
     }
     assert!(!msg.contains("'climb.t'"), "{msg}");
 }
+
+#[test]
+fn a_target_that_is_no_ode_input_is_refused_by_name() {
+    // A misspelt target used to feed nothing: the ODE input kept its default and the
+    // problem solved into an answer for another ODE.
+    let cases: Vec<(Phase<Rhs>, &str, &str)> = vec![
+        (
+            phase(
+                GridSpec::radau(4, 3),
+                ControlOptions::new().targets(&["uu"]),
+            ),
+            "'u'",
+            "targets",
+        ),
+        (
+            phase(
+                GridSpec::radau(4, 3),
+                ControlOptions::new().rate_targets(&["u_dot"]),
+            ),
+            "'u'",
+            "rate_targets",
+        ),
+        (
+            {
+                let mut ph = phase(GridSpec::radau(4, 3), ControlOptions::new());
+                ph.add_parameter("k", ParameterOptions::new(&[1.0]).targets(&["kk"]));
+                ph
+            },
+            "'k'",
+            "targets",
+        ),
+    ];
+    for (ph, var, option) in cases {
+        let mut traj = Trajectory::new();
+        traj.add_phase(ph);
+        let msg = OptimalControlProblem::new(traj, DerivMode::Auto)
+            .err()
+            .expect("an unknown target is refused")
+            .to_string();
+        assert!(
+            msg.contains("climb")
+                && msg.contains(var)
+                && msg.contains(&format!("option '{option}'"))
+                && msg.contains("not an input of the ODE")
+                && msg.contains("u"),
+            "{msg}"
+        );
+    }
+}

@@ -372,6 +372,42 @@ impl<O: OdeSystem> Phase<O> {
                 return Err(err(n, "has size 0; give a size of at least 1".into()));
             }
         }
+        // Explicit targets must name ODE inputs (Dymos refuses an unknown target too): a
+        // misspelt target would otherwise feed nothing and leave the input at its default.
+        let inputs: Vec<&str> = sig.inputs.iter().map(|v| v.name.as_str()).collect();
+        let lists = self
+            .states
+            .iter()
+            .map(|(n, o)| (n, "targets", &o.targets))
+            .chain(self.controls.iter().flat_map(|(n, o)| {
+                [
+                    (n, "targets", &o.targets),
+                    (n, "rate_targets", &o.rate_targets),
+                ]
+            }))
+            .chain(self.params.iter().map(|(n, o)| (n, "targets", &o.targets)))
+            .chain(self.polynomial_controls.iter().flat_map(|(n, o)| {
+                [
+                    (n, "targets", &o.targets),
+                    (n, "rate_targets", &o.rate_targets),
+                    (n, "rate2_targets", &o.rate2_targets),
+                ]
+            }));
+        for (n, option, list) in lists {
+            if let Some(t) = list
+                .iter()
+                .flatten()
+                .find(|t| !inputs.contains(&t.as_str()))
+            {
+                return Err(err(
+                    n,
+                    format!(
+                        "option '{option}' names '{t}', which is not an input of the ODE (its inputs: {}); fix the name or drop it from {option}",
+                        inputs.join(", ")
+                    ),
+                ));
+            }
+        }
         for v in &sig.inputs {
             let (inp, size) = (&v.name, &v.size);
             let fed =

@@ -34,12 +34,7 @@
 //! }
 //!
 //! let mut p = Phase::new("phase0", Accel, GridSpec::new(Transcription::Radau, 20, 3));
-//! p.set_time_options(TimeOptions {
-//!     fix_initial: true,
-//!     fix_duration: true,
-//!     duration: 1.0,
-//!     ..Default::default()
-//! });
+//! p.set_time_options(TimeOptions::new().fix_initial(true).fix_duration(true).duration(1.0));
 //! p.add_state("x", StateOptions::new("v").fix_initial(true));
 //! p.add_state("v", StateOptions::new("u").fix_initial(true).fix_final(true));
 //! p.add_control("u", ControlOptions::new().bounds(-1.0, 1.0).continuity(false, false));
