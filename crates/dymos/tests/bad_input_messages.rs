@@ -127,3 +127,45 @@ fn a_target_that_is_no_ode_input_is_refused_by_name() {
         );
     }
 }
+
+#[test]
+fn an_ode_input_with_two_sources_is_refused_naming_both() {
+    // The state x targets the ODE input u, which the control u also feeds by its name.
+    let mut ph = Phase::new("climb", Rhs, GridSpec::radau(4, 3));
+    ph.add_state(
+        "x",
+        StateOptions::new("xdot").fix_initial(true).targets(&["u"]),
+    );
+    ph.add_control("u", ControlOptions::new().bounds(-1.0, 1.0));
+    ph.add_objective("x", Loc::Final, -1.0);
+    let mut traj = Trajectory::new();
+    traj.add_phase(ph);
+    let msg = OptimalControlProblem::new(traj, DerivMode::Auto)
+        .err()
+        .expect("two sources for one input are refused")
+        .to_string();
+    assert!(
+        msg.contains("climb")
+            && msg.contains("'u'")
+            && msg.contains("x, u")
+            && msg.contains("targets"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn an_index_into_time_other_than_0_is_refused() {
+    // Time is a scalar; index 1 used to be ignored and constrain time itself.
+    let mut ph = phase(GridSpec::radau(4, 3), ControlOptions::new());
+    ph.add_boundary_constraint("time", Loc::Final, Bound::upper(5.0), Some(1));
+    let mut traj = Trajectory::new();
+    traj.add_phase(ph);
+    let msg = OptimalControlProblem::new(traj, DerivMode::Auto)
+        .err()
+        .expect("index 1 into time is refused")
+        .to_string();
+    assert!(
+        msg.contains("climb") && msg.contains("'time'") && msg.contains("index 1"),
+        "{msg}"
+    );
+}

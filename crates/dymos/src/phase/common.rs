@@ -293,7 +293,8 @@ impl<'a, O: OdeSystem> Build<'a, O> {
         };
         let ph = self.ph;
         if name == "time" {
-            return Ok(("t".into(), vec![node]));
+            // Time is a scalar: an index other than 0 is refused, not ignored.
+            return Ok(("t".into(), pick(1, node)?));
         }
         if let Some((s, o)) = ph.states.iter().find(|(s, _)| s == name) {
             return if design || !self.state_all {

@@ -445,7 +445,20 @@ impl<O: OdeSystem> Phase<O> {
                         .iter()
                         .filter(|(n, o)| feeds(n, &o.targets))
                         .map(|(n, o)| (n.as_str(), o.val.len())),
-                );
+                )
+                .collect::<Vec<_>>();
+            // One source per ODE input: with two, the transcription would connect the first
+            // and silently drop the other.
+            if sizes.len() > 1 {
+                let who: Vec<&str> = sizes.iter().map(|(n, _)| *n).collect();
+                return Err(err(
+                    inp,
+                    format!(
+                        "is an ODE input fed by more than one variable ({}), by their names or their 'targets' options; give it one source (set 'targets' so that only one of them names '{inp}')",
+                        who.join(", ")
+                    ),
+                ));
+            }
             for (n, sz) in sizes {
                 if sz != *size {
                     return Err(err(
