@@ -16,6 +16,10 @@
 //! | `min-time-climb` | t_f = 318-327 s (paper about 321 s) | paper III.A, known-answers.md |
 //! | `energy-climb` | t_f within 2% of 278.6 s | paper III.B (energy-state approximation) |
 //! | `hyper-sensitive` | J = 1.67309, u(0) = -0.62132, u(10) = 2.41421 (with `--refine`) | closed form (x'' = 2x) |
+//!
+//! Not a built-in, a field problem posed through the public API (issue 14):
+//! [`shuttle_reentry`], Betts' maximum cross-range reentry (theta_f = 34.1412 deg,
+//! t_f = 2008.59 s; with the heating limit 30.6255 deg, 2198.67 s).
 
 pub mod brachistochrone;
 pub mod brachistochrone_vector;
@@ -30,6 +34,7 @@ pub mod min_time_climb;
 pub mod paraboloid;
 mod run;
 pub mod sellar;
+pub mod shuttle_reentry;
 pub mod trapezoid;
 
 pub use dymos::run::{RestartGuess, apply_restart};
