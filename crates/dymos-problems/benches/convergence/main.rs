@@ -3,11 +3,18 @@
 //! Not a test: it measures whatever defaults [`dymos::run_problem`] has when it is run.
 //!
 //! Run with `cargo bench --workspace --bench convergence -- [--runs N] [--problem P]
-//! [--backend B] [--hessian exact|lbfgs] [--seed S] [--only K] [--print-level L]
-//! [--json FILE]` (`--problem`, `--backend` and `--hessian` take comma lists; the default is
-//! every problem, every compiled backend, both Hessians, N = 50, seed 14). System IPOPT is
+//! [--backend B] [--hessian exact|lbfgs] [--barrier default|monotone|adaptive]
+//! [--recovery off|default|LIST] [--seed S] [--only K] [--print-level L] [--json FILE]`
+//! (`--problem`, `--backend`, `--hessian` and `--barrier` take comma lists; the default is
+//! every problem, every compiled backend, both Hessians, the library's own barrier update
+//! (`default`), default recovery, N = 50, seed 14). `--barrier monotone|adaptive` sets the
+//! backend option `mu_strategy` as a user would, which the collocation defaults then keep,
+//! so the benchmark can compare the two barrier updates (and the retries' order follows:
+//! the barrier retry flips whichever the first attempt used). System IPOPT is
 //! compiled in with `--features dymos-problems/ipopt`. `--only K` solves draw K alone (with
-//! `--print-level 5`, to watch a failure); `--json FILE` writes every run.
+//! `--print-level 5`, to watch a failure); `--json FILE` writes every run, with its first
+//! attempt (status, objective, iterations) and the number of attempts, so one run with
+//! recovery also gives the figures without it.
 //!
 //! **Problems**, each posed with the public API exactly as its built-in poses it (the
 //! dymos-problems constructors, grids and options): the brachistochrone (Radau 10x3) with
@@ -47,8 +54,8 @@
 mod cases;
 
 use cases::{Case, Rng};
-use dymos::run::RunSettings;
-use dymos_nlp::HessianMode;
+use dymos::run::{Recovery, RunSettings};
+use dymos_nlp::{HessianMode, OptionValue};
 use dymos_problems::{RunOptions, by_name};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -64,6 +71,8 @@ struct Args {
     problems: Option<Vec<String>>,
     backends: Vec<String>,
     hessians: Vec<&'static str>,
+    barriers: Vec<&'static str>,
+    recovery: Recovery,
     seed: u64,
     only: Option<usize>,
     print_level: i32,
@@ -80,6 +89,8 @@ fn parse_args() -> Result<Args, String> {
             .map(|s| s.to_string())
             .collect(),
         hessians: vec!["exact", "lbfgs"],
+        barriers: vec!["default"],
+        recovery: Recovery::Default,
         seed: 14,
         only: None,
         print_level: 0,
@@ -108,6 +119,22 @@ fn parse_args() -> Result<Args, String> {
                     });
                 }
             }
+            "--barrier" => {
+                a.barriers = Vec::new();
+                for b in val.split(',') {
+                    a.barriers.push(match b.trim() {
+                        "default" => "default",
+                        "monotone" => "monotone",
+                        "adaptive" => "adaptive",
+                        other => {
+                            return Err(format!(
+                                "--barrier {other}: default, monotone or adaptive"
+                            ));
+                        }
+                    });
+                }
+            }
+            "--recovery" => a.recovery = val.parse().map_err(|e: String| num(&e))?,
             "--seed" => a.seed = val.parse().map_err(|_| num("not an integer"))?,
             "--only" => a.only = Some(val.parse().map_err(|_| num("not an index"))?),
             "--print-level" => a.print_level = val.parse().map_err(|_| num("not a level"))?,
@@ -127,6 +154,11 @@ struct Run {
     iterations: usize,
     seconds: f64,
     verdict: Verdict,
+    /// The first attempt's status, objective and iterations (the run without recovery).
+    first: (String, f64, usize),
+    /// How many attempts the run made, and their iterations in all.
+    attempts: usize,
+    total_iterations: usize,
 }
 
 #[derive(Clone, Copy, PartialEq)]
@@ -136,15 +168,30 @@ enum Verdict {
     Failed,
 }
 
+/// One configuration of the table: backend, Hessian and barrier update.
+struct Config<'a> {
+    backend: &'a str,
+    hessian: &'a str,
+    barrier: &'a str,
+}
+
 /// Solve `case` from the default guess (`rng` `None`) or a random one with the default
-/// settings but `backend` and `hessian`.
-fn solve(case: &Case, rng: Option<Rng>, backend: &str, hessian: &str, a: &Args, re: f64) -> Run {
+/// settings but the configuration's backend, Hessian and barrier update.
+fn solve(case: &Case, rng: Option<Rng>, c: &Config, a: &Args, re: f64) -> Run {
     let t0 = Instant::now();
-    let mut settings = RunSettings::new().solver(backend);
-    settings.nlp.hessian = match hessian {
+    let mut settings = RunSettings::new()
+        .solver(c.backend)
+        .recovery(a.recovery.clone());
+    settings.nlp.hessian = match c.hessian {
         "lbfgs" => HessianMode::LimitedMemory,
         _ => HessianMode::Exact,
     };
+    if c.barrier != "default" {
+        settings
+            .nlp
+            .options
+            .push(("mu_strategy".into(), OptionValue::Str(c.barrier.into())));
+    }
     settings.nlp.print_level = a.print_level;
     let mut rng = rng;
     let out = catch_unwind(AssertUnwindSafe(|| {
@@ -153,17 +200,33 @@ fn solve(case: &Case, rng: Option<Rng>, backend: &str, hessian: &str, a: &Args, 
         Ok::<_, String>((guess, r))
     }));
     let seconds = t0.elapsed().as_secs_f64();
+    let mut first = (String::new(), f64::NAN, 0);
+    let (mut attempts, mut total_iterations) = (1, 0);
     let (guess, status, objective, iterations, success) = match out {
-        Ok(Ok((g, r))) => (
-            g,
-            r.status.to_string(),
-            r.objective,
-            r.iterations,
-            r.status.is_success(),
-        ),
+        Ok(Ok((g, r))) => {
+            first = match r.attempts.first() {
+                Some(f) => (f.status.to_string(), f.objective, f.iterations),
+                None => (r.status.to_string(), r.objective, r.iterations),
+            };
+            attempts = r.attempts.len().max(1);
+            total_iterations = match r.attempts.is_empty() {
+                true => r.iterations,
+                false => r.attempts.iter().map(|a| a.iterations).sum(),
+            };
+            (
+                g,
+                r.status.to_string(),
+                r.objective,
+                r.iterations,
+                r.status.is_success(),
+            )
+        }
         Ok(Err(e)) => (e, "error".into(), f64::NAN, 0, false),
         Err(_) => (String::new(), "panic".into(), f64::NAN, 0, false),
     };
+    if first.0.is_empty() {
+        first = (status.clone(), objective, iterations);
+    }
     let verdict = match success {
         true if at_reference(objective, re) => Verdict::Reached,
         true => Verdict::FalseOptimum,
@@ -177,6 +240,9 @@ fn solve(case: &Case, rng: Option<Rng>, backend: &str, hessian: &str, a: &Args, 
         iterations,
         seconds,
         verdict,
+        first,
+        attempts,
+        total_iterations,
     }
 }
 
@@ -260,8 +326,8 @@ fn main() {
         load()
     );
     let mut table = String::new();
-    table.push_str("| problem | grid | backend | Hessian | reference | default guess | runs | reached | false optimum (in the known window) | failed (by status) | median iterations | median time, s |\n");
-    table.push_str("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    table.push_str("| problem | grid | backend | Hessian | barrier | reference | default guess | runs | reached | first attempt reached | false optimum (in the known window) | failed (by status) | median iterations | median time, s |\n");
+    table.push_str("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     let mut notes = String::new();
     let mut json = Vec::new();
     for case in &cases {
@@ -288,10 +354,23 @@ fn main() {
             );
             std::process::exit(1);
         }
-        for backend in &a.backends {
-            for &hessian in &a.hessians {
+        let mut configs = Vec::new();
+        for b in &a.backends {
+            for &h in &a.hessians {
+                for &m in &a.barriers {
+                    configs.push(Config {
+                        backend: b,
+                        hessian: h,
+                        barrier: m,
+                    });
+                }
+            }
+        }
+        for c in configs {
+            {
+                let (backend, hessian, barrier) = (c.backend, c.hessian, c.barrier);
                 let t = Instant::now();
-                let d = solve(case, None, backend, hessian, &a, reference);
+                let d = solve(case, None, &c, &a, reference);
                 let default = match d.verdict {
                     Verdict::Reached => format!("reached ({} it.)", d.iterations),
                     Verdict::FalseOptimum => format!("false optimum {:.4}", d.objective),
@@ -301,7 +380,7 @@ fn main() {
                     .iter()
                     .map(|&k| {
                         let rng = Rng::for_draw(a.seed, case.name, k);
-                        let mut r = solve(case, Some(rng), backend, hessian, &a, reference);
+                        let mut r = solve(case, Some(rng), &c, &a, reference);
                         r.k = Some(k);
                         r
                     })
@@ -329,6 +408,14 @@ fn main() {
                     format!("{n_failed} ({})", parts.join("; "))
                 };
                 let reached = count(Verdict::Reached);
+                // The first attempt alone: a success at the reference objective.
+                let first_reached = runs
+                    .iter()
+                    .filter(|r| {
+                        matches!(r.first.0.as_str(), "optimal" | "acceptable")
+                            && at_reference(r.first.1, reference)
+                    })
+                    .count();
                 // False optima inside the known answer's window (a nearby local optimum)
                 // against those outside it.
                 let near = runs
@@ -337,11 +424,12 @@ fn main() {
                     .filter(|r| (case.known.0..=case.known.1).contains(&r.objective))
                     .count();
                 let row = format!(
-                    "| {} | {} | {backend} | {hessian} | {reference:.4} | {default} | {} | {reached} ({:.0}%) | {} ({near} in the window) | {by_status} | {} | {:.3} |",
+                    "| {} | {} | {backend} | {hessian} | {barrier} | {reference:.4} | {default} | {} | {reached} ({:.0}%) | {first_reached} ({:.0}%) | {} ({near} in the window) | {by_status} | {} | {:.3} |",
                     case.name,
                     case.grid,
                     runs.len(),
                     100.0 * reached as f64 / runs.len().max(1) as f64,
+                    100.0 * first_reached as f64 / runs.len().max(1) as f64,
                     count(Verdict::FalseOptimum),
                     median(runs.iter().map(|r| r.iterations as f64).collect()),
                     median(runs.iter().map(|r| r.seconds).collect()),
@@ -359,7 +447,7 @@ fn main() {
                     };
                     let _ = writeln!(
                         notes,
-                        "- {} {backend} {hessian} draw {}: {what}, {} iterations, {:.2} s; guess {}",
+                        "- {} {backend} {hessian} {barrier} draw {}: {what}, {} iterations, {:.2} s; guess {}",
                         case.name,
                         r.k.unwrap_or(0),
                         r.iterations,
@@ -369,10 +457,11 @@ fn main() {
                 }
                 for r in std::iter::once(&d).chain(&runs) {
                     json.push(format!(
-                        "{{\"problem\": {}, \"backend\": {}, \"hessian\": {}, \"draw\": {}, \"guess\": {}, \"status\": {}, \"objective\": {}, \"reference\": {}, \"verdict\": {}, \"iterations\": {}, \"seconds\": {}}}",
+                        "{{\"problem\": {}, \"backend\": {}, \"hessian\": {}, \"barrier\": {}, \"draw\": {}, \"guess\": {}, \"status\": {}, \"objective\": {}, \"reference\": {}, \"verdict\": {}, \"iterations\": {}, \"seconds\": {}, \"first_status\": {}, \"first_objective\": {}, \"first_iterations\": {}, \"attempts\": {}, \"total_iterations\": {}}}",
                         json_str(case.name),
                         json_str(backend),
                         json_str(hessian),
+                        json_str(barrier),
                         r.k.map_or("null".into(), |k| k.to_string()),
                         json_str(&r.guess),
                         json_str(&r.status),
@@ -384,12 +473,17 @@ fn main() {
                             Verdict::Failed => "failed",
                         }),
                         r.iterations,
-                        json_num(r.seconds)
+                        json_num(r.seconds),
+                        json_str(&r.first.0),
+                        json_num(r.first.1),
+                        r.first.2,
+                        r.attempts,
+                        r.total_iterations
                     ));
                 }
                 write_json(&a, &json);
                 eprintln!(
-                    "{} {backend} {hessian}: {reached}/{} reached in {:.1} s",
+                    "{} {backend} {hessian} {barrier}: {reached}/{} reached in {:.1} s",
                     case.name,
                     runs.len(),
                     t.elapsed().as_secs_f64()
