@@ -201,7 +201,7 @@ pub fn problem(
     let mut p = OptimalControlProblem::new(traj, mode)?;
     p.set_time("phase0", 0.0, 2000.0)?;
     p.set_linear_guess("phase0", "h", &[260_000.0], &[80_000.0])?;
-    p.set_linear_guess("phase0", "gamma", &[-1.0 * deg], &[-5.0 * deg])?;
+    p.set_linear_guess("phase0", "gamma", &[-deg], &[-5.0 * deg])?;
     p.set_linear_guess("phase0", "phi", &[0.0], &[75.0 * deg])?;
     p.set_linear_guess("phase0", "psi", &[90.0 * deg], &[10.0 * deg])?;
     p.set_linear_guess("phase0", "theta", &[0.0], &[25.0 * deg])?;

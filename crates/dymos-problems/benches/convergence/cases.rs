@@ -3,7 +3,7 @@
 //! The distribution is described in the benchmark's doc comment (`main.rs`); each
 //! function here is the exact rule, variable by variable.
 
-use dymos::grid::Transcription;
+use dymos::grid::{GridSpec, SegmentOrders, Transcription};
 use dymos::{DymosError, OptimalControlProblem};
 use dymos_model::DerivMode;
 use dymos_problems::{
@@ -69,8 +69,10 @@ pub struct Case {
     /// The window the reference must fall in (known-answers.md), else the benchmark stops.
     pub known: (f64, f64),
     /// The problem with the default guess (`None`) or a random one, and a one-line
-    /// description of the guess.
-    pub build: fn(Option<&mut Rng>) -> Posed,
+    /// description of the guess; on the case's own grid (`None`) or with this many
+    /// segments (the coarse first solve of `--coarse`; cases of more than one phase ignore
+    /// it).
+    pub build: fn(Option<&mut Rng>, Option<usize>) -> Posed,
 }
 
 /// Every case, in table order.
@@ -81,14 +83,14 @@ pub fn all() -> Vec<Case> {
             grid: "Radau 10x3, v >= 0",
             builtin: "brachistochrone",
             known: (1.8016 * (1.0 - 1e-3), 1.8016 * (1.0 + 1e-3)),
-            build: |r| brach(r, true),
+            build: |r, n| brach(r, n, true),
         },
         Case {
             name: "brachistochrone-unbounded-v",
             grid: "Radau 10x3, v free",
             builtin: "brachistochrone",
             known: (1.8016 * (1.0 - 1e-3), 1.8016 * (1.0 + 1e-3)),
-            build: |r| brach(r, false),
+            build: |r, n| brach(r, n, false),
         },
         Case {
             name: "min-time-climb",
@@ -102,14 +104,21 @@ pub fn all() -> Vec<Case> {
             grid: "Radau 50x3",
             builtin: "energy-climb",
             known: (278.6 * 0.98, 278.6 * 1.02),
-            build: energy,
+            build: |r, n| energy(r, n, false),
+        },
+        Case {
+            name: "energy-climb-consistent",
+            grid: "Radau 50x3, consistent ends",
+            builtin: "energy-climb",
+            known: (278.6 * 0.98, 278.6 * 1.02),
+            build: |r, n| energy(r, n, true),
         },
         Case {
             name: "cannonball",
             grid: "Radau 5x3 + GL 5x3",
             builtin: "cannonball",
             known: (3183.25 * 0.99, 3183.25 * 1.01),
-            build: cannon,
+            build: |r, _| cannon(r),
         },
     ]
 }
@@ -118,12 +127,24 @@ fn s<E: std::fmt::Display>(e: E) -> String {
     e.to_string()
 }
 
+/// `grid` with `segments` uniform segments of its order when given (the case's grids are
+/// uniform).
+fn with_segments(grid: GridSpec, segments: Option<usize>) -> GridSpec {
+    match (segments, &grid.orders) {
+        (Some(n), SegmentOrders::Uniform(k)) => {
+            GridSpec::new(grid.transcription, n, *k).with_compressed(grid.compressed)
+        }
+        _ => grid,
+    }
+}
+
 /// The brachistochrone of the built-in (Radau 10x3, Dymos' options), with `v >= 0` when
 /// `bounded`. Random: duration log-uniform in its bounds [0.5, 10] s; v_f = 9.9 m/s x
 /// [0.5, 2]; theta at both ends uniform in its bounds [0.01, 179.9] deg. x, y and v_0 are
 /// fixed by the problem, so their guesses are the built-in's.
-fn brach(rng: Option<&mut Rng>, bounded: bool) -> Posed {
+fn brach(rng: Option<&mut Rng>, segments: Option<usize>, bounded: bool) -> Posed {
     let grid = brachistochrone::grid_from(&RunOptions::default()).map_err(s)?;
+    let grid = with_segments(grid, segments);
     let mut ph = brachistochrone::phase(grid);
     if bounded {
         let v = ph
@@ -155,8 +176,9 @@ fn brach(rng: Option<&mut Rng>, bounded: bool) -> Posed {
 /// state's bounds (r_f 111.3 km, h_f 20 km, v_f 283.2 m/s, m_f 16841 kg); final gamma
 /// (guess 0) uniform in its bounds [-1.5, 1.5] rad; alpha at both ends uniform in its
 /// bounds [-8, 8] deg. Initial states are fixed by the problem.
-fn climb(rng: Option<&mut Rng>) -> Posed {
+fn climb(rng: Option<&mut Rng>, segments: Option<usize>) -> Posed {
     let grid = min_time_climb::grid_from(&RunOptions::default()).map_err(s)?;
+    let grid = with_segments(grid, segments);
     let mut p = min_time_climb::problem(grid, DerivMode::Auto).map_err(s)?;
     let Some(r) = rng else {
         return Ok((p, "default".into()));
@@ -190,18 +212,30 @@ fn climb(rng: Option<&mut Rng>) -> Posed {
 /// its bounds [50, 400] s; final E and m = the built-in's guess x [0.5, 2] clipped to the
 /// bounds (E_f 24,439 m, m_f 17,500 kg); final speed (a control) uniform in its bounds
 /// [50, 700] m/s. E_0, m_0 and v_0 are fixed by the problem.
-fn energy(rng: Option<&mut Rng>) -> Posed {
+///
+/// With `consistent`, the ends a user derives from the problem's statement, as Dymos'
+/// examples write their guesses: the final energy and speed those of the final
+/// conditions (h = 20 km at Mach 1: E_f = 24,439 m, v_f = 295.07 m/s) and the final
+/// mass below the initial one (m_0 x uniform [0.5, 1]); the duration as above.
+fn energy(rng: Option<&mut Rng>, segments: Option<usize>, consistent: bool) -> Posed {
     let grid =
         min_time_climb::grid_with(&RunOptions::default(), Transcription::Radau, 50).map_err(s)?;
+    let grid = with_segments(grid, segments);
     let mut p = energy_climb::problem(grid, DerivMode::Auto).map_err(s)?;
     let Some(r) = rng else {
         return Ok((p, "default".into()));
     };
     let (v0, e0) = (135.964, 100.0 + 135.964_f64.powi(2) / (2.0 * G0));
     let t = r.log_uniform(50.0, 400.0);
-    let e_f = r.around(20_000.0 + 295.07_f64.powi(2) / (2.0 * G0), 0.0, 1e5);
-    let m_f = r.around(17_500.0, 10.0, 1e5);
-    let v_f = r.uniform(50.0, 700.0);
+    let e_final = 20_000.0 + 295.07_f64.powi(2) / (2.0 * G0);
+    let (e_f, m_f, v_f) = match consistent {
+        false => (
+            r.around(e_final, 0.0, 1e5),
+            r.around(17_500.0, 10.0, 1e5),
+            r.uniform(50.0, 700.0),
+        ),
+        true => (e_final, 19_030.468 * r.uniform(0.5, 1.0), 295.07),
+    };
     let go = |p: &mut OptimalControlProblem| -> Result<(), DymosError> {
         p.set_time("phase0", 0.0, t)?;
         p.set_linear_guess("phase0", "E", &[e0], &[e_f])?;
@@ -223,7 +257,6 @@ fn energy(rng: Option<&mut Rng>) -> Posed {
 /// gamma_f -45 deg); the descent starts where the ascent's guess ends (as the built-in's
 /// guess does). r_0 = h_0 = 0, gamma at the top = 0 and h at the end = 0 are fixed.
 fn cannon(rng: Option<&mut Rng>) -> Posed {
-    use dymos::grid::GridSpec;
     let mut p = cannonball::problem(
         GridSpec::new(Transcription::Radau, 5, 3),
         GridSpec::new(Transcription::GaussLobatto, 5, 3),

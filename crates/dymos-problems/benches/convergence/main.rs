@@ -14,14 +14,19 @@
 //! compiled in with `--features dymos-problems/ipopt`. `--only K` solves draw K alone (with
 //! `--print-level 5`, to watch a failure); `--json FILE` writes every run, with its first
 //! attempt (status, objective, iterations) and the number of attempts, so one run with
-//! recovery also gives the figures without it.
+//! recovery also gives the figures without it. `--coarse K` solves each guess first on
+//! K segments of the same order and then the case's grid restarted from that solution
+//! (`RunSettings::restart`, the timeseries interpolated onto the fine grid with the
+//! warm-start options, as `dymos run --restart` does): the coarse-grid-first strategy of
+//! Dymos users, for single-phase cases.
 //!
 //! **Problems**, each posed with the public API exactly as its built-in poses it (the
 //! dymos-problems constructors, grids and options): the brachistochrone (Radau 10x3) with
 //! the lower bound `v >= 0` on the speed (the set-up; Dymos' own example has no
 //! bound on v, so the benchmark runs it without the bound too), the minimum-time climb (GL
-//! 15x3), the energy-state climb (Radau 50x3) and the two-phase cannonball (Radau 5x3 + GL
-//! 5x3).
+//! 15x3), the energy-state climb (Radau 50x3; `energy-climb-consistent` is the same problem
+//! with the guesses a user derives from its final conditions, see `cases.rs`) and the
+//! two-phase cannonball (Radau 5x3 + GL 5x3).
 //!
 //! **Random guesses** (per problem, draw k has its own seeded splitmix64 stream, the same
 //! for every backend and Hessian): what the built-in's guess fixes stays (fixed initial
@@ -54,7 +59,7 @@
 mod cases;
 
 use cases::{Case, Rng};
-use dymos::run::{Recovery, RunSettings};
+use dymos::run::{Recovery, RestartGuess, RunSettings};
 use dymos_nlp::{HessianMode, OptionValue};
 use dymos_problems::{RunOptions, by_name};
 use std::collections::BTreeMap;
@@ -73,6 +78,7 @@ struct Args {
     hessians: Vec<&'static str>,
     barriers: Vec<&'static str>,
     recovery: Recovery,
+    coarse: Option<usize>,
     seed: u64,
     only: Option<usize>,
     print_level: i32,
@@ -91,6 +97,7 @@ fn parse_args() -> Result<Args, String> {
         hessians: vec!["exact", "lbfgs"],
         barriers: vec!["default"],
         recovery: Recovery::Default,
+        coarse: None,
         seed: 14,
         only: None,
         print_level: 0,
@@ -135,6 +142,7 @@ fn parse_args() -> Result<Args, String> {
                 }
             }
             "--recovery" => a.recovery = val.parse().map_err(|e: String| num(&e))?,
+            "--coarse" => a.coarse = Some(val.parse().map_err(|_| num("not a count"))?),
             "--seed" => a.seed = val.parse().map_err(|_| num("not an integer"))?,
             "--only" => a.only = Some(val.parse().map_err(|_| num("not an index"))?),
             "--print-level" => a.print_level = val.parse().map_err(|_| num("not a level"))?,
@@ -194,10 +202,27 @@ fn solve(case: &Case, rng: Option<Rng>, c: &Config, a: &Args, re: f64) -> Run {
     }
     settings.nlp.print_level = a.print_level;
     let mut rng = rng;
+    let mut coarse_iterations = 0;
     let out = catch_unwind(AssertUnwindSafe(|| {
-        let (mut p, guess) = (case.build)(rng.as_mut())?;
-        let r = dymos::run_problem(&mut p, &settings).map_err(|e| e.to_string())?;
-        Ok::<_, String>((guess, r))
+        let Some(k) = a.coarse else {
+            let (mut p, guess) = (case.build)(rng.as_mut(), None)?;
+            let r = dymos::run_problem(&mut p, &settings).map_err(|e| e.to_string())?;
+            return Ok::<_, String>((guess, r));
+        };
+        // The guess on the coarse grid, solved, then the case's grid from its solution.
+        let (mut c, guess) = (case.build)(rng.as_mut(), Some(k))?;
+        let rc = dymos::run_problem(&mut c, &settings).map_err(|e| e.to_string())?;
+        coarse_iterations = rc.attempts.iter().map(|a| a.iterations).sum::<usize>();
+        let columns = c.timeseries_table().map_err(|e| e.to_string())?;
+        let (mut p, _) = (case.build)(None, None)?;
+        let mut fine = settings.clone();
+        fine.restart = Some(RestartGuess { columns });
+        let r = dymos::run_problem(&mut p, &fine).map_err(|e| e.to_string())?;
+        let guess = format!(
+            "{guess}; coarse {k} segments: {} {:.4}",
+            rc.status, rc.objective
+        );
+        Ok((guess, r))
     }));
     let seconds = t0.elapsed().as_secs_f64();
     let mut first = (String::new(), f64::NAN, 0);
@@ -209,10 +234,11 @@ fn solve(case: &Case, rng: Option<Rng>, c: &Config, a: &Args, re: f64) -> Run {
                 None => (r.status.to_string(), r.objective, r.iterations),
             };
             attempts = r.attempts.len().max(1);
-            total_iterations = match r.attempts.is_empty() {
-                true => r.iterations,
-                false => r.attempts.iter().map(|a| a.iterations).sum(),
-            };
+            total_iterations = coarse_iterations
+                + match r.attempts.is_empty() {
+                    true => r.iterations,
+                    false => r.attempts.iter().map(|a| a.iterations).sum(),
+                };
             (
                 g,
                 r.status.to_string(),

@@ -162,7 +162,11 @@ impl RunSettings {
 /// built-in optimal-control problems (BENCHMARKS.md): the same optima with fewer
 /// iterations on 9 of 10 (the length-constrained brachistochrone 18 -> 10, Gauss-Lobatto
 /// 50x3 15 -> 11, min-time-climb GL 15x3 28 -> 21), more on one (min-time-climb Radau
-/// 50x3, 23 -> 30). Only for the pounce backend (`backend` is the resolved backend's
+/// 50x3, 23 -> 30). Kept against `monotone` by the convergence benchmark from random
+/// guesses (BENCHMARKS.md, crates/dymos-nlp/SOLVER_NOTES.md finding 4): the same rates on
+/// the brachistochrone, the climb and the cannonball, higher on the energy climb (22-44%
+/// against 8-14%), fewer iterations; recovery's barrier retry turns a failure into a
+/// monotone solve. Only for the pounce backend (`backend` is the resolved backend's
 /// name, e.g. [`NlpSolver::name`](dymos_nlp::NlpSolver::name)), whose option names these
 /// are; other backends get `settings` unchanged.
 ///
