@@ -8,7 +8,7 @@ use dymos::{DymosError, OptimalControlProblem};
 use dymos_model::DerivMode;
 use dymos_problems::{
     RunOptions, brachistochrone, cannonball, energy_climb, min_time_climb,
-    min_time_climb::propulsion::G0,
+    min_time_climb::propulsion::G0, shuttle_reentry,
 };
 
 /// A tiny deterministic generator (splitmix64, Steele, Lea and Flood 2014): the same seed
@@ -64,8 +64,9 @@ pub struct Case {
     /// Its grid, for the table.
     pub grid: &'static str,
     /// The built-in whose default run (its own guess, default settings) gives the
-    /// reference objective.
-    pub builtin: &'static str,
+    /// reference objective; without one, the case's own guess solved with the default
+    /// settings (pounce, exact Hessian) gives it.
+    pub builtin: Option<&'static str>,
     /// The window the reference must fall in (known-answers.md), else the benchmark stops.
     pub known: (f64, f64),
     /// The problem with the default guess (`None`) or a random one, and a one-line
@@ -81,42 +82,53 @@ pub fn all() -> Vec<Case> {
         Case {
             name: "brachistochrone",
             grid: "Radau 10x3, v >= 0",
-            builtin: "brachistochrone",
+            builtin: Some("brachistochrone"),
             known: (1.8016 * (1.0 - 1e-3), 1.8016 * (1.0 + 1e-3)),
             build: |r, n| brach(r, n, true),
         },
         Case {
             name: "brachistochrone-unbounded-v",
             grid: "Radau 10x3, v free",
-            builtin: "brachistochrone",
+            builtin: Some("brachistochrone"),
             known: (1.8016 * (1.0 - 1e-3), 1.8016 * (1.0 + 1e-3)),
             build: |r, n| brach(r, n, false),
         },
         Case {
             name: "min-time-climb",
             grid: "GL 15x3",
-            builtin: "min-time-climb",
+            builtin: Some("min-time-climb"),
             known: (318.0, 327.0),
             build: climb,
         },
         Case {
             name: "energy-climb",
             grid: "Radau 50x3",
-            builtin: "energy-climb",
+            builtin: Some("energy-climb"),
             known: (278.6 * 0.98, 278.6 * 1.02),
             build: |r, n| energy(r, n, false),
         },
         Case {
             name: "energy-climb-consistent",
             grid: "Radau 50x3, consistent ends",
-            builtin: "energy-climb",
+            builtin: Some("energy-climb"),
             known: (278.6 * 0.98, 278.6 * 1.02),
             build: |r, n| energy(r, n, true),
         },
         Case {
+            name: "shuttle-reentry",
+            grid: "Radau 50x3",
+            builtin: None,
+            // Betts' theta_f = 34.1412 deg (the objective, in rad), Dymos' 1e-2.
+            known: (
+                34.1412_f64.to_radians() * (1.0 - 1e-2),
+                34.1412_f64.to_radians() * (1.0 + 1e-2),
+            ),
+            build: |r, n| reentry(r, n),
+        },
+        Case {
             name: "cannonball",
             grid: "Radau 5x3 + GL 5x3",
-            builtin: "cannonball",
+            builtin: Some("cannonball"),
             known: (3183.25 * 0.99, 3183.25 * 1.01),
             build: |r, _| cannon(r),
         },
@@ -246,6 +258,41 @@ fn energy(rng: Option<&mut Rng>, segments: Option<usize>, consistent: bool) -> P
     Ok((
         p,
         format!("T {t:.1} s, E_f {e_f:.0}, m_f {m_f:.0}, v_f {v_f:.1}"),
+    ))
+}
+
+/// The shuttle reentry of Dymos' example (Radau 50x3, no heating limit). Random: duration
+/// log-uniform in [1000, 4000] s (the problem has no duration bounds; Dymos' guess is
+/// 2000 s); final phi, psi, theta = Dymos' guess x [0.5, 2] clipped to their bounds (75,
+/// 10, 25 deg); alpha and beta at both ends uniform within their bounds ([-90, 90] and
+/// [-89, 1] deg). h, gamma and v are fixed at both ends, phi, psi, theta initially.
+fn reentry(rng: Option<&mut Rng>, segments: Option<usize>) -> Posed {
+    let grid = with_segments(GridSpec::new(Transcription::Radau, 50, 3), segments);
+    let mut p = shuttle_reentry::problem(grid, false, DerivMode::Auto).map_err(s)?;
+    let Some(r) = rng else {
+        return Ok((p, "default".into()));
+    };
+    let deg = std::f64::consts::PI / 180.0;
+    let t = r.log_uniform(1000.0, 4000.0);
+    let phi_f = r.around(75.0, 0.0, 89.0);
+    let psi_f = r.around(10.0, 0.0, 90.0);
+    let theta_f = r.around(25.0, -89.0, 89.0);
+    let (a0, a1) = (r.uniform(-90.0, 90.0), r.uniform(-90.0, 90.0));
+    let (b0, b1) = (r.uniform(-89.0, 1.0), r.uniform(-89.0, 1.0));
+    let go = |p: &mut OptimalControlProblem| -> Result<(), DymosError> {
+        p.set_time("phase0", 0.0, t)?;
+        p.set_linear_guess("phase0", "phi", &[0.0], &[phi_f * deg])?;
+        p.set_linear_guess("phase0", "psi", &[90.0 * deg], &[psi_f * deg])?;
+        p.set_linear_guess("phase0", "theta", &[0.0], &[theta_f * deg])?;
+        p.set_linear_guess("phase0", "alpha", &[a0 * deg], &[a1 * deg])?;
+        p.set_linear_guess("phase0", "beta", &[b0 * deg], &[b1 * deg])
+    };
+    go(&mut p).map_err(s)?;
+    Ok((
+        p,
+        format!(
+            "T {t:.0} s, phi_f {phi_f:.1}, psi_f {psi_f:.1}, theta_f {theta_f:.1} deg, alpha {a0:.1} -> {a1:.1}, beta {b0:.1} -> {b1:.1} deg"
+        ),
     ))
 }
 

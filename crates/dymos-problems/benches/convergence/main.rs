@@ -25,8 +25,11 @@
 //! the lower bound `v >= 0` on the speed (the issue's set-up; Dymos' own example has no
 //! bound on v, so the benchmark runs it without the bound too), the minimum-time climb (GL
 //! 15x3), the energy-state climb (Radau 50x3; `energy-climb-consistent` is the same problem
-//! with the guesses a user derives from its final conditions, see `cases.rs`) and the
-//! two-phase cannonball (Radau 5x3 + GL 5x3).
+//! with the guesses a user derives from its final conditions, see `cases.rs`), the
+//! two-phase cannonball (Radau 5x3 + GL 5x3) and a field problem that is not a built-in,
+//! the Betts shuttle reentry (`shuttle-reentry`, Radau 50x3, the reference being its own
+//! guess solved with the defaults, checked against Betts' theta_f; not in the default set
+//! of problems: name it with `--problem`).
 //!
 //! **Random guesses** (per problem, draw k has its own seeded splitmix64 stream, the same
 //! for every backend and Hessian): what the built-in's guess fixes stays (fixed initial
@@ -326,10 +329,10 @@ fn main() {
     };
     let cases: Vec<Case> = cases::all()
         .into_iter()
-        .filter(|c| {
-            a.problems
-                .as_ref()
-                .is_none_or(|p| p.iter().any(|n| n == c.name))
+        // Without --problem: the cases of the issue (those with a built-in reference).
+        .filter(|c| match &a.problems {
+            Some(p) => p.iter().any(|n| n == c.name),
+            None => c.builtin.is_some(),
         })
         .collect();
     if cases.is_empty() {
@@ -357,26 +360,44 @@ fn main() {
     let mut notes = String::new();
     let mut json = Vec::new();
     for case in &cases {
-        // The reference: the built-in's default run.
-        let builtin = by_name(case.builtin).expect("a registered built-in");
-        let reference = match builtin.run(&RunOptions::default()) {
-            Ok(s) if s.status.is_success() => s.objective,
-            Ok(s) => {
-                eprintln!(
-                    "convergence: the built-in {} ends {}",
-                    case.builtin, s.status
-                );
-                std::process::exit(1);
+        // The reference: the built-in's default run, or (a case with no built-in) the
+        // case's own guess solved with the default settings.
+        let reference = match case.builtin {
+            Some(name) => {
+                let builtin = by_name(name).expect("a registered built-in");
+                match builtin.run(&RunOptions::default()) {
+                    Ok(s) if s.status.is_success() => s.objective,
+                    Ok(s) => {
+                        eprintln!("convergence: the built-in {name} ends {}", s.status);
+                        std::process::exit(1);
+                    }
+                    Err(e) => {
+                        eprintln!("convergence: the built-in {name} fails: {e}");
+                        std::process::exit(1);
+                    }
+                }
             }
-            Err(e) => {
-                eprintln!("convergence: the built-in {} fails: {e}", case.builtin);
-                std::process::exit(1);
+            None => {
+                let d = Config {
+                    backend: "pounce",
+                    hessian: "exact",
+                    barrier: "default",
+                };
+                let r = solve(case, None, &d, &a, f64::NAN);
+                if !matches!(r.status.as_str(), "optimal" | "acceptable") {
+                    eprintln!(
+                        "convergence: {} from its guess ends {}",
+                        case.name, r.status
+                    );
+                    std::process::exit(1);
+                }
+                r.objective
             }
         };
         if reference < case.known.0 || reference > case.known.1 {
             eprintln!(
-                "convergence: the built-in {} gives {reference}, outside the known answer's window {:?}",
-                case.builtin, case.known
+                "convergence: the reference of {} is {reference}, outside the known answer's window {:?}",
+                case.name, case.known
             );
             std::process::exit(1);
         }
