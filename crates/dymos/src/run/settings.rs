@@ -165,8 +165,8 @@ impl RunSettings {
 /// 50x3, 23 -> 30). Kept against `monotone` by the convergence benchmark from random
 /// guesses (BENCHMARKS.md, crates/dymos-nlp/SOLVER_NOTES.md finding 4): the same rates on
 /// the brachistochrone, the climb and the cannonball, higher on the energy climb (22-44%
-/// against 8-14%), fewer iterations; recovery's barrier retry turns a failure into a
-/// monotone solve. Only for the pounce backend (`backend` is the resolved backend's
+/// against 8-14%), lower on the shuttle reentry (90% against 97%), fewer iterations;
+/// recovery's barrier retry turns a failure into a monotone solve. Only for the pounce backend (`backend` is the resolved backend's
 /// name, e.g. [`NlpSolver::name`](dymos_nlp::NlpSolver::name)), whose option names these
 /// are; other backends get `settings` unchanged.
 ///
