@@ -145,6 +145,25 @@ pub enum DymosError {
         /// fix.
         reason: String,
     },
+    /// An expression (of an [`ExprOde`](crate::ExprOde) or a string constraint) does not
+    /// compile; the error points at the line and column of the text.
+    #[error("{context}: {error}")]
+    Expr {
+        /// What holds the expression (`ExprOde`, a phase and constraint, a file and key).
+        context: String,
+        /// The error, with its line, column and kind.
+        error: dymos_expr::ExprError,
+    },
+    /// A unit declared for an expression's variable does not parse.
+    #[error("variable '{variable}': the units '{units}' do not parse: {reason}")]
+    ExprUnits {
+        /// The input or output.
+        variable: String,
+        /// The units as written.
+        units: String,
+        /// Why they do not parse.
+        reason: String,
+    },
     /// The model layer rejected the transcribed problem.
     #[error(transparent)]
     Model(#[from] dymos_model::ModelError),

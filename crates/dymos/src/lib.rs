@@ -120,6 +120,7 @@
 mod builder;
 pub mod costate;
 pub mod error;
+mod expr_ode;
 pub mod grid;
 mod guess;
 mod handle;
@@ -139,7 +140,9 @@ mod transcription;
 mod values;
 
 pub use builder::ProblemBuilder;
+pub use dymos_expr as expr;
 pub use error::{DymosError, GridError};
+pub use expr_ode::ExprOde;
 pub use guess::Interp;
 pub use handle::PhaseHandle;
 pub use limits::{ColumnLimits, Limit, LimitKind, PhaseLimits, PhaseSummary};

@@ -8,7 +8,7 @@
 //!
 //! | for | names |
 //! |---|---|
-//! | the ODE | [`Ode`], [`OdeModel`], [`AdSetup`], [`AdVals`], [`AdValsMut`], [`Scalar`], the variable handles [`In`], [`InArray`], [`Out`], [`OutArray`] |
+//! | the ODE | [`Ode`], [`ExprOde`], [`OdeModel`], [`AdSetup`], [`AdVals`], [`AdValsMut`], [`Scalar`], the variable handles [`In`], [`InArray`], [`Out`], [`OutArray`] |
 //! | the grid | [`GridSpec`], [`Transcription`] |
 //! | a phase | [`Phase`], [`StateOptions`], [`ElementBounds`], [`ControlOptions`], [`PolynomialControlOptions`], [`ParameterOptions`], [`TimeOptions`], [`Bound`], [`Loc`], [`ObjectiveOptions`], [`Interp`] (guesses) |
 //! | a trajectory | [`Trajectory`], [`PhaseHandle`], [`LinkageConstraint`] |
@@ -18,7 +18,7 @@
 
 pub use crate::grid::{GridSpec, Transcription};
 pub use crate::{
-    Bound, ControlOptions, DymosError, ElementBounds, Interp, LinkageConstraint, Loc,
+    Bound, ControlOptions, DymosError, ElementBounds, ExprOde, Interp, LinkageConstraint, Loc,
     ObjectiveOptions, Ode, OdeModel, OptimalControlProblem, ParameterOptions, Phase, PhaseHandle,
     PolynomialControlOptions, ProblemBuilder, RunResult, RunSettings, SimulateOptions,
     StateOptions, TimeOptions, Trajectory, run_problem,
