@@ -92,6 +92,7 @@ impl ProgramBuilder {
             c.out_slot.push(s);
         }
         let out_inputs = c.out_slot.iter().map(|&s| c.tape.deps[s].clone()).collect();
+        c.tape.compact(&mut c.out_slot);
         Ok(Program {
             inputs: c.inputs,
             outputs: self.outputs.iter().map(|(n, _)| n.clone()).collect(),

@@ -100,6 +100,15 @@ pub enum ExprErrorKind {
         /// The function.
         name: String,
     },
+    /// Units that do not parse.
+    BadUnits {
+        /// The variable.
+        name: String,
+        /// The units as written.
+        units: String,
+        /// Why they do not parse.
+        reason: String,
+    },
     /// A table file that cannot be used (line and column are the file's row and column).
     Table {
         /// The file.
@@ -195,6 +204,11 @@ impl fmt::Display for ExprErrorKind {
                 f,
                 "'{name}' is a function; call it with its arguments, as {name}(x)"
             ),
+            BadUnits {
+                name,
+                units,
+                reason,
+            } => write!(f, "the units '{units}' of '{name}' do not parse: {reason}"),
             Table { path, message } => write!(f, "table '{path}': {message}"),
         }
     }

@@ -58,15 +58,19 @@
 //! ```
 
 mod builder;
+mod component;
 mod error;
 mod func;
 mod lexer;
 mod parser;
 mod program;
+mod scratch;
 mod table;
 mod tape;
 
 pub use builder::ProgramBuilder;
+pub use component::{ExprComponent, check_units};
+pub use dymos_components::interp::Method;
 pub use error::{EvalError, ExprError, ExprErrorKind};
 pub use func::{CONSTANTS, FUNCTIONS};
 pub use program::Program;

@@ -37,10 +37,15 @@ pub(crate) enum NodeKind {
     Call(String, Vec<Node>),
 }
 
+/// The deepest nesting accepted (parentheses, signs, powers), so that a hostile text
+/// cannot overflow the stack.
+const MAX_DEPTH: usize = 200;
+
 struct Parser<'a> {
     src: &'a str,
     toks: Vec<Token>,
     pos: usize,
+    depth: usize,
 }
 
 /// Parse a whole expression.
@@ -49,6 +54,7 @@ pub(crate) fn parse(src: &str) -> Result<Node, ExprError> {
         src,
         toks: lex(src)?,
         pos: 0,
+        depth: 0,
     };
     let n = p.comparison()?;
     match p.peek() {
@@ -132,6 +138,18 @@ impl Parser<'_> {
     }
 
     fn unary(&mut self) -> Result<Node, ExprError> {
+        if self.depth >= MAX_DEPTH {
+            return Err(self.unexpected(&format!(
+                "an expression nested at most {MAX_DEPTH} deep (split it into outputs)"
+            )));
+        }
+        self.depth += 1;
+        let r = self.unary_inner();
+        self.depth -= 1;
+        r
+    }
+
+    fn unary_inner(&mut self) -> Result<Node, ExprError> {
         match self.peek() {
             Tok::Minus => {
                 let t = self.next();

@@ -39,6 +39,31 @@ pub(crate) enum Op {
 }
 
 impl Op {
+    /// Replace every operand slot `s` by `f(s)`.
+    pub(crate) fn remap(&mut self, f: impl Fn(usize) -> usize) {
+        use Op::*;
+        match self {
+            Input(..) | Const(_) => {}
+            Copy(a) | Neg(a) | Powi(a, _) | Powf(a, _) | F1(_, a) => *a = f(*a),
+            Add(a, b)
+            | Sub(a, b)
+            | Mul(a, b)
+            | Div(a, b)
+            | Pow(a, b)
+            | F2(_, a, b)
+            | Cmp(_, a, b) => {
+                *a = f(*a);
+                *b = f(*b);
+            }
+            Where(c, a, b) => {
+                *c = f(*c);
+                *a = f(*a);
+                *b = f(*b);
+            }
+            Table(_, first, _) => *first = f(*first),
+        }
+    }
+
     /// Call `f` with every operand slot.
     pub(crate) fn operands(&self, mut f: impl FnMut(usize)) {
         use Op::*;
@@ -185,6 +210,35 @@ impl TapeBuilder {
         s
     }
 
+    /// Drop the slots no output needs (constants folded into others, dead sub-expressions),
+    /// renumbering the rest and the output slots `outs` in place.
+    pub(crate) fn compact(&mut self, outs: &mut [usize]) {
+        let n = self.ops.len();
+        let mut live = vec![false; n];
+        outs.iter().for_each(|&s| live[s] = true);
+        for s in (0..n).rev() {
+            if live[s] {
+                self.ops[s].operands(|a| live[a] = true);
+            }
+        }
+        let mut new = vec![usize::MAX; n];
+        let mut k = 0;
+        for s in 0..n {
+            if live[s] {
+                new[s] = k;
+                k += 1;
+            }
+        }
+        retain_live(&mut self.ops, &live);
+        retain_live(&mut self.origin, &live);
+        retain_live(&mut self.deps, &live);
+        retain_live(&mut self.vals, &live);
+        retain_live(&mut self.known, &live);
+        self.ops.iter_mut().for_each(|op| op.remap(|a| new[a]));
+        outs.iter_mut().for_each(|s| *s = new[*s]);
+        self.shared.clear();
+    }
+
     fn raw(&mut self, op: Op, origin: Origin) -> usize {
         let mut deps = Vec::new();
         if let Op::Input(v, _) = op {
@@ -232,4 +286,12 @@ impl TapeBuilder {
             _ => op,
         })
     }
+}
+
+fn retain_live<T>(v: &mut Vec<T>, live: &[bool]) {
+    let mut s = 0;
+    v.retain(|_| {
+        s += 1;
+        live[s - 1]
+    });
 }

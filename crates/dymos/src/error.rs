@@ -154,16 +154,6 @@ pub enum DymosError {
         /// The error, with its line, column and kind.
         error: dymos_expr::ExprError,
     },
-    /// A unit declared for an expression's variable does not parse.
-    #[error("variable '{variable}': the units '{units}' do not parse: {reason}")]
-    ExprUnits {
-        /// The input or output.
-        variable: String,
-        /// The units as written.
-        units: String,
-        /// Why they do not parse.
-        reason: String,
-    },
     /// The model layer rejected the transcribed problem.
     #[error(transparent)]
     Model(#[from] dymos_model::ModelError),

@@ -3,8 +3,6 @@
 use crate::{DymosError, Ode};
 use dymos_expr::{EvalError, Program, ProgramBuilder, Table};
 use dymos_model::{AdSetup, AdVals, AdValsMut, InArray, Out, Scalar};
-use std::any::{Any, TypeId};
-use std::cell::RefCell;
 use std::sync::Arc;
 
 /// An ODE from expressions: each output (a state rate or any named intermediate) is a
@@ -96,26 +94,19 @@ impl ExprOde {
     }
 
     /// Compile the expressions and check the units: a mistake in an expression is
-    /// [`DymosError::Expr`] pointing at the text, a unit that does not parse is
-    /// [`DymosError::ExprUnits`].
+    /// [`DymosError::Expr`] pointing at the text, and so is a unit that does not parse
+    /// ([`ExprErrorKind::BadUnits`](dymos_expr::ExprErrorKind::BadUnits)).
     pub fn build(mut self) -> Result<ExprOde, DymosError> {
+        let expr_err = |error| DymosError::Expr {
+            context: "ExprOde".into(),
+            error,
+        };
         for (name, u) in self.in_units.iter().chain(&self.out_units) {
             if let Some(u) = u {
-                dymos_model::units::parse_unit(u).map_err(|e| DymosError::ExprUnits {
-                    variable: name.clone(),
-                    units: u.clone(),
-                    reason: e.to_string(),
-                })?;
+                dymos_expr::check_units(name, u).map_err(expr_err)?;
             }
         }
-        let p = self
-            .decl
-            .clone()
-            .build()
-            .map_err(|error| DymosError::Expr {
-                context: "ExprOde".into(),
-                error,
-            })?;
+        let p = self.decl.clone().build().map_err(expr_err)?;
         // Free inputs (found in the expressions) are unitless.
         for (name, _) in &p.inputs()[self.in_units.len()..] {
             self.in_units.push((name.clone(), None));
@@ -144,30 +135,6 @@ impl ExprOde {
         p.eval(inputs, &mut out, &mut Vec::new())?;
         Ok(out)
     }
-}
-
-thread_local! {
-    /// Per scalar type, the tape's scratch, reused across nodes and calls.
-    static SCRATCH: RefCell<Vec<(TypeId, Box<dyn Any>)>> = const { RefCell::new(Vec::new()) };
-}
-
-/// Run `f` with this thread's scratch vector for `D` (a fresh one if it is in use).
-fn with_scratch<D: Scalar, R>(f: impl FnOnce(&mut Vec<D>) -> R) -> R {
-    SCRATCH.with(|cell| {
-        let Ok(mut all) = cell.try_borrow_mut() else {
-            return f(&mut Vec::new());
-        };
-        let id = TypeId::of::<D>();
-        let k = match all.iter().position(|(t, _)| *t == id) {
-            Some(k) => k,
-            None => {
-                all.push((id, Box::new(Vec::<D>::new())));
-                all.len() - 1
-            }
-        };
-        let v = all[k].1.downcast_mut::<Vec<D>>().expect("keyed by type");
-        f(v)
-    })
 }
 
 impl Ode for ExprOde {
@@ -200,12 +167,7 @@ impl Ode for ExprOde {
     }
 
     fn compute<D: Scalar>(&self, i: &AdVals<D>, o: &mut AdValsMut<D>) {
-        let p = self.program();
-        with_scratch(|work: &mut Vec<D>| {
-            p.eval_tape(&|v, e| i[self.in_h[v]][e], work);
-            for (k, &h) in self.out_h.iter().enumerate() {
-                o[h] = p.output_value(work, k);
-            }
-        });
+        self.program()
+            .run(&|v, e| i[self.in_h[v]][e], |k, y| o[self.out_h[k]] = y);
     }
 }
