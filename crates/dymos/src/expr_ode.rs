@@ -1,8 +1,12 @@
 //! [`ExprOde`]: an [`Ode`] written as expressions instead of Rust code.
 
-use crate::{DymosError, Ode};
-use dymos_expr::{EvalError, Program, ProgramBuilder, Table};
-use dymos_model::{AdSetup, AdVals, AdValsMut, InArray, Out, Scalar};
+use crate::ode::OdeAtNodes;
+use crate::{DymosError, Ode, OdeSignature, OdeSystem};
+use dymos_expr::{Program, ProgramBuilder, Table};
+use dymos_model::{
+    AdComponent, AdSetup, AdVals, AdValsMut, ComponentSetup, EvalError, ExplicitComponent, Group,
+    InArray, Out, Partials, Scalar, Vals, ValsMut,
+};
 use std::sync::Arc;
 
 /// An ODE from expressions: each output (a state rate or any named intermediate) is a
@@ -30,14 +34,26 @@ use std::sync::Arc;
 /// # Ok::<(), DymosError>(())
 /// ```
 ///
-/// A non-finite output makes the evaluation fail naming the output ([`EvalError`] through
-/// [`ExprOde::check`] names its expression and operation too); nothing panics on user input.
+/// A non-finite output makes the evaluation fail with a message naming the output, its
+/// expression, the operation that gave NaN or infinity and the node (see
+/// [`ExprOde::check`] for the same diagnosis at one point); nothing panics on user input.
+///
+/// `ExprOde` is an [`OdeSystem`] (what [`Phase::new`](crate::Phase::new) takes), evaluated
+/// through the same dual-number path as a Rust [`Ode`].
 #[derive(Clone, Default)]
 pub struct ExprOde {
     decl: ProgramBuilder,
     in_units: Vec<(String, Option<String>)>,
     out_units: Vec<(String, Option<String>)>,
     program: Option<Arc<Program>>,
+}
+
+/// The per-node function of a built [`ExprOde`] (what the phase evaluates).
+#[derive(Clone)]
+struct ExprFn {
+    program: Arc<Program>,
+    in_units: Vec<Option<String>>,
+    out_units: Vec<Option<String>>,
     in_h: Vec<InArray>,
     out_h: Vec<Out>,
 }
@@ -129,7 +145,7 @@ impl ExprOde {
     /// Evaluate at one node's inputs (entries per input, in declaration order) with `f64`,
     /// returning the outputs or the error naming the first non-finite output, its
     /// expression and the operation: the diagnosis of an evaluation failure.
-    pub fn check(&self, inputs: &[&[f64]]) -> Result<Vec<f64>, EvalError> {
+    pub fn check(&self, inputs: &[&[f64]]) -> Result<Vec<f64>, dymos_expr::EvalError> {
         let p = self.program();
         let mut out = vec![0.0; p.outputs().len()];
         p.eval(inputs, &mut out, &mut Vec::new())?;
@@ -137,24 +153,66 @@ impl ExprOde {
     }
 }
 
-impl Ode for ExprOde {
-    fn setup(&mut self, s: &mut AdSetup) {
-        let p = Arc::clone(
-            self.program
-                .as_ref()
-                .expect("ExprOde used before build(): call .build() on it"),
+impl ExprOde {
+    fn function(&self) -> Option<ExprFn> {
+        let program = Arc::clone(self.program.as_ref()?);
+        Some(ExprFn {
+            program,
+            in_units: self.in_units.iter().map(|(_, u)| u.clone()).collect(),
+            out_units: self.out_units.iter().map(|(_, u)| u.clone()).collect(),
+            in_h: Vec::new(),
+            out_h: Vec::new(),
+        })
+    }
+}
+
+const UNBUILT: &str =
+    "ExprOde used before build(): call .build() on it and give the phase the result";
+
+impl OdeSystem for ExprOde {
+    fn ode_signature(&self) -> OdeSignature {
+        self.function()
+            .map(|f| f.ode_signature())
+            .unwrap_or_default()
+    }
+    fn add_instance(&self, g: &mut Group, name: &str, n: usize) {
+        let Some(f) = self.function() else {
+            // check_setup refuses an unbuilt ODE before any instance is made.
+            panic!("{UNBUILT}")
+        };
+        let program = Arc::clone(&f.program);
+        g.add_explicit(
+            name,
+            Diagnosed {
+                inner: AdComponent::new(OdeAtNodes { ode: f, n }),
+                program,
+                n,
+            },
+            &[],
         );
+    }
+    fn check_setup(&self) -> Result<(), String> {
+        match self.function() {
+            Some(f) => f.check_setup(),
+            None => Err(UNBUILT.to_string()),
+        }
+    }
+}
+
+impl Ode for ExprFn {
+    fn setup(&mut self, s: &mut AdSetup) {
+        let p = Arc::clone(&self.program);
         self.in_h = p
             .inputs()
             .iter()
             .zip(&self.in_units)
-            .map(|((name, size), (_, u))| s.input_array(name, *size, u.as_deref()))
+            .map(|((name, size), u)| s.input_array(name, *size, u.as_deref()))
             .collect();
         self.out_h = p
             .outputs()
             .iter()
             .zip(&self.out_units)
-            .map(|(name, (_, u))| s.output(name, u.as_deref()))
+            .map(|(name, u)| s.output(name, u.as_deref()))
             .collect();
         for (k, name) in p.outputs().iter().enumerate() {
             let ins: Vec<&str> = p
@@ -167,7 +225,76 @@ impl Ode for ExprOde {
     }
 
     fn compute<D: Scalar>(&self, i: &AdVals<D>, o: &mut AdValsMut<D>) {
-        self.program()
+        self.program
             .run(&|v, e| i[self.in_h[v]][e], |k, y| o[self.out_h[k]] = y);
+    }
+}
+
+/// The phase's component: the dual-number component of the expressions, whose evaluation
+/// error (a non-finite output) is replaced by the program's diagnosis at the failing node.
+struct Diagnosed {
+    inner: AdComponent<OdeAtNodes<ExprFn>>,
+    program: Arc<Program>,
+    n: usize,
+}
+
+impl Diagnosed {
+    /// The first node whose outputs are not finite, as an error naming the output, its
+    /// expression and the operation. The inputs are var-major, then node-major.
+    fn diagnose(&self, flat: &[f64]) -> Option<EvalError> {
+        let p = &self.program;
+        let mut starts = Vec::with_capacity(p.inputs().len());
+        let mut off = 0;
+        for (_, size) in p.inputs() {
+            starts.push(off);
+            off += size * self.n;
+        }
+        let mut out = vec![0.0; p.outputs().len()];
+        let mut work = Vec::new();
+        for k in 0..self.n {
+            let node: Vec<&[f64]> = p
+                .inputs()
+                .iter()
+                .zip(&starts)
+                .map(|((_, size), &s)| flat.get(s + k * size..s + (k + 1) * size).unwrap_or(&[]))
+                .collect();
+            if node
+                .iter()
+                .zip(p.inputs())
+                .any(|(v, (_, size))| v.len() != *size)
+            {
+                return None;
+            }
+            if let Err(e) = p.eval(&node, &mut out, &mut work) {
+                return Some(EvalError::new(format!("ExprOde {e} at node {k}")));
+            }
+        }
+        None
+    }
+}
+
+impl ExplicitComponent for Diagnosed {
+    fn setup(&mut self, s: &mut ComponentSetup) {
+        self.inner.setup(s);
+    }
+    fn compute(&mut self, inputs: &Vals, outputs: &mut ValsMut) -> Result<(), EvalError> {
+        self.inner
+            .compute(inputs, outputs)
+            .map_err(|e| self.diagnose(inputs.as_slice()).unwrap_or(e))
+    }
+    fn compute_partials(
+        &mut self,
+        inputs: &Vals,
+        partials: &mut Partials,
+    ) -> Result<(), EvalError> {
+        self.inner.compute_partials(inputs, partials)
+    }
+    fn compute_hessian(
+        &mut self,
+        inputs: &Vals,
+        weights: &Vals,
+        hess: &mut [f64],
+    ) -> Result<(), EvalError> {
+        self.inner.compute_hessian(inputs, weights, hess)
     }
 }

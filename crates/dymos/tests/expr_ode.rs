@@ -76,3 +76,82 @@ fn the_brachistochrone_as_expressions_reaches_dymos_answer() {
         "v_f = {v_f}"
     );
 }
+
+#[test]
+fn a_non_finite_output_is_an_error_naming_the_output_expression_and_node() {
+    // sqrt(v - 20) is NaN for the whole guess (v from 0 to 9.9); the set-up's trial
+    // evaluation at the defaults must not fail because of it.
+    let ode = ExprOde::new()
+        .input("v", Some("m/s"))
+        .input("theta", Some("rad"))
+        .input("g", Some("m/s**2"))
+        .output("xdot", "v*sin(theta)", Some("m/s"))
+        .output("ydot", "-v*cos(theta)", Some("m/s"))
+        .output("vdot", "g*cos(theta) * sqrt(v - 20)", Some("m/s**2"))
+        .build()
+        .unwrap();
+    let mut oc = brachistochrone(ode, GridSpec::radau(4, 3));
+    let e = oc.problem_mut().run_model().unwrap_err().to_string();
+    assert!(
+        e.contains(
+            "output 'vdot' = 'g*cos(theta) * sqrt(v - 20)' is not finite: 'sqrt(v - 20)' gave NaN at node 0"
+        ),
+        "{e}"
+    );
+}
+
+#[test]
+fn mistakes_are_typed_errors() {
+    let e = ExprOde::new()
+        .input("theta", Some("rad"))
+        .output("xdot", "2 * thta", None)
+        .build()
+        .unwrap_err();
+    let DymosError::Expr { error, .. } = &e else {
+        panic!("{e:?}")
+    };
+    assert_eq!((error.line, error.column), (1, 5));
+    assert_eq!(
+        e.to_string(),
+        "ExprOde: line 1, column 5: unknown name 'thta'; did you mean 'theta'? (in the expression of 'xdot')"
+    );
+    let e = ExprOde::new()
+        .input("theta", Some("radz"))
+        .output("xdot", "theta", None)
+        .build()
+        .unwrap_err();
+    assert!(
+        matches!(&e, DymosError::Expr { error, .. } if matches!(error.kind, dymos::expr::ExprErrorKind::BadUnits { .. })),
+        "{e:?}"
+    );
+    // An ODE that was never built is a set-up error, not a panic.
+    let unbuilt = ExprOde::new().input("v", None).output("xdot", "v", None);
+    let mut p = Phase::new("phase0", unbuilt, GridSpec::radau(2, 3));
+    p.add_state("x", StateOptions::new("xdot"));
+    let mut traj = Trajectory::new();
+    traj.add_phase(p);
+    let Err(e) = OptimalControlProblem::new(traj, DerivMode::Auto) else {
+        panic!("an unbuilt ExprOde was accepted")
+    };
+    assert!(e.to_string().contains("call .build()"), "{e}");
+}
+
+#[test]
+fn units_convert_into_the_expressions_units() {
+    // The same ODE reading theta in degrees, the control in radians: the phase converts.
+    let ode = ExprOde::new()
+        .input("v", Some("m/s"))
+        .input("theta", Some("deg"))
+        .input("g", Some("m/s**2"))
+        .constant("d2r", std::f64::consts::PI / 180.0)
+        .output("xdot", "v*sin(theta*d2r)", Some("m/s"))
+        .output("ydot", "-v*cos(theta*d2r)", Some("m/s"))
+        .output("vdot", "g*cos(theta*d2r)", Some("m/s**2"))
+        .build()
+        .unwrap();
+    let mut oc = brachistochrone(ode, GridSpec::radau(10, 3));
+    let r = run_problem(&mut oc, &RunSettings::new()).unwrap();
+    assert!(r.is_success(), "{}", r.status);
+    let t_f = oc.final_value("phase0", "time").unwrap();
+    assert!((t_f - 1.801603).abs() < 1e-6, "t_f = {t_f}");
+}
