@@ -45,6 +45,8 @@ pub struct ExprOde {
     decl: ProgramBuilder,
     in_units: Vec<(String, Option<String>)>,
     out_units: Vec<(String, Option<String>)>,
+    /// Per program output: an ODE output (true) or a local intermediate.
+    declared: Vec<bool>,
     program: Option<Arc<Program>>,
 }
 
@@ -53,9 +55,11 @@ pub struct ExprOde {
 struct ExprFn {
     program: Arc<Program>,
     in_units: Vec<Option<String>>,
-    out_units: Vec<Option<String>>,
+    /// Per program output, its units, or `None` for a local intermediate.
+    out_units: Vec<Option<Option<String>>>,
     in_h: Vec<InArray>,
-    out_h: Vec<Out>,
+    /// Per program output, its handle (`None`: a local).
+    out_h: Vec<Option<Out>>,
 }
 
 impl std::fmt::Debug for ExprOde {
@@ -106,6 +110,16 @@ impl ExprOde {
         self.decl = self.decl.output(name, expr);
         self.out_units
             .push((name.into(), units.map(str::to_string)));
+        self.declared.push(true);
+        self
+    }
+    /// Add a named intermediate: evaluated in order with the outputs and readable by the
+    /// later ones, but not an output of the ODE (no variable, no derivatives, nothing in
+    /// the timeseries), so it costs only its operations.
+    pub fn local(mut self, name: &str, expr: &str) -> Self {
+        self.decl = self.decl.output(name, expr);
+        self.out_units.push((name.into(), None));
+        self.declared.push(false);
         self
     }
 
@@ -159,7 +173,12 @@ impl ExprOde {
         Some(ExprFn {
             program,
             in_units: self.in_units.iter().map(|(_, u)| u.clone()).collect(),
-            out_units: self.out_units.iter().map(|(_, u)| u.clone()).collect(),
+            out_units: self
+                .out_units
+                .iter()
+                .zip(&self.declared)
+                .map(|((_, u), &d)| d.then(|| u.clone()))
+                .collect(),
             in_h: Vec::new(),
             out_h: Vec::new(),
         })
@@ -212,9 +231,12 @@ impl Ode for ExprFn {
             .outputs()
             .iter()
             .zip(&self.out_units)
-            .map(|(name, u)| s.output(name, u.as_deref()))
+            .map(|(name, u)| u.as_ref().map(|u| s.output(name, u.as_deref())))
             .collect();
         for (k, name) in p.outputs().iter().enumerate() {
+            if self.out_h[k].is_none() {
+                continue;
+            }
             let ins: Vec<&str> = p
                 .output_inputs(k)
                 .iter()
@@ -225,8 +247,11 @@ impl Ode for ExprFn {
     }
 
     fn compute<D: Scalar>(&self, i: &AdVals<D>, o: &mut AdValsMut<D>) {
-        self.program
-            .run(&|v, e| i[self.in_h[v]][e], |k, y| o[self.out_h[k]] = y);
+        self.program.run(&|v, e| i[self.in_h[v]][e], |k, y| {
+            if let Some(h) = self.out_h[k] {
+                o[h] = y;
+            }
+        });
     }
 }
 

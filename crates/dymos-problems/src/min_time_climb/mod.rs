@@ -6,15 +6,19 @@
 //!
 //! - [`aero`], [`propulsion`], [`eom`]: the disciplines, as generic functions and components;
 //! - [`ode`]: the phase's [`dymos::Ode`] composing them, and the component group;
+//! - [`expr`]: the same ODE as expressions ([`dymos::ExprOde`]) with tables from the data files;
 //! - `problem`: the phase, guesses and the built-in `min-time-climb`;
 //! - [`steady_flight`]: the energy-state climb's trim by Newton (alpha from L = m g).
 
 pub mod aero;
 pub mod eom;
+pub mod expr;
 pub mod ode;
 mod problem;
 pub mod propulsion;
 pub mod steady_flight;
 
 pub use ode::{MinTimeClimbOde, xdsm_group};
-pub use problem::{MinTimeClimbProblem, grid_from, grid_with, phase, problem};
+pub use problem::{
+    MinTimeClimbProblem, grid_from, grid_with, phase, phase_with, problem, problem_of,
+};

@@ -4,7 +4,7 @@ use super::MinTimeClimbOde;
 use crate::run::{BuiltinProblem, ProblemError, RunOptions, RunSummary};
 use dymos::grid::{GridSpec, Transcription};
 use dymos::{
-    Bound, ControlOptions, DymosError, Loc, OptimalControlProblem, Phase, StateOptions,
+    Bound, ControlOptions, DymosError, Loc, OdeSystem, OptimalControlProblem, Phase, StateOptions,
     TimeOptions, Trajectory,
 };
 use dymos_model::DerivMode;
@@ -19,7 +19,13 @@ pub(crate) const H_F: f64 = 20_000.0;
 /// alpha in [-8, 8] deg, duration in [50, 400] s; final h = 20 km, Mach = 1, gam = 0; path
 /// constraints 100 m <= h <= 20 km, 0.1 <= Mach <= 1.8; minimize the final time.
 pub fn phase(grid: GridSpec) -> Phase<MinTimeClimbOde> {
-    let mut p = Phase::new("phase0", MinTimeClimbOde::default(), grid);
+    phase_with(MinTimeClimbOde::default(), grid)
+}
+
+/// The phase of [`phase`] with any ODE of the same variables (`h`, `v`, `gam`, `m`, `alpha`
+/// in; the rates, `mach` out), e.g. the expression form [`super::expr::expr_ode`].
+pub fn phase_with<O: OdeSystem>(ode: O, grid: GridSpec) -> Phase<O> {
+    let mut p = Phase::new("phase0", ode, grid);
     p.set_time_options(
         TimeOptions::new()
             .fix_initial(true)
@@ -59,8 +65,16 @@ pub fn phase(grid: GridSpec) -> Phase<MinTimeClimbOde> {
 /// The problem with Dymos' initial guess (straight lines between the boundary values of
 /// Dymos' example, duration 350 s, alpha 0).
 pub fn problem(grid: GridSpec, mode: DerivMode) -> Result<OptimalControlProblem, DymosError> {
+    problem_of(phase(grid), mode)
+}
+
+/// A phase of [`phase_with`] set up with the guesses of [`problem`].
+pub fn problem_of<O: OdeSystem>(
+    ph: Phase<O>,
+    mode: DerivMode,
+) -> Result<OptimalControlProblem, DymosError> {
     let mut traj = Trajectory::new();
-    traj.add_phase(phase(grid));
+    traj.add_phase(ph);
     let mut p = OptimalControlProblem::new(traj, mode)?;
     p.set_time("phase0", 0.0, 350.0)?;
     p.set_linear_guess("phase0", "r", &[0.0], &[111_319.54])?;
