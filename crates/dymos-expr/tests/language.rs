@@ -76,11 +76,13 @@ fn literals_with_exponents() {
     assert_eq!(konst("7E0"), 7.0);
 }
 
+type F64Fn = fn(f64) -> f64;
+
 #[test]
 fn every_function_matches_std() {
     let x = 0.37;
     let y = -1.3;
-    let one: [(&str, fn(f64) -> f64); 15] = [
+    let one: [(&str, F64Fn); 15] = [
         ("sin", f64::sin),
         ("cos", f64::cos),
         ("tan", f64::tan),

@@ -151,8 +151,18 @@ pub enum DymosError {
     Expr {
         /// What holds the expression (`ExprOde`, a phase and constraint, a file and key).
         context: String,
-        /// The error, with its line, column and kind.
-        error: dymos_expr::ExprError,
+        /// The error, with its line, column and kind (boxed: it is large).
+        error: Box<dymos_expr::ExprError>,
+    },
+    /// A unit declared for an expression's variable does not parse.
+    #[error("variable '{variable}': the units '{units}' do not parse: {reason}")]
+    ExprUnits {
+        /// The input or output.
+        variable: String,
+        /// The units as written.
+        units: String,
+        /// Why they do not parse.
+        reason: String,
     },
     /// The model layer rejected the transcribed problem.
     #[error(transparent)]

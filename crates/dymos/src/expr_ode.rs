@@ -124,16 +124,20 @@ impl ExprOde {
     }
 
     /// Compile the expressions and check the units: a mistake in an expression is
-    /// [`DymosError::Expr`] pointing at the text, and so is a unit that does not parse
-    /// ([`ExprErrorKind::BadUnits`](dymos_expr::ExprErrorKind::BadUnits)).
+    /// [`DymosError::Expr`] pointing at the text, a unit that does not parse is
+    /// [`DymosError::ExprUnits`] naming the variable.
     pub fn build(mut self) -> Result<ExprOde, DymosError> {
         let expr_err = |error| DymosError::Expr {
             context: "ExprOde".into(),
-            error,
+            error: Box::new(error),
         };
         for (name, u) in self.in_units.iter().chain(&self.out_units) {
             if let Some(u) = u {
-                dymos_expr::check_units(name, u).map_err(expr_err)?;
+                dymos_model::units::parse_unit(u).map_err(|e| DymosError::ExprUnits {
+                    variable: name.clone(),
+                    units: u.clone(),
+                    reason: e.to_string(),
+                })?;
             }
         }
         let p = self.decl.clone().build().map_err(expr_err)?;

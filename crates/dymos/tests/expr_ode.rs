@@ -121,7 +121,7 @@ fn mistakes_are_typed_errors() {
         .build()
         .unwrap_err();
     assert!(
-        matches!(&e, DymosError::Expr { error, .. } if matches!(error.kind, dymos::expr::ExprErrorKind::BadUnits { .. })),
+        matches!(&e, DymosError::ExprUnits { variable, units, .. } if variable == "theta" && units == "radz"),
         "{e:?}"
     );
     // An ODE that was never built is a set-up error, not a panic.

@@ -34,7 +34,7 @@ pub fn tables() -> Result<[Table; 3], ExprError> {
 pub fn expr_ode() -> Result<ExprOde, DymosError> {
     let table_err = |error| DymosError::Expr {
         context: "min-time-climb tables".into(),
-        error,
+        error: Box::new(error),
     };
     let [temp, rho, thrust] = tables().map_err(table_err)?;
     let slug_ft3 = dymos_model::units::conversion(Some("slug/ft**3"), Some("kg/m**3"))
