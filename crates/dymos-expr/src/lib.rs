@@ -12,7 +12,7 @@
 //! | `a + b`, `a - b`, `a * b`, `a / b` | arithmetic, left-associative |
 //! | `a ^ b`, `a ** b` | power, right-associative: `2^3^2 = 512` |
 //! | `-a`, `+a` | sign; binds looser than a power, as in Python: `-2^2 = -4`, `2^-1 = 0.5` |
-//! | `a < b`, `<=`, `>`, `>=`, `==`, `!=` | comparison: 1 if it holds, else 0 (no derivative) |
+//! | `a < b`, `<=`, `>`, `>=`, `==`, `!=` | comparison: 1 if it holds, else 0 (no derivative); one per expression level (`a < b < c` is refused) |
 //! | `sin cos tan asin acos atan sinh cosh tanh exp log log10 sqrt abs sign` (one argument) | the functions (`log` is the natural logarithm) |
 //! | `atan2(y, x)`, `min(a, b, ..)`, `max(a, b, ..)` | two or more arguments |
 //! | `where(cond, a, b)` | `a` where `cond` is not 0, else `b` |

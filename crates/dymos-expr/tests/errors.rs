@@ -176,7 +176,7 @@ fn vector_entries_are_checked() {
     );
     assert_eq!((e.line, e.column), (1, 7));
     assert!(e.to_string().contains("indices 0 to 2"), "{e}");
-    let e = err("r + 1");
+    let e = err("1 + r");
     assert_eq!(
         e.kind,
         ExprErrorKind::MissingIndex {
@@ -184,12 +184,16 @@ fn vector_entries_are_checked() {
             size: 3
         }
     );
-    let e = err("v[0]");
+    assert_eq!((e.line, e.column), (1, 5));
+    let e = err("2 *\n v[0]");
     assert_eq!(e.kind, ExprErrorKind::NotAVector { name: "v".into() });
-    let e = err("v(2)");
+    assert_eq!((e.line, e.column), (2, 2));
+    let e = err("1 - v(2)");
     assert_eq!(e.kind, ExprErrorKind::NotAFunction { name: "v".into() });
+    assert_eq!((e.line, e.column), (1, 5));
     let e = err("sin + 1");
     assert_eq!(e.kind, ExprErrorKind::NotAValue { name: "sin".into() });
+    assert_eq!((e.line, e.column), (1, 1));
 }
 
 #[test]
