@@ -43,6 +43,9 @@ pub enum Command {
     Coloring(ColoringArgs),
     /// Show what a recording (`dymos run <problem> --record FILE`) holds.
     Cases(CasesArgs),
+    /// Check a problem file without solving it: parse, validate, pose and set up the
+    /// problem, and print the NLP's size (variables, constraints, nonzeros).
+    Check(crate::check::CheckArgs),
 }
 
 /// Text shown after `dymos coloring --help`.
@@ -108,8 +111,14 @@ pub struct CasesArgs {
 /// Arguments of `dymos run`.
 #[derive(Debug, Args)]
 pub struct RunArgs {
-    /// The built-in problem to solve (see `dymos list`).
+    /// The built-in problem to solve (see `dymos list`), or a problem file (a path ending
+    /// in `.toml`, or an existing file; see docs/problem-files.md).
     pub problem: String,
+
+    /// Problem files: override a key of the file before it is checked, repeatable:
+    /// `--set phases.phase0.segments=40`, `--set solver.tol=1e-6`.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
 
     /// Solver backend (see `dymos solvers`).
     #[arg(long, default_value = "default")]
@@ -269,6 +278,28 @@ pub struct RunArgs {
     /// Problem-specific options (`--KEY VALUE`), filled by [`split_problem_options`].
     #[arg(skip)]
     pub extra: BTreeMap<String, String>,
+
+    /// The long flags given on the command line (`tol`, `solver`, ...), filled by
+    /// [`given_flags`]: a problem file's setting yields to a flag that was given.
+    #[arg(skip)]
+    pub given: std::collections::BTreeSet<String>,
+}
+
+/// The long flags of `args` (without the leading `--` and any `=VALUE`), up to a `--`.
+pub fn given_flags(args: &[OsString]) -> std::collections::BTreeSet<String> {
+    args.iter()
+        .map(|a| a.to_string_lossy().into_owned())
+        .take_while(|a| a != "--")
+        .filter_map(|a| {
+            let body = a.strip_prefix("--")?;
+            Some(body.split_once('=').map_or(body, |(n, _)| n).to_string())
+        })
+        .chain(
+            args.iter()
+                .any(|a| a == "-v")
+                .then(|| "verbose".to_string()),
+        )
+        .collect()
 }
 
 /// The `--derivatives` choices (the names of [`dymos_model::DerivMode`]).
@@ -360,13 +391,13 @@ pub fn split_problem_options(
         return Ok((args, extra));
     };
     let sub = args[run_at].to_string_lossy().into_owned();
-    if sub != "run" && sub != "coloring" {
+    if sub != "run" && sub != "coloring" && sub != "check" {
         return Ok((args, extra));
     }
     let cmd = Cli::command();
     let run = cmd
         .find_subcommand(&sub)
-        .expect("the run and coloring subcommands exist");
+        .expect("the run, coloring and check subcommands exist");
     let known = |name: &str| -> Option<bool> {
         if name == "help" || name == "version" {
             return Some(false);

@@ -6,11 +6,13 @@
 
 mod attempts;
 mod cases;
+mod check;
 mod cli;
 mod coloring;
 mod files;
 mod output;
 mod preflight;
+mod problem_file;
 mod record;
 mod redirect;
 mod report;
@@ -32,7 +34,9 @@ fn main() -> ExitCode {
 }
 
 fn real_main() -> anyhow::Result<run::Outcome> {
-    let (args, extra) = cli::split_problem_options(std::env::args_os().collect())?;
+    let all: Vec<std::ffi::OsString> = std::env::args_os().collect();
+    let given = cli::given_flags(&all);
+    let (args, extra) = cli::split_problem_options(all)?;
     let parsed = match cli::Cli::try_parse_from(args) {
         Ok(p) => p,
         Err(e) => {
@@ -47,7 +51,12 @@ fn real_main() -> anyhow::Result<run::Outcome> {
         cli::Command::Cases(args) => cases::cases(args),
         cli::Command::Run(mut args) => {
             args.extra = extra;
+            args.given = given;
             run::run(args)
+        }
+        cli::Command::Check(mut args) => {
+            args.extra = extra;
+            check::check(args)
         }
         cli::Command::Coloring(mut args) => {
             args.extra = extra;

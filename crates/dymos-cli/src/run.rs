@@ -55,9 +55,33 @@ pub fn solvers() -> Result<Outcome> {
 
 /// `dymos run`: validate the arguments, solve while printing the iteration log, print the
 /// summary, write the timeseries CSV and the JSON.
-pub fn run(args: RunArgs) -> Result<Outcome> {
-    let problem = dymos_problems::by_name(&args.problem)?;
-    check_options(problem, &args)?;
+pub fn run(mut args: RunArgs) -> Result<Outcome> {
+    let file = match crate::problem_file::is_problem_file(&args.problem) {
+        true => {
+            let path = std::path::PathBuf::from(&args.problem);
+            let sets = crate::problem_file::overrides(&path, &args.set, &args.extra)?;
+            let f = crate::problem_file::FileProblem::load(&path, &sets, &args.given)?;
+            // The recording, the restart check and the output directory name the problem.
+            args.problem = f.name().to_string();
+            Some(f)
+        }
+        false => {
+            if !args.set.is_empty() {
+                bail!(
+                    "--set applies to problem files (a path ending in .toml); '{}' is a built-in problem, whose options are --KEY VALUE (see dymos list)",
+                    args.problem
+                );
+            }
+            None
+        }
+    };
+    let problem: &dyn BuiltinProblem = match &file {
+        Some(f) => f,
+        None => dymos_problems::by_name(&args.problem)?,
+    };
+    if file.is_none() {
+        check_options(problem, &args)?;
+    }
     // Resolve the solver up front, so a bad name is reported before any work.
     dymos_nlp::solver_by_name(&args.solver)?;
     if !(args.tol.is_finite() && args.tol > 0.0) {
