@@ -3,7 +3,6 @@
 //! own errors, which give a span but no key), and byte offsets as line and column.
 
 use std::ops::Range;
-use toml::Spanned;
 use toml::de::{DeTable, DeValue};
 
 /// One step of a key path: a table key or an array index.
