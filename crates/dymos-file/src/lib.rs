@@ -48,6 +48,7 @@ impl ProblemFile {
         let parsed = parse::parse(text, &path.display().to_string(), sets)?;
         check::check_tree(&parsed, &parsed.tree)?;
         validate::validate(&parsed)?;
+        settings::settings(&parsed)?;
         let dir = path
             .parent()
             .map(Path::to_path_buf)

@@ -29,7 +29,8 @@ pub(crate) fn load(p: &Parsed, dir: &Path) -> Result<Vec<(String, Table)>, FileE
         let file = dir.join(&t.file);
         let text = std::fs::read_to_string(&file)
             .map_err(|e| fail("file", format!("cannot read {}: {e}", file.display())))?;
-        let grid = grid(&text, t).map_err(|m| fail("file", format!("{}: {m}", file.display())))?;
+        let grid =
+            grid(&text, t).map_err(|(key, m)| fail(key, format!("{}: {m}", file.display())))?;
         out.push((name.clone(), Table::new(grid)));
     }
     Ok(out)
@@ -101,12 +102,16 @@ fn axis(values: impl Iterator<Item = f64>) -> Vec<f64> {
     v
 }
 
-/// The table's grid from the CSV text.
-fn grid(text: &str, t: &TableSpec) -> Result<GridInterp, String> {
-    let (header, data) = rows(text)?;
+/// The table's grid from the CSV text; an error names the key it is about (`file`,
+/// `inputs` or `output`).
+fn grid(text: &str, t: &TableSpec) -> Result<GridInterp, (&'static str, String)> {
+    let (header, data) = rows(text).map_err(|m| ("file", m))?;
     let cols: Vec<&str> = header.iter().map(String::as_str).collect();
     if t.inputs.is_empty() {
-        return Err("the table has no inputs; name at least one input column".into());
+        return Err((
+            "inputs",
+            "the table has no inputs; name at least one input column".into(),
+        ));
     }
     let col = |name: &str| cols.iter().position(|c| *c == name);
     let wide_prefix = t.inputs.get(1).map(|n| format!("{n}="));
@@ -118,18 +123,29 @@ fn grid(text: &str, t: &TableSpec) -> Result<GridInterp, String> {
             .is_some_and(|p| cols.iter().skip(1).any(|c| c.starts_with(p.as_str())));
     let g = if wide {
         let p = wide_prefix.unwrap_or_default();
-        wide_grid(&cols, &data, &t.inputs[0], &p, method(t.method))?
+        wide_grid(&cols, &data, &t.inputs[0], &p, method(t.method)).map_err(|m| ("file", m))?
     } else {
         let mut idx = Vec::new();
-        for name in t.inputs.iter().chain(std::iter::once(&t.output)) {
+        for (k, name) in t
+            .inputs
+            .iter()
+            .chain(std::iter::once(&t.output))
+            .enumerate()
+        {
             match col(name) {
                 Some(i) => idx.push(i),
                 None => {
-                    return Err(format!("has no column '{name}'; {}", choices(name, &cols)));
+                    let key = if k < t.inputs.len() {
+                        "inputs"
+                    } else {
+                        "output"
+                    };
+                    let m = format!("has no column '{name}'; {}", choices(name, &cols));
+                    return Err((key, m));
                 }
             }
         }
-        long_grid(&data, &idx, method(t.method))?
+        long_grid(&data, &idx, method(t.method)).map_err(|m| ("file", m))?
     };
     Ok(g)
 }

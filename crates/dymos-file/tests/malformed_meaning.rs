@@ -141,12 +141,15 @@ fn a_linkage_end_that_is_not_phase_dot_variable_is_refused() {
 
 #[test]
 fn two_phases_of_one_name_are_refused() {
-    case_in(
-        C,
-        "name = \"descent\"",
-        "name = \"ascent\"",
-        &["declared twice"],
-    );
+    let text = mutate(&example_text(C), "name = \"descent\"", "name = \"ascent\"");
+    let e = refused(C, &text, &[]);
+    let second = text
+        .match_indices("name = \"ascent\"")
+        .nth(1)
+        .expect("twice")
+        .0;
+    let line = text[..second].matches('\n').count() + 1;
+    names(&e, C, line, &["phases.ascent.name", "declared twice"]);
 }
 
 #[test]
@@ -195,7 +198,7 @@ fn a_boundary_constraint_without_loc_is_refused() {
     names(
         &e,
         C,
-        line_of(&text, "name = \"ke\""),
+        line_of(&text, "[[phase.boundary_constraints]]"),
         &["phases.ascent.boundary_constraints[0]", "loc"],
     );
 }
