@@ -77,3 +77,13 @@ fn an_override_changes_the_grid_and_the_answer_stays() {
     let tf = oc.final_value("phase0", "time").unwrap();
     assert!((tf - 1.801603).abs() < 1e-4, "t_f = {tf}");
 }
+
+#[test]
+fn min_time_climb_reaches_the_known_time() {
+    let oc = solve("min_time_climb.toml", &[]);
+    let tf = oc.final_value("phase0", "time").unwrap();
+    assert!((318.0..=327.0).contains(&tf), "t_f = {tf}");
+    // The final conditions of the file hold.
+    assert!((oc.final_value("phase0", "h").unwrap() - 20000.0).abs() < 1e-3);
+    assert!((oc.final_value("phase0", "mach").unwrap() - 1.0).abs() < 1e-6);
+}

@@ -182,8 +182,8 @@ fn a_guess_of_three_ends_is_refused() {
 fn a_constraint_on_an_unknown_name_gets_the_nearest() {
     case_in(
         C,
-        "name = \"ke\"",
-        "name = \"kee\"",
+        "name = \"ke\"\nloc",
+        "name = \"kee\"\nloc",
         &[
             "phases.ascent.boundary_constraints[0].name",
             "did you mean 'ke'",

@@ -11,6 +11,7 @@ const EXAMPLES: &[&str] = &[
     "brachistochrone.toml",
     "cannonball.toml",
     "double_integrator.toml",
+    "min_time_climb.toml",
 ];
 
 /// One edit of a text.
