@@ -9,58 +9,8 @@ use crate::parse::Parsed;
 use crate::path;
 use crate::schema::DesignSpec;
 use dymos::ProblemBuilder;
-use dymos_expr::{Program, Table};
-use dymos_model::{
-    AdFunction, AdSetup, AdVals, AdValsMut, Constraint, DesignVar, Group, In, IndepVarComp, Out,
-    Scalar,
-};
-use std::sync::Arc;
-
-/// The design outputs as one component: the program's inputs are design variables.
-#[derive(Clone)]
-struct DesignComp {
-    program: Arc<Program>,
-    /// Units of each program input (its design variable's) and output.
-    in_units: Vec<Option<String>>,
-    out_units: Vec<Option<String>>,
-    /// Each input's value before the first evaluation.
-    in_vals: Vec<f64>,
-    ins: Vec<In>,
-    outs: Vec<Out>,
-}
-
-impl AdFunction for DesignComp {
-    fn setup(&mut self, s: &mut AdSetup) {
-        let p = Arc::clone(&self.program);
-        self.ins = p
-            .inputs()
-            .iter()
-            .enumerate()
-            .map(|(k, (name, _))| s.input_val(name, self.in_units[k].as_deref(), self.in_vals[k]))
-            .collect();
-        self.outs = p
-            .outputs()
-            .iter()
-            .enumerate()
-            .map(|(k, name)| s.output(name, self.out_units[k].as_deref()))
-            .collect();
-        for (k, name) in p.outputs().iter().enumerate() {
-            let ins: Vec<&str> = p
-                .output_inputs(k)
-                .iter()
-                .map(|&v| p.inputs()[v].0.as_str())
-                .collect();
-            s.depends(name, &ins);
-        }
-    }
-    fn compute<D: Scalar>(&self, i: &AdVals<D>, o: &mut AdValsMut<D>) {
-        let mut work = Vec::new();
-        self.program.eval_tape(&|v, _| i[self.ins[v]], &mut work);
-        for (k, &h) in self.outs.iter().enumerate() {
-            o[h] = self.program.output_value(&work, k);
-        }
-    }
-}
+use dymos_expr::{ExprComponent, Program, Table};
+use dymos_model::{Constraint, DesignVar, Group, IndepVarComp};
 
 /// The design system, ready to be put into a problem.
 pub(crate) struct Design {
@@ -84,25 +34,28 @@ pub(crate) fn build(p: &Parsed, tables: &[(String, Table)]) -> Result<Option<Des
     Ok(Some(Design { group }))
 }
 
-/// The outputs' component: every design variable an expression reads is an input.
+/// The outputs' component (dymos-expr's [`ExprComponent`]): every design variable an
+/// expression reads is an input, in the variable's units.
 fn component(
     p: &Parsed,
     d: &DesignSpec,
     tables: &[(String, Table)],
-) -> Result<DesignComp, FileError> {
+) -> Result<ExprComponent, FileError> {
     let mut b = Program::builder();
-    let mut in_units = Vec::new();
-    let mut in_vals = Vec::new();
     let used: Vec<String> = d
         .outputs
         .iter()
         .filter_map(|o| dymos_expr::names(&o.expr).ok())
         .flatten()
         .collect();
-    for (n, v) in d.variables.iter().filter(|(n, _)| used.contains(n)) {
+    let inputs: Vec<(&String, Option<&str>)> = d
+        .variables
+        .iter()
+        .filter(|(n, _)| used.contains(n))
+        .map(|(n, v)| (n, v.units.as_deref().and_then(units)))
+        .collect();
+    for (n, _) in &inputs {
         b = b.input(n);
-        in_units.push(v.units.as_deref().and_then(units).map(str::to_string));
-        in_vals.push(v.value);
     }
     for (n, v) in d.constants.iter() {
         b = b.constant(n, *v);
@@ -113,7 +66,7 @@ fn component(
     for o in &d.outputs {
         b = b.output(&o.name, &o.expr);
     }
-    let program = b.build().map_err(|e| {
+    let fail = |e: dymos_expr::ExprError| {
         let k = e
             .output
             .as_ref()
@@ -132,19 +85,18 @@ fn component(
                 }
             }
         }
-    })?;
-    Ok(DesignComp {
-        program: Arc::new(program),
-        in_units,
-        out_units: d
-            .outputs
-            .iter()
-            .map(|o| o.units.as_deref().and_then(units).map(str::to_string))
-            .collect(),
-        in_vals,
-        ins: Vec::new(),
-        outs: Vec::new(),
-    })
+    };
+    let mut c = ExprComponent::new(b.build().map_err(fail)?);
+    let outputs = d
+        .outputs
+        .iter()
+        .map(|o| (&o.name, o.units.as_deref().and_then(units)));
+    for (n, u) in inputs.into_iter().chain(outputs) {
+        if let Some(u) = u {
+            c = c.units(n, u).map_err(fail)?;
+        }
+    }
+    Ok(c)
 }
 
 impl Design {
