@@ -74,7 +74,7 @@ fn component(
         match k {
             Some(k) => {
                 let at = path!["design", "outputs", k, "expr"];
-                crate::ode::expr_error(p, &at, &d.outputs[k].expr, &e)
+                crate::ode::expr_error(p, &at, &e)
             }
             None => {
                 let at = path!["design"];

@@ -99,8 +99,8 @@ pub enum FileError {
         at: Location,
         /// Its key path.
         key: String,
-        /// The phase API's error.
-        source: dymos::DymosError,
+        /// The phase API's error (boxed: it is large, and errors are rare).
+        source: Box<dymos::DymosError>,
     },
     /// A `--set KEY=VALUE` override cannot be applied.
     #[error("{file}: --set {assignment}: {message}")]
@@ -149,8 +149,8 @@ pub(crate) fn distance(a: &str, b: &str) -> usize {
     for i in 0..=a.len() {
         d[i * w] = i;
     }
-    for j in 0..=b.len() {
-        d[j] = j;
+    for (j, x) in d.iter_mut().take(w).enumerate() {
+        *x = j;
     }
     for i in 1..=a.len() {
         for j in 1..=b.len() {

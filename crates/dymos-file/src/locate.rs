@@ -103,7 +103,7 @@ impl Locator {
                             v
                         })
                 }
-                (Seg::Index(i), _, Some(DeValue::Array(a))) => a.iter().nth(*i).inspect(|v| {
+                (Seg::Index(i), _, Some(DeValue::Array(a))) => a.get(*i).inspect(|v| {
                     best = v.span();
                 }),
                 _ => None,

@@ -82,7 +82,7 @@ pub(crate) fn build(
     // variable's own units; anything else is left for the expression language to refuse.
     for (k, o) in spec.outputs.iter().enumerate() {
         let at = path!["phase", i, "ode", "outputs", k, "expr"];
-        let names = dymos_expr::names(&o.expr).map_err(|e| expr_error(p, &at, &o.expr, &e))?;
+        let names = dymos_expr::names(&o.expr).map_err(|e| expr_error(p, &at, &e))?;
         for n in names {
             let earlier = spec.outputs[..k].iter().any(|x| x.name == n);
             if declared.contains(&n) || earlier {
@@ -111,7 +111,7 @@ fn ode_error(p: &Parsed, i: usize, outputs: &[OutputSpec], e: DymosError) -> Fil
             match k {
                 Some(k) => {
                     let at = path!["phase", i, "ode", "outputs", k, "expr"];
-                    expr_error(p, &at, &outputs[k].expr, error)
+                    expr_error(p, &at, error)
                 }
                 None => {
                     let at = path!["phase", i, "ode"];
@@ -136,7 +136,7 @@ fn ode_error(p: &Parsed, i: usize, outputs: &[OutputSpec], e: DymosError) -> Fil
 
 /// An expression's error at its place in the file: the string value at `at`, moved by
 /// the expression's line and column.
-pub(crate) fn expr_error(p: &Parsed, at: &KeyPath, expr: &str, e: &ExprError) -> FileError {
+pub(crate) fn expr_error(p: &Parsed, at: &KeyPath, e: &ExprError) -> FileError {
     let key = p.key(at);
     let message = expr_message(e);
     let loc = p.at(at);
@@ -174,7 +174,6 @@ pub(crate) fn expr_error(p: &Parsed, at: &KeyPath, expr: &str, e: &ExprError) ->
             start += 1;
         }
     }
-    let _ = expr;
     let mut off = start;
     for _ in 1..e.line.max(1) {
         match text[off..].find('\n') {

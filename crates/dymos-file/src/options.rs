@@ -72,12 +72,11 @@ pub(crate) fn time(t: &TimeSpec) -> TimeOptions {
     if let Some(r) = d.ref0 {
         o = o.duration_ref0(r);
     }
-    match t.units.as_deref() {
-        Some(u) => match units(u) {
-            Some(u) => o = o.units(u),
-            None => o = o.unitless(),
-        },
-        None => {}
+    if let Some(u) = t.units.as_deref() {
+        o = match units(u) {
+            Some(u) => o.units(u),
+            None => o.unitless(),
+        };
     }
     if let Some(n) = &t.name {
         o = o.target(n);
@@ -85,12 +84,12 @@ pub(crate) fn time(t: &TimeSpec) -> TimeOptions {
     o
 }
 
+/// Bounds for every element (`lower`, `upper`), and one pair per element when either
+/// is an array.
+type Bounds = (f64, f64, Option<(Vec<f64>, Vec<f64>)>);
+
 /// Lower and upper bounds for `size` elements: `None` when both are plain numbers.
-fn per_element(
-    lower: &Option<NumOrVec>,
-    upper: &Option<NumOrVec>,
-    size: usize,
-) -> (f64, f64, Option<(Vec<f64>, Vec<f64>)>) {
+fn per_element(lower: &Option<NumOrVec>, upper: &Option<NumOrVec>, size: usize) -> Bounds {
     let lo = lower.clone().unwrap_or(OneOrMany::One(f64::NEG_INFINITY));
     let hi = upper.clone().unwrap_or(OneOrMany::One(f64::INFINITY));
     match (&lo, &hi) {

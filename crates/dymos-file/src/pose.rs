@@ -140,9 +140,10 @@ fn link(p: &Parsed, k: usize, l: &LinkageSpec, traj: &mut Trajectory) -> Result<
     };
     if l.connected == Some(true) {
         if va != vb || la.is_some_and(|x| x != "final") || lb.is_some_and(|x| x != "initial") {
+            let at = path!["linkage", k, "connected"];
             return Err(FileError::Invalid {
-                at: p.at(&path!["linkage", k, "connected"]),
-                key: p.key(&path!["linkage", k, "connected"]),
+                at: p.at(&at),
+                key: p.key(&at),
                 message: "a connected linkage carries one variable from the end of a to the start of b (a = \"P.x@final\", b = \"Q.x@initial\"); use a linkage constraint otherwise".into(),
             });
         }
@@ -278,6 +279,6 @@ pub(crate) fn pose_err(p: &Parsed, fallback: KeyPath, e: DymosError) -> FileErro
     FileError::Pose {
         at: p.at(&path),
         key: p.key(&path),
-        source: e,
+        source: Box::new(e),
     }
 }
