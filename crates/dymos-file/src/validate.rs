@@ -83,6 +83,12 @@ fn check(p: &Parsed) -> Result<(), Fail> {
     }
     for (i, ph) in s.phase.iter().enumerate() {
         for (n, par) in ph.parameters.iter() {
+            if let Some(OrTable::Table(_)) = &par.targets {
+                return Err((
+                    path!["phase", i, "parameters", n, "targets"],
+                    "targets per phase belong to a trajectory parameter; a phase parameter takes a list of ODE inputs, targets = [\"m\"]".into(),
+                ));
+            }
             if let Some(src) = &par.source
                 && !design_outputs.contains(&src.as_str())
             {

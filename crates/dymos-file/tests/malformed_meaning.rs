@@ -2,7 +2,7 @@
 //! impossible (a rate source naming nothing, unknown names and syntax errors in
 //! expressions, tables that cannot be read, linkages to phases that do not exist, names
 //! declared twice, wrong guesses, bad overrides, ...), put into the shipped examples. Each
-//! error names the file, the line of the mistake and the offending key or name. 22 cases.
+//! error names the file, the line of the mistake and the offending key or name. 23 cases.
 
 mod common;
 use common::*;
@@ -294,5 +294,15 @@ fn an_override_of_an_unknown_phase_is_named() {
     assert!(
         msg.contains("phase9") && msg.contains("did you mean 'phase0'"),
         "{msg}"
+    );
+}
+
+#[test]
+fn per_phase_targets_on_a_phase_parameter_are_refused() {
+    case_in(
+        B,
+        "opt = false",
+        "targets = { phase0 = [\"g\"] }\nopt = false",
+        &["phases.phase0.parameters.g.targets", "trajectory parameter"],
     );
 }
