@@ -3,7 +3,7 @@
 //! naming the option, the value and (where there is one) the phase or the valid values;
 //! an integer given to a numeric backend option is that number, and solves.
 //!
-//! Cases: 35 (grids: 8; tolerances: 6; backend options: 7; conflicts and misuse: 10;
+//! Cases: 36 (grids: 9; tolerances: 6; backend options: 7; conflicts and misuse: 10;
 //! `dymos cases`: 3; accepted: 1).
 
 mod common;
@@ -42,6 +42,16 @@ fn bad_grids_are_refused_naming_the_phase_and_the_value() {
                 &["run", B, "--no-files", "--order", "0"],
                 &["phase 'phase0'", "Radau order 0", "minimum 1"],
             ),
+            // Used to run for ever (dense segment matrices of 99999^2 entries).
+            (
+                &["run", B, "--no-files", "--order", "99999"],
+                &[
+                    "phase 'phase0'",
+                    "Radau order 99999",
+                    "maximum 100",
+                    "'order'",
+                ],
+            ),
             (
                 &[
                     "run",
@@ -76,7 +86,7 @@ fn bad_grids_are_refused_naming_the_phase_and_the_value() {
             ),
         ],
     );
-    assert_eq!(n, 8);
+    assert_eq!(n, 9);
 }
 
 #[test]

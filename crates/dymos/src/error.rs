@@ -40,6 +40,22 @@ pub enum GridError {
         transcription: &'static str,
     },
 
+    /// A segment order is above [`MAX_ORDER`](crate::grid::MAX_ORDER), where the
+    /// differentiation matrices lose their accuracy and a segment's cost explodes.
+    #[error(
+        "segment {segment} has {transcription} order {order}, above the maximum {max} (option 'order'; beyond it the collocation matrices lose accuracy and a segment's cost grows as order^4); use an order <= {max} and more segments (num_segments) for more accuracy"
+    )]
+    OrderTooHigh {
+        /// Index of the offending segment.
+        segment: usize,
+        /// The order that was given.
+        order: usize,
+        /// The largest allowed order.
+        max: usize,
+        /// Name of the transcription (`"Gauss-Lobatto"` or `"Radau"`).
+        transcription: &'static str,
+    },
+
     /// One order per segment was requested but the vector length does not match.
     #[error(
         "{found} segment orders were given for {expected} segments; give one order for all segments or exactly one per segment"

@@ -1,10 +1,10 @@
 //! Bad grids and misbehaving ODEs through the library (issue 14, "Bad input, found by
-//! trying"): a grid with no segments, too low or even orders, segment ends that do not
+//! trying"): a grid with no segments, too low, too high or even orders, segment ends that do not
 //! increase or span the phase are refused naming the phase and the option; a panic in a
 //! user ODE's `setup` or `compute` and an ODE that returns NaN at the guess end in an
 //! error or a failed status, never in a panic that escapes.
 //!
-//! Cases: 11 (grids: 7; faulty ODEs: 3; a healthy solve to the closed form: 1).
+//! Cases: 13 (grids: 9; faulty ODEs: 3; a healthy solve to the closed form: 1).
 
 mod common;
 use common::bad::{Cart, message, names, refused, traj};
@@ -43,6 +43,22 @@ fn bad_grids_are_refused_naming_the_phase() {
             "gauss-lobatto even order",
             GridSpec::gauss_lobatto(3, 4),
             &["'go'", "order 4", "use 5"],
+        ),
+        (
+            "radau order 99999 (used to hang)",
+            GridSpec::radau(10, 99999),
+            &[
+                "'go'",
+                "order 99999",
+                "maximum 100",
+                "'order'",
+                "more segments",
+            ],
+        ),
+        (
+            "gauss-lobatto order 101",
+            GridSpec::gauss_lobatto(3, 101),
+            &["'go'", "Gauss-Lobatto order 101", "maximum 100"],
         ),
         (
             "ends not increasing",

@@ -150,3 +150,47 @@ fn too_few_nodes() {
         "{msg}"
     );
 }
+
+/// The largest segment order a grid accepts keeps the collocation derivatives accurate:
+/// the Lagrange differentiation matrix on the Radau segment's nodes (LGR plus the end) and
+/// on the LGL nodes differentiates `sin 3x` to 1e-11 at `MAX_ORDER` (the error grows like
+/// `n^2` epsilon, about 7e-12 here), and the order above it is refused by name.
+#[test]
+fn the_maximum_order_keeps_the_derivatives_accurate() {
+    use dymos::grid::{GridSpec, MAX_ORDER, differentiation_matrix};
+    let worst = |nodes: &[f64], at: &[f64]| {
+        let d = differentiation_matrix(nodes, at).unwrap();
+        let f: Vec<f64> = nodes.iter().map(|&x| (3.0 * x).sin()).collect();
+        let df = d.mul_vec(&f);
+        at.iter()
+            .zip(&df)
+            .map(|(&x, &v)| (v - 3.0 * (3.0 * x).cos()).abs())
+            .fold(0.0, f64::max)
+    };
+    let q = lgr(MAX_ORDER).unwrap();
+    let mut radau = q.nodes.clone();
+    radau.push(1.0);
+    let e = worst(&radau, &q.nodes);
+    assert!(e < 1e-11, "Radau order {MAX_ORDER}: derivative error {e}");
+    let g = lgl(MAX_ORDER - 1).unwrap();
+    let e = worst(&g.nodes, &g.nodes);
+    assert!(
+        e < 1e-11,
+        "Gauss-Lobatto order {}: derivative error {e}",
+        MAX_ORDER - 1
+    );
+
+    assert!(GridSpec::radau(2, MAX_ORDER).build().is_ok());
+    assert!(GridSpec::gauss_lobatto(2, MAX_ORDER - 1).build().is_ok());
+    for spec in [
+        GridSpec::radau(10, MAX_ORDER + 1),
+        GridSpec::gauss_lobatto(10, MAX_ORDER + 2),
+        GridSpec::radau(10, 99999),
+    ] {
+        let e = spec.build().unwrap_err();
+        assert!(
+            matches!(e, GridError::OrderTooHigh { max: MAX_ORDER, .. }),
+            "{e}"
+        );
+    }
+}

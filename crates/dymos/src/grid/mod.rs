@@ -28,4 +28,4 @@ pub use lgr::lgr;
 pub use matrix::Matrix;
 pub use quadrature::Quadrature;
 pub use segments::GridData;
-pub use spec::{GridSpec, SegmentOrders, Transcription};
+pub use spec::{GridSpec, MAX_ORDER, SegmentOrders, Transcription};

@@ -29,7 +29,25 @@ impl Transcription {
             Self::Radau => 1,
         }
     }
+
+    /// The largest allowed segment order, [`MAX_ORDER`] for both (an odd Gauss-Lobatto
+    /// order is at most 99).
+    pub fn max_order(self) -> usize {
+        MAX_ORDER
+    }
 }
+
+/// The largest segment order a grid accepts (Dymos has none; the numerics do).
+///
+/// Measured (`lgr`/`lgl` nodes and the Lagrange differentiation matrix on them,
+/// differentiating `sin 3x` on `[-1, 1]`): the error grows like `n^2` times the machine
+/// epsilon, 3e-13 at order 100, 9e-13 at 200 and 5e-11 at 600, and the matrix is lost at
+/// about 800 nodes, where the barycentric weights overflow (errors of 1e-2, then NaN).
+/// The cost of a segment grows much faster than its accuracy gains: the brachistochrone on
+/// one Radau segment solves in 1.0 s at order 50, 8.5 s at 100 and 119 s at 200 (about
+/// `n^4`), so an order in the thousands never finishes. Within 100 the derivatives keep
+/// 12 digits and a segment solves in seconds; more accuracy comes from more segments.
+pub const MAX_ORDER: usize = 100;
 
 /// The segment orders: one value for every segment, or one per segment.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -128,6 +146,7 @@ impl GridSpec {
     ///
     /// # Errors
     /// [`GridError::ZeroSegments`], [`GridError::OrdersLength`], [`GridError::OrderTooLow`],
+    /// [`GridError::OrderTooHigh`],
     /// [`GridError::EvenGaussLobattoOrder`], [`GridError::SegmentEndsLength`],
     /// [`GridError::SegmentEndsNotIncreasing`] or [`GridError::SegmentEndsNotSpanning`].
     ///
@@ -157,6 +176,14 @@ pub(crate) fn validate_order(
             segment,
             order,
             min,
+            transcription: transcription.name(),
+        });
+    }
+    if order > transcription.max_order() {
+        return Err(GridError::OrderTooHigh {
+            segment,
+            order,
+            max: transcription.max_order(),
             transcription: transcription.name(),
         });
     }
