@@ -1,8 +1,7 @@
 //! Options of a control: shape, units, bounds (everywhere or per element), scaling, fixed
 //! ends, continuity across segment boundaries and the scaling of those constraints.
 
-use super::state_options::{default_guess, scaling_of};
-use dymos_model::Scaling;
+use super::setters::setters;
 
 /// Options of a control.
 ///
@@ -90,26 +89,43 @@ impl ControlOptions {
     pub fn new() -> Self {
         Self::default()
     }
-    /// Set the units.
-    pub fn units(mut self, u: &str) -> Self {
-        self.units = Some(u.into());
-        self
-    }
-    /// Bounds (every element).
-    pub fn bounds(mut self, lower: f64, upper: f64) -> Self {
-        self.lower = lower;
-        self.upper = upper;
-        self
-    }
-    /// Bounds per element (as many as the control's size; infinities for none).
-    pub fn bounds_per_element(mut self, lower: &[f64], upper: &[f64]) -> Self {
-        self.bounds_per_element = Some((lower.to_vec(), upper.to_vec()));
-        self
-    }
-    /// Optimized or fixed.
-    pub fn opt(mut self, b: bool) -> Self {
-        self.opt = b;
-        self
+    setters! {
+        /// Set the units.
+        units;
+        /// Bounds (every element).
+        bounds;
+        /// Bounds per element (as many as the control's size; infinities for none).
+        bounds_per_element;
+        /// Optimized or fixed.
+        opt;
+        /// Scaling reference.
+        ref_;
+        /// Scaling (`ref0`, `ref`).
+        refs;
+        /// Scaler: the optimizer sees `(value + adder) * scaler` (instead of `ref`/`ref0`);
+        /// the continuity constraints are then multiplied by it unless they have their own.
+        scaler;
+        /// Adder: see [`scaler`](Self::scaler).
+        adder;
+        /// Per-node size (a vector control).
+        size;
+        /// Per-node shape, e.g. `&[2, 2]` for a matrix control (row-major: the ODE input has
+        /// `r * c` entries per node and the timeseries columns are `u[0]`..`u[r*c-1]`).
+        shape;
+        /// Fix the initial value.
+        fix_initial;
+        /// Fix the final value (Gauss-Lobatto).
+        fix_final;
+        /// ODE inputs fed by the control.
+        targets;
+        /// ODE inputs fed by the control's rate.
+        rate_targets;
+        /// How the optimizer sees the control's values.
+        scaling;
+        /// The value before any guess is set: 0, or the bound nearest to it.
+        default_guess;
+        /// The bounds of element `e`.
+        bounds_of;
     }
     /// Value and rate continuity.
     pub fn continuity(mut self, value: bool, rate: bool) -> Self {
@@ -132,83 +148,13 @@ impl ControlOptions {
         self.rate2_continuity_scaler = Some(s);
         self
     }
-    /// Scaling reference.
-    pub fn ref_(mut self, r: f64) -> Self {
-        self.ref_ = r;
-        self
-    }
-    /// Scaling (`ref0`, `ref`).
-    pub fn refs(mut self, ref0: f64, ref_: f64) -> Self {
-        self.ref0 = ref0;
-        self.ref_ = ref_;
-        self
-    }
-    /// Scaler: the optimizer sees `(value + adder) * scaler` (instead of `ref`/`ref0`);
-    /// the continuity constraints are then multiplied by it unless they have their own.
-    pub fn scaler(mut self, s: f64) -> Self {
-        self.scaler = Some(s);
-        self
-    }
-    /// Adder: see [`scaler`](Self::scaler).
-    pub fn adder(mut self, a: f64) -> Self {
-        self.adder = Some(a);
-        self
-    }
-    /// How the optimizer sees the control's values.
-    pub(crate) fn scaling(&self) -> Scaling {
-        scaling_of(self.scaler, self.adder, self.ref0, self.ref_)
-    }
     /// The default multiplier of the continuity constraints: `scaler`, else `1 / ref`.
     pub(crate) fn value_multiplier(&self) -> f64 {
         self.scaler.unwrap_or(1.0 / self.ref_)
-    }
-    /// Per-node size (a vector control).
-    pub fn size(mut self, n: usize) -> Self {
-        self.size = n;
-        self.shape = vec![n];
-        self
-    }
-    /// Per-node shape, e.g. `&[2, 2]` for a matrix control (row-major: the ODE input has
-    /// `r * c` entries per node and the timeseries columns are `u[0]`..`u[r*c-1]`).
-    pub fn shape(mut self, shape: &[usize]) -> Self {
-        self.size = shape.iter().product();
-        self.shape = shape.to_vec();
-        self
-    }
-    /// Fix the initial value.
-    pub fn fix_initial(mut self, b: bool) -> Self {
-        self.fix_initial = b;
-        self
-    }
-    /// Fix the final value (Gauss-Lobatto).
-    pub fn fix_final(mut self, b: bool) -> Self {
-        self.fix_final = b;
-        self
     }
     /// Second-rate continuity at segment boundaries.
     pub fn rate2_continuity(mut self, b: bool) -> Self {
         self.rate2_continuity = b;
         self
-    }
-    /// ODE inputs fed by the control.
-    pub fn targets(mut self, t: &[&str]) -> Self {
-        self.targets = Some(t.iter().map(|s| s.to_string()).collect());
-        self
-    }
-    /// ODE inputs fed by the control's rate.
-    pub fn rate_targets(mut self, t: &[&str]) -> Self {
-        self.rate_targets = Some(t.iter().map(|s| s.to_string()).collect());
-        self
-    }
-    /// The value before any guess is set: 0, or the bound nearest to it.
-    pub(crate) fn default_guess(&self) -> f64 {
-        default_guess(self.lower, self.upper)
-    }
-    /// The bounds of element `e`.
-    pub(crate) fn bounds_of(&self, e: usize) -> (f64, f64) {
-        match &self.bounds_per_element {
-            Some((lo, hi)) => (lo[e], hi[e]),
-            None => (self.lower, self.upper),
-        }
     }
 }

@@ -11,6 +11,7 @@ mod layout;
 mod parameter;
 mod polynomial;
 mod radau;
+mod setters;
 mod state_options;
 mod states;
 mod time_options;

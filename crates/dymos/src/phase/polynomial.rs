@@ -6,6 +6,7 @@
 //! to be smooth.
 
 use super::common::{Build, flat, rate_units};
+use super::setters::setters;
 use super::{Phase, PhaseLayout};
 use crate::error::DymosError;
 use crate::grid::lgl;
@@ -64,81 +65,35 @@ impl PolynomialControlOptions {
     pub fn order(&self) -> usize {
         self.order
     }
-    /// Set the units (of the values; the rates are per unit of time).
-    pub fn units(mut self, u: &str) -> Self {
-        self.units = Some(u.into());
-        self
-    }
-    /// Set the per-node size (a vector control).
-    pub fn size(mut self, n: usize) -> Self {
-        self.size = n;
-        self.shape = vec![n];
-        self
-    }
-    /// Set the per-node shape (row-major; the ODE sees the product of the dimensions).
-    pub fn shape(mut self, shape: &[usize]) -> Self {
-        self.size = shape.iter().product();
-        self.shape = shape.to_vec();
-        self
-    }
-    /// Bounds on the design values, i.e. at the polynomial's LGL nodes (as in Dymos): the
-    /// polynomial may leave them between the nodes; add a path constraint to bound it
-    /// everywhere.
-    pub fn bounds(mut self, lower: f64, upper: f64) -> Self {
-        self.lower = lower;
-        self.upper = upper;
-        self
-    }
-    /// Optimize the values (default true); `false` holds them at their guess.
-    pub fn opt(mut self, b: bool) -> Self {
-        self.opt = b;
-        self
-    }
-    /// Fix the value at the phase's start (the polynomial's first node) at its guess.
-    pub fn fix_initial(mut self, b: bool) -> Self {
-        self.fix_initial = b;
-        self
-    }
-    /// Fix the value at the phase's end (the polynomial's last node) at its guess.
-    pub fn fix_final(mut self, b: bool) -> Self {
-        self.fix_final = b;
-        self
-    }
-    /// Scaling of the design values (`ref0`, `ref`).
-    pub fn refs(mut self, ref0: f64, ref_: f64) -> Self {
-        self.ref0 = ref0;
-        self.ref_ = ref_;
-        self
-    }
-    /// Scaling reference of the design values (`ref`; `ref0` stays).
-    pub fn ref_(mut self, r: f64) -> Self {
-        self.ref_ = r;
-        self
-    }
-    /// ODE inputs fed by the values (default: the input of the control's name).
-    pub fn targets(mut self, t: &[&str]) -> Self {
-        self.targets = Some(t.iter().map(|s| s.to_string()).collect());
-        self
-    }
-    /// ODE inputs fed by the first rate (default: the input `<name>_rate`).
-    pub fn rate_targets(mut self, t: &[&str]) -> Self {
-        self.rate_targets = Some(t.iter().map(|s| s.to_string()).collect());
-        self
-    }
-    /// ODE inputs fed by the second rate (default: the input `<name>_rate2`).
-    pub fn rate2_targets(mut self, t: &[&str]) -> Self {
-        self.rate2_targets = Some(t.iter().map(|s| s.to_string()).collect());
-        self
-    }
-    /// The value before any guess: 0, or the bound nearest to it (as for controls).
-    pub(crate) fn default_guess(&self) -> f64 {
-        if self.lower > 0.0 {
-            self.lower
-        } else if self.upper < 0.0 {
-            self.upper
-        } else {
-            0.0
-        }
+    setters! {
+        /// Set the units (of the values; the rates are per unit of time).
+        units;
+        /// Set the per-node size (a vector control).
+        size;
+        /// Set the per-node shape (row-major; the ODE sees the product of the dimensions).
+        shape;
+        /// Bounds on the design values, i.e. at the polynomial's LGL nodes (as in Dymos): the
+        /// polynomial may leave them between the nodes; add a path constraint to bound it
+        /// everywhere.
+        bounds;
+        /// Optimize the values (default true); `false` holds them at their guess.
+        opt;
+        /// Fix the value at the phase's start (the polynomial's first node) at its guess.
+        fix_initial;
+        /// Fix the value at the phase's end (the polynomial's last node) at its guess.
+        fix_final;
+        /// Scaling of the design values (`ref0`, `ref`).
+        refs;
+        /// Scaling reference of the design values (`ref`; `ref0` stays).
+        ref_;
+        /// ODE inputs fed by the values (default: the input of the control's name).
+        targets;
+        /// ODE inputs fed by the first rate (default: the input `<name>_rate`).
+        rate_targets;
+        /// ODE inputs fed by the second rate (default: the input `<name>_rate2`).
+        rate2_targets;
+        /// The value before any guess: 0, or the bound nearest to it (as for controls).
+        default_guess;
     }
 }
 

@@ -1,6 +1,7 @@
 //! Options of a state: its rate, shape, units, bounds (everywhere, per element, at the
 //! ends), which ends are fixed, and the scaling of its values and defects.
 
+use super::setters::setters;
 use dymos_model::Scaling;
 
 /// Bounds of a shaped variable: the same pair for every element, or one per element
@@ -123,33 +124,37 @@ impl StateOptions {
             input_initial: false,
         }
     }
-    /// Set the units.
-    pub fn units(mut self, u: &str) -> Self {
-        self.units = Some(u.into());
-        self
-    }
-    /// Set the per-node size (a vector state).
-    pub fn size(mut self, n: usize) -> Self {
-        self.size = n;
-        self.shape = vec![n];
-        self
-    }
-    /// Set the per-node shape, e.g. `&[3, 3]` for a matrix state (row-major; the ODE sees
-    /// `r * c` entries per node).
-    pub fn shape(mut self, shape: &[usize]) -> Self {
-        self.size = shape.iter().product();
-        self.shape = shape.to_vec();
-        self
-    }
-    /// Fix the initial value (every element).
-    pub fn fix_initial(mut self, b: bool) -> Self {
-        self.fix_initial = b;
-        self
-    }
-    /// Fix the final value (every element).
-    pub fn fix_final(mut self, b: bool) -> Self {
-        self.fix_final = b;
-        self
+    setters! {
+        /// Set the units.
+        units;
+        /// Set the per-node size (a vector state).
+        size;
+        /// Set the per-node shape, e.g. `&[3, 3]` for a matrix state (row-major; the ODE sees
+        /// `r * c` entries per node).
+        shape;
+        /// Fix the initial value (every element).
+        fix_initial;
+        /// Fix the final value (every element).
+        fix_final;
+        /// Bounds at every node, every element.
+        bounds;
+        /// Bounds at every node, one pair per element (as many as the state's size; use
+        /// infinities for an unbounded side).
+        bounds_per_element;
+        /// Scaling (`ref0`, `ref`): `ref0` is 0 and `ref` is 1 to the optimizer.
+        refs;
+        /// Scaler: the optimizer sees `(value + adder) * scaler` (instead of `ref`/`ref0`).
+        scaler;
+        /// Adder: see [`scaler`](Self::scaler).
+        adder;
+        /// ODE inputs fed by this state.
+        targets;
+        /// The value before any guess is set: 0, or the bound nearest to it.
+        default_guess;
+        /// How the optimizer sees the state's values.
+        scaling;
+        /// The bounds of element `e` at an interior node.
+        bounds_of;
     }
     /// Fix the initial value of the elements flagged true (one flag per element), e.g.
     /// `&[true, false]` fixes the first entry of a 2-vector and leaves the second free.
@@ -160,18 +165,6 @@ impl StateOptions {
     /// Fix the final value of the elements flagged true (one flag per element).
     pub fn fix_final_elements(mut self, fixed: &[bool]) -> Self {
         self.fix_final_elements = Some(fixed.to_vec());
-        self
-    }
-    /// Bounds at every node, every element.
-    pub fn bounds(mut self, lower: f64, upper: f64) -> Self {
-        self.lower = lower;
-        self.upper = upper;
-        self
-    }
-    /// Bounds at every node, one pair per element (as many as the state's size; use
-    /// infinities for an unbounded side).
-    pub fn bounds_per_element(mut self, lower: &[f64], upper: &[f64]) -> Self {
-        self.bounds_per_element = Some((lower.to_vec(), upper.to_vec()));
         self
     }
     /// Bounds at the first node only (every element), replacing the others there; not
@@ -196,22 +189,6 @@ impl StateOptions {
         self.final_bounds = Some(ElementBounds::PerElement(lower.to_vec(), upper.to_vec()));
         self
     }
-    /// Scaling (`ref0`, `ref`): `ref0` is 0 and `ref` is 1 to the optimizer.
-    pub fn refs(mut self, ref0: f64, ref_: f64) -> Self {
-        self.ref0 = ref0;
-        self.ref_ = ref_;
-        self
-    }
-    /// Scaler: the optimizer sees `(value + adder) * scaler` (instead of `ref`/`ref0`).
-    pub fn scaler(mut self, s: f64) -> Self {
-        self.scaler = Some(s);
-        self
-    }
-    /// Adder: see [`scaler`](Self::scaler).
-    pub fn adder(mut self, a: f64) -> Self {
-        self.adder = Some(a);
-        self
-    }
     /// Defect scaling reference: the defects are divided by it.
     pub fn defect_ref(mut self, r: f64) -> Self {
         self.defect_ref = Some(r);
@@ -222,23 +199,10 @@ impl StateOptions {
         self.defect_scaler = Some(s);
         self
     }
-    /// ODE inputs fed by this state.
-    pub fn targets(mut self, t: &[&str]) -> Self {
-        self.targets = Some(t.iter().map(|s| s.to_string()).collect());
-        self
-    }
     /// Take the initial value from a connection.
     pub fn input_initial(mut self, b: bool) -> Self {
         self.input_initial = b;
         self
-    }
-    /// The value before any guess is set: 0, or the bound nearest to it.
-    pub(crate) fn default_guess(&self) -> f64 {
-        default_guess(self.lower, self.upper)
-    }
-    /// How the optimizer sees the state's values.
-    pub(crate) fn scaling(&self) -> Scaling {
-        scaling_of(self.scaler, self.adder, self.ref0, self.ref_)
     }
     /// The multiplier of the state's defects (and continuity constraints): `1 /
     /// defect_ref`, else `defect_scaler`, else the state's `scaler`, else `1 / ref`.
@@ -280,13 +244,6 @@ impl StateOptions {
                 self.final_fixed(e)
             }
         })
-    }
-    /// The bounds of element `e` at an interior node.
-    pub(crate) fn bounds_of(&self, e: usize) -> (f64, f64) {
-        match &self.bounds_per_element {
-            Some((lo, hi)) => (lo[e], hi[e]),
-            None => (self.lower, self.upper),
-        }
     }
 }
 
