@@ -3,34 +3,14 @@
 
 use dymos::grid::{GridSpec, Transcription};
 use dymos::{
-    ControlOptions, Loc, Ode, OptimalControlProblem, ParameterOptions, Phase, StateOptions,
-    TimeOptions, Trajectory,
+    ControlOptions, Loc, OptimalControlProblem, ParameterOptions, Phase, StateOptions, TimeOptions,
+    Trajectory,
 };
-use dymos_model::{AdSetup, AdVals, AdValsMut, DerivMode, HessianSource, Scalar};
+use dymos_model::{DerivMode, HessianSource};
 use dymos_nlp::{NlpSettings, Status};
 
-#[derive(Clone, Copy, Debug, Default)]
-struct BrachistochroneOde;
-
-impl Ode for BrachistochroneOde {
-    fn setup(&mut self, s: &mut AdSetup) {
-        s.add_input("v", 1).units("m/s");
-        s.add_input("theta", 1).units("rad");
-        s.add_input("g", 1).units("m/s**2").val(&[9.80665]);
-        s.add_output("xdot", 1).units("m/s");
-        s.add_output("ydot", 1).units("m/s");
-        s.add_output("vdot", 1).units("m/s**2");
-        s.depends("xdot", &["v", "theta"])
-            .depends("ydot", &["v", "theta"])
-            .depends("vdot", &["theta", "g"]);
-    }
-    fn compute<D: Scalar>(&self, i: &AdVals<D>, o: &mut AdValsMut<D>) {
-        let (v, th, g) = (i.scalar("v"), i.scalar("theta"), i.scalar("g"));
-        o.set("xdot", v * th.sin());
-        o.set("ydot", -v * th.cos());
-        o.set("vdot", g * th.cos());
-    }
-}
+mod common;
+use common::brachistochrone::BrachistochroneOde;
 
 fn problem(grid: GridSpec) -> OptimalControlProblem {
     let mut p = Phase::new("phase0", BrachistochroneOde, grid);

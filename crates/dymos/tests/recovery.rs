@@ -6,33 +6,14 @@
 use dymos::grid::GridSpec;
 use dymos::run::{Change, Recovery, RunSettings, Start};
 use dymos::{
-    ControlOptions, Loc, Ode, OptimalControlProblem, Phase, StateOptions, TimeOptions, Trajectory,
+    ControlOptions, Loc, Ode, OptimalControlProblem, ParameterOptions, Phase, StateOptions,
+    TimeOptions, Trajectory,
 };
 use dymos_model::{AdSetup, AdVals, AdValsMut, DerivMode, Scalar};
 use dymos_nlp::{HessianMode, NlpSettings, Status};
 
-/// The brachistochrone as Dymos' documentation poses it (g = 9.80665 m/s^2).
-#[derive(Clone)]
-struct Brachistochrone;
-
-impl Ode for Brachistochrone {
-    fn setup(&mut self, s: &mut AdSetup) {
-        s.add_input("v", 1).units("m/s");
-        s.add_input("theta", 1).units("rad");
-        s.add_output("xdot", 1).units("m/s");
-        s.add_output("ydot", 1).units("m/s");
-        s.add_output("vdot", 1).units("m/s**2");
-        s.depends("xdot", &["v", "theta"])
-            .depends("ydot", &["v", "theta"])
-            .depends("vdot", &["theta"]);
-    }
-    fn compute<D: Scalar>(&self, i: &AdVals<D>, o: &mut AdValsMut<D>) {
-        let (v, th) = (i.scalar("v"), i.scalar("theta"));
-        o.set("xdot", v * th.sin());
-        o.set("ydot", -v * th.cos());
-        o.set("vdot", th.cos() * 9.80665);
-    }
-}
+mod common;
+use common::brachistochrone::BrachistochroneOde as Brachistochrone;
 
 /// From (0, 10) to (10, 5) in minimum time, duration in `[0.5, 10]`; `duration` fixes the
 /// duration instead (an infeasible problem when too short), `theta` is the control's
@@ -68,6 +49,7 @@ fn brachistochrone(
             .bounds(0.01, 179.9)
             .continuity(true, true),
     );
+    p.add_parameter("g", ParameterOptions::new(&[9.80665]).units("m/s**2"));
     p.add_objective("time", Loc::Final, 1.0);
     let mut traj = Trajectory::new();
     traj.add_phase(p);

@@ -33,3 +33,4 @@ pub fn poly(c: &[f64], x: f64) -> (f64, f64) {
 }
 
 pub mod bad;
+pub mod brachistochrone;
