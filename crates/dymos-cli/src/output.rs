@@ -114,6 +114,12 @@ pub fn print_table(out: &Out, s: &RunSummary, verbose: bool) {
     let mut rows: Vec<(String, String)> = vec![
         ("problem".into(), s.problem.clone()),
         ("status".into(), s.status.as_str().into()),
+    ];
+    // A failed solve due to the ODE names the phase, the variable and the node.
+    if let Some(f) = &s.fault {
+        rows.push(("fault".into(), f.to_string()));
+    }
+    rows.extend([
         ("objective".into(), num(s.objective)),
         ("iterations".into(), s.iterations.to_string()),
         ("variables".into(), s.n_vars.to_string()),
@@ -146,7 +152,7 @@ pub fn print_table(out: &Out, s: &RunSummary, verbose: bool) {
                 per_jacobian(s)
             ),
         ),
-    ];
+    ]);
     if let Some((_, first)) = s.timeseries.first() {
         let names: Vec<&str> = s.timeseries.iter().map(|(n, _)| n.as_str()).collect();
         let text = format!("{} nodes: {}", first.len(), names.join(", "));
@@ -221,12 +227,15 @@ pub fn print_table(out: &Out, s: &RunSummary, verbose: bool) {
 /// The one-line result of `--quiet`.
 pub fn print_one_line(out: &Out, s: &RunSummary) {
     out.write(&format!(
-        "{}: {}, objective {}, {} iterations, {:.3} s\n",
+        "{}: {}, objective {}, {} iterations, {:.3} s{}\n",
         s.problem,
         s.status.as_str(),
         num(s.objective),
         s.iterations,
-        s.time.total
+        s.time.total,
+        s.fault
+            .as_ref()
+            .map_or(String::new(), |f| format!(" ({f})"))
     ));
 }
 
@@ -240,7 +249,8 @@ pub fn per_jacobian(s: &RunSummary) -> f64 {
 }
 
 /// The JSON summary. Keys: `problem`, `status`, `objective`, `iterations`, `n_vars`,
-/// `n_cons`, `colors {fwd, rev, total}`, `time_s {setup, sparsity, coloring, solve, total}`,
+/// `n_cons`, `message` (the backend's), `fault` (a faulty ODE named, or null),
+/// `colors {fwd, rev, total}`, `time_s {setup, sparsity, coloring, solve, total}`,
 /// `coloring_source`, `solver`, `derivatives`, `hessian`, `values {name: number}`,
 /// `totals {evaluations, time_s, per_jacobian_s}`, and
 /// for optimal-control problems `timeseries {column: [value at each node]}`. Non-finite
@@ -270,6 +280,8 @@ pub fn to_json(s: &RunSummary) -> Value {
         "derivatives": s.deriv_mode.as_str(),
         "hessian": s.hessian,
         "attempts": crate::attempts::json(&s.attempts),
+        "message": s.message,
+        "fault": s.fault.as_ref().map(|f| f.to_string()),
         "values": values,
         "coloring_source": s.coloring_source,
         "totals": {

@@ -35,8 +35,8 @@ mod vars;
 
 pub use component::{
     AdComponent, AdFunction, AdSetup, AdVals, AdValsMut, ComponentSetup, ExplicitComponent,
-    ImplicitComponent, In, InArray, IndepVarComp, Out, OutArray, PartialDecl, PartialMethod,
-    Partials, Scalar, Vals, ValsMut, VarLayout,
+    FaultKind, FaultVar, ImplicitComponent, In, InArray, IndepVarComp, NodeFault, Out, OutArray,
+    PartialDecl, PartialMethod, Partials, Scalar, Vals, ValsMut, VarLayout,
 };
 pub use derivatives::{COLORING_FORMAT, ColoringCache, ColoringSource, DerivMode};
 pub use dymos_nlp::EvalError;

@@ -15,10 +15,13 @@ use dymos_nlp::EvalError;
 use num_dual::DualNum;
 use std::ops::{Index, IndexMut};
 
+mod fault;
 mod handles;
 mod node;
 
+pub use fault::{FaultKind, FaultVar, NodeFault};
 pub use handles::{In, InArray, Out, OutArray};
+use std::cell::Cell;
 
 /// The scalar type an AD function is generic over: `f64` and the dual numbers.
 pub trait Scalar: DualNum<Primitive = f64> + Copy + Send + Sync {}
@@ -258,6 +261,27 @@ impl<F: AdFunction> AdComponent<F> {
         };
         self.f.compute(&xi, &mut yo);
     }
+
+    /// The fault of node `k` whose node-local output `i` is the non-finite `yi`: a
+    /// non-finite input of the node when there is one (the ODE received it), else the
+    /// output. Only called on failure.
+    fn value_fault(&self, x: &[f64], k: usize, i: usize, yi: f64) -> NodeFault {
+        let name = |l: &VarLayout, names: &[String], j: usize| {
+            names[l.offsets.partition_point(|&o| o <= j) - 1].clone()
+        };
+        match x.iter().position(|v| !v.is_finite()) {
+            Some(j) => NodeFault {
+                var: FaultVar::Input(name(&self.in_node, &self.in_names, j)),
+                node: k,
+                kind: FaultKind::of(x[j]),
+            },
+            None => NodeFault {
+                var: FaultVar::Output(name(&self.out_node, &self.out_names, i)),
+                node: k,
+                kind: FaultKind::of(yi),
+            },
+        }
+    }
 }
 
 impl<F: AdFunction> AdComponent<F> {
@@ -373,21 +397,23 @@ impl<F: AdFunction> ExplicitComponent for AdComponent<F> {
         let mut y = vec![0.0f64; n_out];
         let flat_in = inputs.as_slice();
         let flat_out = outputs.as_mut_slice();
-        for k in 0..self.n_nodes {
-            self.gather(flat_in, k, &mut x);
-            y.iter_mut().for_each(|v| *v = 0.0);
-            self.eval_node(&x, &mut y);
-            for (i, &yi) in y.iter().enumerate() {
-                if !yi.is_finite() {
-                    return Err(EvalError::new(format!(
-                        "output '{}' is not finite at node {k}",
-                        self.out_names[self.out_node.offsets.partition_point(|&o| o <= i) - 1]
-                    )));
+        let at = Cell::new(0);
+        fault::catch_node(&at, || {
+            for k in 0..self.n_nodes {
+                at.set(k);
+                self.gather(flat_in, k, &mut x);
+                y.iter_mut().for_each(|v| *v = 0.0);
+                self.eval_node(&x, &mut y);
+                for (i, &yi) in y.iter().enumerate() {
+                    if !yi.is_finite() {
+                        return Err(self.value_fault(&x, k, i, yi));
+                    }
+                    flat_out[self.out_flat(k, i)] = yi;
                 }
-                flat_out[self.out_flat(k, i)] = yi;
             }
-        }
-        Ok(())
+            Ok(())
+        })
+        .map_err(|f| EvalError::new(f.to_string()))
     }
 
     fn compute_partials(
@@ -401,35 +427,44 @@ impl<F: AdFunction> ExplicitComponent for AdComponent<F> {
         let mut jac = vec![0.0; n_out * n_in];
         let n = self.n_nodes;
         let mut xr = vec![0.0f64; n_in];
-        for k in 0..n {
-            self.gather(flat_in, k, &mut xr);
-            self.node_jacobian(&xr, &mut jac);
-            for ov in 0..self.out_names.len() {
-                let orng = self.out_node.range(ov);
-                for iv in 0..self.in_names.len() {
-                    let local = &self.block_entries[ov][iv];
-                    if local.is_empty() {
-                        continue;
-                    }
-                    let irng = self.in_node.range(iv);
-                    let dst = partials
-                        .get_mut(&self.out_names[ov], &self.in_names[iv])
-                        .expect("declared in setup");
-                    let base = k * local.len();
-                    for (e, &(r, c)) in local.iter().enumerate() {
-                        let v = jac[(orng.start + r) * n_in + irng.start + c];
-                        if !v.is_finite() {
-                            return Err(EvalError::new(format!(
-                                "d {}/d {} is not finite at node {k}",
-                                self.out_names[ov], self.in_names[iv]
-                            )));
+        let at = Cell::new(0);
+        fault::catch_node(&at, || {
+            for k in 0..n {
+                at.set(k);
+                self.gather(flat_in, k, &mut xr);
+                self.node_jacobian(&xr, &mut jac);
+                for ov in 0..self.out_names.len() {
+                    let orng = self.out_node.range(ov);
+                    for iv in 0..self.in_names.len() {
+                        let local = &self.block_entries[ov][iv];
+                        if local.is_empty() {
+                            continue;
                         }
-                        dst[base + e] = v;
+                        let irng = self.in_node.range(iv);
+                        let dst = partials
+                            .get_mut(&self.out_names[ov], &self.in_names[iv])
+                            .expect("declared in setup");
+                        let base = k * local.len();
+                        for (e, &(r, c)) in local.iter().enumerate() {
+                            let v = jac[(orng.start + r) * n_in + irng.start + c];
+                            if !v.is_finite() {
+                                return Err(NodeFault {
+                                    var: FaultVar::Derivative(
+                                        self.out_names[ov].clone(),
+                                        self.in_names[iv].clone(),
+                                    ),
+                                    node: k,
+                                    kind: FaultKind::of(v),
+                                });
+                            }
+                            dst[base + e] = v;
+                        }
                     }
                 }
             }
-        }
-        Ok(())
+            Ok(())
+        })
+        .map_err(|f| EvalError::new(f.to_string()))
     }
 
     fn compute_hessian(
@@ -444,18 +479,25 @@ impl<F: AdFunction> ExplicitComponent for AdComponent<F> {
         let mut p = 0;
         let tri = n_in * (n_in + 1) / 2;
         let mut xr = vec![0.0f64; n_in];
-        for k in 0..self.n_nodes {
-            let wk: Vec<f64> = (0..n_out).map(|i| w[self.out_flat(k, i)]).collect();
-            self.gather(flat_in, k, &mut xr);
-            let hk = &mut hess[p..p + tri];
-            self.node_hessian(&xr, &wk, hk);
-            if hk.iter().any(|h| !h.is_finite()) {
-                return Err(EvalError::new(format!(
-                    "second derivative is not finite at node {k}"
-                )));
+        let at = Cell::new(0);
+        fault::catch_node(&at, || {
+            for k in 0..self.n_nodes {
+                at.set(k);
+                let wk: Vec<f64> = (0..n_out).map(|i| w[self.out_flat(k, i)]).collect();
+                self.gather(flat_in, k, &mut xr);
+                let hk = &mut hess[p..p + tri];
+                self.node_hessian(&xr, &wk, hk);
+                if let Some(&h) = hk.iter().find(|h| !h.is_finite()) {
+                    return Err(NodeFault {
+                        var: FaultVar::SecondDerivative,
+                        node: k,
+                        kind: FaultKind::of(h),
+                    });
+                }
+                p += tri;
             }
-            p += tri;
-        }
-        Ok(())
+            Ok(())
+        })
+        .map_err(|f| EvalError::new(f.to_string()))
     }
 }

@@ -9,7 +9,8 @@ mod setup;
 mod vals;
 
 pub use ad::{
-    AdComponent, AdFunction, AdSetup, AdVals, AdValsMut, In, InArray, Out, OutArray, Scalar,
+    AdComponent, AdFunction, AdSetup, AdVals, AdValsMut, FaultKind, FaultVar, In, InArray,
+    NodeFault, Out, OutArray, Scalar,
 };
 pub use explicit::ExplicitComponent;
 pub use implicit::ImplicitComponent;

@@ -405,6 +405,14 @@ impl<'a, O: OdeSystem> Build<'a, O> {
                 .collect(),
             fixed_time: (ph.time.fix_initial, ph.time.fix_duration),
             node_segment: self.grid.node_segment().to_vec(),
+            ode_nodes: if self.state_all {
+                vec![
+                    ("rhs_disc", self.grid.state_disc_indices().to_vec()),
+                    ("rhs_col", self.grid.col_indices().to_vec()),
+                ]
+            } else {
+                Vec::new()
+            },
             input_initial: ph
                 .states
                 .iter()

@@ -41,6 +41,10 @@ pub struct PhaseLayout {
     pub node_segment: Vec<usize>,
     /// Parameters' units and roles, in the order of `params`.
     pub(crate) param_details: Vec<ParamLayout>,
+    /// The ODE instances that do not span every node in order (Gauss-Lobatto's `rhs_disc`
+    /// and `rhs_col`), with the phase node of each of their nodes; empty when one instance
+    /// `rhs` evaluates every node (Radau). Names the phase node of an ODE fault.
+    pub(crate) ode_nodes: Vec<(&'static str, Vec<usize>)>,
 }
 
 /// What the timeseries and linkages need to know of a parameter.
@@ -191,6 +195,16 @@ impl PhaseLayout {
         var(&self.outputs)
             .flatten()
             .or_else(|| self.param(name).and_then(|p| p.units.clone()))
+    }
+
+    /// The phase node of node `k` of the ODE instance `instance` (`rhs`, `rhs_disc`,
+    /// `rhs_col`); `None` for another name or a node out of range.
+    pub(crate) fn ode_node(&self, instance: &str, k: usize) -> Option<usize> {
+        if instance == "rhs" && self.ode_nodes.is_empty() {
+            return (k < self.ptau.len()).then_some(k);
+        }
+        let (_, nodes) = self.ode_nodes.iter().find(|(n, _)| *n == instance)?;
+        nodes.get(k).copied()
     }
 
     /// The model path of a variable of this phase.

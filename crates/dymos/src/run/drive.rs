@@ -111,6 +111,8 @@ pub(super) fn drive_point(
     let minimized = r.solution.objective;
     let result = RunResult {
         status: r.solution.status,
+        message: std::mem::take(&mut r.solution.message),
+        fault: None,
         objective: r.objective,
         iterations: r.solution.iterations,
         n_vars: r.n_vars,
@@ -193,6 +195,8 @@ fn setup_result(
     let (n_vars, n_cons) = problem.nlp_size().unwrap_or((0, 0));
     RunResult {
         status: Status::UserStop,
+        message: "set up only (not solved)".into(),
+        fault: None,
         objective: f64::NAN,
         iterations: 0,
         n_vars,

@@ -56,6 +56,7 @@
 
 mod active;
 mod drive;
+mod fault;
 mod observe;
 mod recover;
 mod restart;
@@ -63,6 +64,7 @@ mod result;
 mod settings;
 
 pub use active::{ActiveConstraint, ActiveKind, Side, active_constraints};
+pub use fault::OdeFault;
 pub use observe::{IterateCallback, IterationCallback, SetupCallback, SetupInfo};
 pub use recover::{Attempt, Change, Recovery, Retry, Start};
 pub use restart::{RestartGuess, apply_restart, warm_start_settings};
@@ -133,6 +135,9 @@ pub fn run_problem_since(
         None => recover::solve(oc.problem_mut(), &*solver, &settings_for, settings, t_start)?,
         Some(ro) => drive::refine_oc(oc, &*solver, &settings_for, settings, ro, t_start)?,
     };
+    if !r.is_success() {
+        r.fault = fault::locate(oc, &r.message);
+    }
     r.setup_warnings = oc.warnings().to_vec();
     r.warnings.extend(negative_durations(oc.problem()));
     if let Some(s) = &mut r.scaling {

@@ -29,6 +29,13 @@ pub struct Timings {
 pub struct RunResult {
     /// How the solve ended (printed as `optimal`, `iteration_limit`, ...).
     pub status: Status,
+    /// The backend's message about how the solve ended (possibly empty); after an
+    /// evaluation failure it ends with the model's last failure.
+    pub message: String,
+    /// When a failed solve is due to a phase's ODE (an output NaN or infinite at a node, a
+    /// panic in its `compute`): the phase, the variable, the node and its time; see
+    /// [`OdeFault`](super::OdeFault). `None` after a success.
+    pub fault: Option<super::OdeFault>,
     /// The objective at the solution, with its user-facing sign: the value of the
     /// objective variable in its own units, so a maximization (a negative objective
     /// scaler) reports the maximum, not the negated value the solver minimized.
