@@ -3,7 +3,9 @@
 use crate::cli::CasesArgs;
 use crate::run::Outcome;
 use anyhow::{Context, Result, bail};
-use dymos_recorder::{CaseId, CaseReader, Column, FinalCase, IterationCase, RunInfo};
+use dymos_recorder::{
+    AttemptRecord, CaseId, CaseReader, Column, FinalCase, IterationCase, RunInfo,
+};
 use serde_json::{Value, json};
 use std::fmt::Write as _;
 use std::io::Write;
@@ -19,6 +21,9 @@ pub fn cases(args: CasesArgs) -> Result<Outcome> {
         text += &run_text(run);
         js.insert("run".into(), run_json(run));
     }
+    let attempts = r.attempts()?;
+    text += &attempts_text(&attempts);
+    js.insert("attempts".into(), attempts_json(&attempts));
     let case: Option<CaseId> = args
         .case
         .as_deref()
@@ -42,7 +47,7 @@ pub fn cases(args: CasesArgs) -> Result<Outcome> {
                     args.file.display()
                 );
             };
-            text += &iteration_text(&it, run.as_ref());
+            text += &iteration_text(&it, n, run.as_ref());
             js.insert("iteration".into(), iteration_json(&it));
         }
         Some(CaseId::Final) => {
@@ -62,14 +67,15 @@ pub fn cases(args: CasesArgs) -> Result<Outcome> {
             if its.is_empty() && fin.is_none() {
                 text += "iterations    none: the run was killed before its first iteration (or is still setting up)\n";
             } else if args.iterations {
-                text += &iterations_table(&its);
+                text += &iterations_table(&its, 0);
             } else {
                 let _ = writeln!(
                     text,
                     "iterations    {} recorded{}",
                     its.len(),
-                    its.last()
-                        .map(|l| format!(" (0..{}; list them with --iterations)", l.iter))
+                    its.len()
+                        .checked_sub(1)
+                        .map(|l| format!(" (cases 0..{l}; list them with --iterations)"))
                         .unwrap_or_default()
                 );
             }
@@ -140,12 +146,45 @@ fn run_json(run: &RunInfo) -> Value {
     })
 }
 
-fn iterations_table(its: &[IterationCase]) -> String {
-    let mut s = format!(
+/// The solves of a run that retried (nothing for a run that solved once): which attempt
+/// each is, so that the iterations' `attempt` column reads.
+fn attempts_text(attempts: &[AttemptRecord]) -> String {
+    if attempts.len() < 2 {
+        return String::new();
+    }
+    let mut s = format!("attempts      {} solves\n", attempts.len());
+    for a in attempts {
+        let _ = writeln!(s, "  {:>3}  {} ({})", a.attempt, a.description, a.backend);
+    }
+    s
+}
+
+fn attempts_json(attempts: &[AttemptRecord]) -> Value {
+    Value::Array(
+        attempts
+            .iter()
+            .map(|a| json!({"attempt": a.attempt, "description": a.description, "backend": a.backend}))
+            .collect(),
+    )
+}
+
+/// The iterations as a table; with an `attempt` column (and the case number that
+/// `--case` takes) when they come from more than one solve.
+fn iterations_table(its: &[IterationCase], first_case: usize) -> String {
+    let several = its.iter().any(|it| it.attempt > 0);
+    let mut s = if several {
+        format!("{:>5} {:>7} ", "case", "attempt")
+    } else {
+        String::new()
+    };
+    s += &format!(
         "{:>5} {:>16} {:>10} {:>10} {:>10} {:>9} {:>9}\n",
         "iter", "objective", "inf_pr", "inf_du", "mu", "alpha_pr", "time(s)"
     );
-    for it in its {
+    for (k, it) in its.iter().enumerate() {
+        if several {
+            let _ = write!(s, "{:>5} {:>7} ", first_case + k, it.attempt);
+        }
         let _ = writeln!(
             s,
             "{:>5} {:>16.9e} {:>10.3e} {:>10.3e} {:>10.3e} {:>9.2e} {:>9.3}",
@@ -155,8 +194,8 @@ fn iterations_table(its: &[IterationCase]) -> String {
     s
 }
 
-fn iteration_text(it: &IterationCase, run: Option<&RunInfo>) -> String {
-    let mut s = iterations_table(std::slice::from_ref(it));
+fn iteration_text(it: &IterationCase, case: usize, run: Option<&RunInfo>) -> String {
+    let mut s = iterations_table(std::slice::from_ref(it), case);
     let names = |k: usize, g: bool| {
         run.and_then(|r| {
             if g {
@@ -189,7 +228,7 @@ fn iteration_text(it: &IterationCase, run: Option<&RunInfo>) -> String {
 
 fn iteration_json(it: &IterationCase) -> Value {
     json!({
-        "iter": it.iter, "objective": num(it.objective), "inf_pr": num(it.inf_pr),
+        "attempt": it.attempt, "iter": it.iter, "objective": num(it.objective), "inf_pr": num(it.inf_pr),
         "inf_du": num(it.inf_du), "mu": num(it.mu), "alpha_pr": num(it.alpha_pr),
         "elapsed_s": num(it.elapsed_s),
         "x": it.x.as_ref().map(|v| v.iter().map(|&a| num(a)).collect::<Vec<_>>()),

@@ -2,10 +2,13 @@
 //! `--restart FILE` (the recorded solution as the initial guess).
 
 use anyhow::{Context, Result, bail};
+use dymos::run::{AttemptCallback, AttemptStart};
 use dymos_model::Iterate;
 use dymos_nlp::IterationStats;
 use dymos_problems::{IterateCallback, IterationCallback, RestartGuess, RunSummary};
-use dymos_recorder::{CaseReader, CaseRecorder, Column, FinalCase, IterationCase, RunInfo};
+use dymos_recorder::{
+    AttemptRecord, CaseReader, CaseRecorder, Column, FinalCase, IterationCase, RunInfo,
+};
 use std::path::Path;
 use std::sync::{Arc, Mutex};
 
@@ -20,6 +23,10 @@ struct Inner {
     run: RunInfo,
     /// Whether the NLP names were written (at the first iteration, when they are known).
     named: bool,
+    /// The recording's number of the solve running now, and of the next one: every solve
+    /// (a recovery retry, a refinement pass) counts its iterations from 0 again.
+    attempt: usize,
+    next_attempt: usize,
     /// The first write that failed during the solve (reported when the run ends).
     error: Option<String>,
 }
@@ -34,6 +41,8 @@ impl Recording {
                 rec,
                 run,
                 named: false,
+                attempt: 0,
+                next_attempt: 0,
                 error: None,
             })),
         })
@@ -49,6 +58,17 @@ impl Recording {
                 i.iteration(st, at);
             }
             then.as_ref().is_none_or(|cb| cb.call(st))
+        })
+    }
+
+    /// The callback that marks where each solve of the run starts (the first attempt, each
+    /// recovery retry, each refinement pass), so that their iterations stay apart.
+    pub fn attempt_callback(&self) -> AttemptCallback {
+        let inner = self.inner.clone();
+        AttemptCallback::new(move |a: &AttemptStart| {
+            if let Ok(mut i) = inner.lock() {
+                i.attempt_starts(a);
+            }
         })
     }
 
@@ -93,6 +113,22 @@ impl Recording {
 }
 
 impl Inner {
+    fn attempt_starts(&mut self, a: &AttemptStart) {
+        self.attempt = self.next_attempt;
+        self.next_attempt += 1;
+        if self.error.is_some() {
+            return;
+        }
+        let rec = AttemptRecord {
+            attempt: self.attempt,
+            description: a.description.clone(),
+            backend: a.backend.clone(),
+        };
+        if let Err(e) = self.rec.record_attempt(&rec) {
+            self.error = Some(e.to_string());
+        }
+    }
+
     fn iteration(&mut self, st: &IterationStats, at: &Iterate<'_>) {
         if self.error.is_some() {
             return;
@@ -110,6 +146,7 @@ impl Inner {
             }
         }
         let case = IterationCase {
+            attempt: self.attempt,
             iter: st.iter,
             objective: st.objective,
             inf_pr: st.inf_pr,

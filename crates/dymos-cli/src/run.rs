@@ -96,6 +96,8 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
         refine: refine_options(&args)?,
         recovery: args.recovery.clone(),
         auto_scale: args.auto_scale,
+        // Only what prints it pays for the scaling report.
+        scaling_report: args.verbose || args.scaling_report || args.report.is_some(),
         ..RunOptions::default()
     };
     crate::coloring::configure_cache(
@@ -118,6 +120,7 @@ pub fn run(args: RunArgs) -> Result<Outcome> {
     opts.on_iterate = recording
         .as_ref()
         .map(|r| r.callback(opts.on_iteration.take()));
+    opts.on_attempt = recording.as_ref().map(|r| r.attempt_callback());
     if args.compare_derivatives {
         return compare(problem, &opts, &out);
     }

@@ -278,3 +278,66 @@ fn a_restart_from_a_coarse_recording_needs_fewer_iterations() {
     assert_eq!(bad.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("optimal-control"));
 }
+
+/// A run that retries records each attempt and keeps the iterations of every one: three
+/// iterations are too few, so the first attempt and its L-BFGS retry both stop at the
+/// limit, each with iterations 0..=3 (a recording of schema 1 kept only the retry's, which
+/// replaced the first attempt's iterations of the same numbers).
+#[test]
+fn each_retry_attempt_is_marked_and_keeps_its_iterations() {
+    let dir = scratch("record-attempts");
+    let db = dir.join("cases.db");
+    let db_s = db.to_str().unwrap();
+    let run = [
+        "run",
+        "brachistochrone",
+        "--max-iter",
+        "3",
+        "--recovery",
+        "hessian@guess",
+        "--no-files",
+        "--quiet",
+        "--record",
+        db_s,
+    ];
+    let o = dymos_in(&dir, &run);
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+
+    let r = CaseReader::open(&db).unwrap();
+    let attempts = r.attempts().unwrap();
+    let what: Vec<&str> = attempts.iter().map(|a| a.description.as_str()).collect();
+    assert_eq!(what, ["first attempt", "L-BFGS Hessian from the guess"]);
+    let its: Vec<(usize, usize)> = r
+        .iterations()
+        .unwrap()
+        .iter()
+        .map(|it| (it.attempt, it.iter))
+        .collect();
+    let expected: Vec<(usize, usize)> = (0..2).flat_map(|a| (0..=3).map(move |i| (a, i))).collect();
+    assert_eq!(its, expected);
+
+    // `dymos cases` lists the attempts and numbers the cases across them.
+    let j = json(&dir, &["cases", db_s]);
+    assert_eq!(
+        j["attempts"][1]["description"], "L-BFGS Hessian from the guess",
+        "{j}"
+    );
+    assert_eq!(j["iterations"].as_array().unwrap().len(), 8, "{j}");
+    let case = json(&dir, &["cases", db_s, "--case", "5"]);
+    assert_eq!(
+        (&case["iteration"]["attempt"], &case["iteration"]["iter"]),
+        (&Value::from(1), &Value::from(1)),
+        "{case}"
+    );
+    let text =
+        String::from_utf8_lossy(&ok(&dir, &["cases", db_s, "--iterations"]).stdout).into_owned();
+    assert!(
+        text.contains("attempts      2 solves") && text.contains("case attempt"),
+        "{text}"
+    );
+}

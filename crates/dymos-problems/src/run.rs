@@ -47,6 +47,10 @@ pub struct RunOptions {
     pub recovery: dymos::run::Recovery,
     /// Automatic scaling before each solve ([`RunSettings::auto_scale`]).
     pub auto_scale: dymos_model::AutoScale,
+    /// Build the scaling report ([`RunSettings::scaling_report`]).
+    pub scaling_report: bool,
+    /// Called when each solve of the run starts (the first and every recovery retry).
+    pub on_attempt: Option<dymos::run::AttemptCallback>,
 }
 
 impl Default for RunOptions {
@@ -65,6 +69,8 @@ impl Default for RunOptions {
             restart: None,
             recovery: dymos::run::Recovery::Default,
             auto_scale: dymos::scaling::DEFAULT_AUTO_SCALE,
+            scaling_report: false,
+            on_attempt: None,
         }
     }
 }
@@ -97,6 +103,8 @@ impl RunOptions {
             on_setup: self.on_setup.clone(),
             recovery: self.recovery.clone(),
             auto_scale: self.auto_scale,
+            scaling_report: self.scaling_report,
+            on_attempt: self.on_attempt.clone(),
             ..RunSettings::default()
         }
     }

@@ -20,6 +20,7 @@ fn settings(mode: AutoScale, hessian: HessianMode) -> RunSettings {
             ..NlpSettings::default()
         })
         .auto_scale(mode)
+        .scaling_report(true)
 }
 
 fn brach() -> OptimalControlProblem {
@@ -126,6 +127,27 @@ fn user_ref_wins_over_auto_scaling() {
     assert_eq!(dv.kind, ScaleKind::Constraint);
     assert_eq!(dv.source, ScaleSource::User);
     assert!((dv.scaler - 1.0 / 20.0).abs() < 1e-15);
+}
+
+/// The scaling report is built only on request (it costs a model evaluation and a total
+/// Jacobian per solve): without `scaling_report` a run has none, with it the run's report
+/// is the one `scaling_report` computes at the same initial point with the same scaling.
+#[test]
+fn the_scaling_report_is_built_only_on_request() {
+    for mode in [AutoScale::Off, AutoScale::Bounds] {
+        let mut p = brach();
+        let off = settings(mode, HessianMode::Exact).scaling_report(false);
+        let r = dymos::run_problem(&mut p, &off).unwrap();
+        assert!(r.is_success(), "{mode}: {}", r.status);
+        assert!(r.scaling.is_none(), "{mode}: a report nobody asked for");
+
+        let mut p = brach();
+        p.problem_mut().auto_scale(mode).unwrap();
+        let expected = dymos::scaling::scaling_report(&mut p).unwrap();
+        let r = dymos::run_problem(&mut p, &settings(mode, HessianMode::Exact)).unwrap();
+        assert!(r.is_success(), "{mode}: {}", r.status);
+        assert_eq!(r.scaling.as_ref(), Some(&expected), "{mode}");
+    }
 }
 
 /// The scaling report flags a state whose ref is 1e-6 by name (its scaled values reach

@@ -34,14 +34,14 @@ pub enum RecorderError {
     },
     /// The recording has a schema version this build does not read.
     #[error(
-        "case file {path}: recording schema version {found}, but this build reads version {supported}; re-record it with this dymos-rs"
+        "case file {path}: recording schema version {found}, but this build reads versions 1 to {supported}; re-record it with this dymos-rs"
     )]
     UnsupportedVersion {
         /// The file.
         path: String,
         /// The version in the file.
         found: i64,
-        /// The version this build reads and writes.
+        /// The newest version this build reads (and the one it writes).
         supported: i64,
     },
     /// The recording is damaged (a value of the wrong shape).

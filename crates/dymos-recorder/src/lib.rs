@@ -7,7 +7,7 @@
 //! # fn main() -> Result<(), dymos_recorder::RecorderError> {
 //! let mut rec = CaseRecorder::create("cases.db")?;
 //! rec.record_iteration(&IterationCase {
-//!     iter: 0, objective: 1.0, inf_pr: 0.1, inf_du: 0.2, mu: 0.1, alpha_pr: 0.0,
+//!     attempt: 0, iter: 0, objective: 1.0, inf_pr: 0.1, inf_du: 0.2, mu: 0.1, alpha_pr: 0.0,
 //!     elapsed_s: 0.0, x: Some(vec![1.0, 2.0]), g: None,
 //! })?;
 //! let reader = CaseReader::open("cases.db")?;
@@ -25,5 +25,5 @@ mod writer;
 
 pub use error::{RecorderError, Result};
 pub use reader::CaseReader;
-pub use types::{CaseId, CaseSummary, Column, FinalCase, IterationCase, RunInfo};
+pub use types::{AttemptRecord, CaseId, CaseSummary, Column, FinalCase, IterationCase, RunInfo};
 pub use writer::CaseRecorder;

@@ -1,8 +1,8 @@
 //! Reading a recording back, also while it is being written or after its writer was killed.
 
 use crate::error::{RecorderError, Result, sql_err};
-use crate::schema::{FORMAT, SCHEMA_VERSION, decode};
-use crate::types::{CaseId, CaseSummary, Column, FinalCase, IterationCase, RunInfo};
+use crate::schema::{FORMAT, OLDEST_READABLE, SCHEMA_VERSION, decode};
+use crate::types::{AttemptRecord, CaseId, CaseSummary, Column, FinalCase, IterationCase, RunInfo};
 use rusqlite::{Connection, OpenFlags, OptionalExtension, Row};
 use std::path::Path;
 
@@ -11,10 +11,13 @@ use std::path::Path;
 pub struct CaseReader {
     conn: Connection,
     path: String,
+    /// The file's schema version (see [`crate::schema`]).
+    version: i64,
 }
 
 impl CaseReader {
-    /// Open `path` and check that it is a recording of this schema version. Opening does
+    /// Open `path` and check that it is a recording of a schema version this build reads
+    /// ([`OLDEST_READABLE`] to [`SCHEMA_VERSION`]). Opening does
     /// not create a file; a file that is no SQLite database, or one without the recorder's
     /// tables, is an error, never a panic.
     pub fn open(path: impl AsRef<Path>) -> Result<Self> {
@@ -48,15 +51,16 @@ impl CaseReader {
             conn.query_row("SELECT format, version FROM meta", [], |r| {
                 Ok((r.get(0)?, r.get(1)?))
             });
-        match meta {
+        let version = match meta {
             Ok((format, version)) if format == FORMAT => {
-                if version != SCHEMA_VERSION {
+                if !(OLDEST_READABLE..=SCHEMA_VERSION).contains(&version) {
                     return Err(RecorderError::UnsupportedVersion {
                         path: name,
                         found: version,
                         supported: SCHEMA_VERSION,
                     });
                 }
+                version
             }
             Ok((format, _)) => {
                 return Err(RecorderError::NotARecording {
@@ -74,8 +78,50 @@ impl CaseReader {
                     "an SQLite database without the recorder's meta table: {e}"
                 )));
             }
+        };
+        Ok(CaseReader {
+            conn,
+            path: name,
+            version,
+        })
+    }
+
+    /// The file's schema version.
+    pub fn version(&self) -> i64 {
+        self.version
+    }
+
+    /// The iterations' attempt column and order (version 1 has one attempt, 0).
+    fn attempt_order(&self) -> (&'static str, &'static str) {
+        if self.version >= 2 {
+            ("attempt", "ORDER BY attempt, iter")
+        } else {
+            ("0", "ORDER BY iter")
         }
-        Ok(CaseReader { conn, path: name })
+    }
+
+    /// The solves of the run in order (the first attempt and each recovery retry), as
+    /// recorded when each started; empty for a version-1 file.
+    pub fn attempts(&self) -> Result<Vec<AttemptRecord>> {
+        if self.version < 2 {
+            return Ok(Vec::new());
+        }
+        let mut st = self
+            .conn
+            .prepare("SELECT attempt, description, backend FROM attempts ORDER BY attempt")
+            .map_err(sql_err(&self.path, "reading the attempts"))?;
+        let rows: Vec<(i64, String, String)> = st
+            .query_map([], |r| Ok((r.get(0)?, r.get(1)?, r.get(2)?)))
+            .and_then(|rows| rows.collect())
+            .map_err(sql_err(&self.path, "reading the attempts"))?;
+        Ok(rows
+            .into_iter()
+            .map(|(a, description, backend)| AttemptRecord {
+                attempt: a.max(0) as usize,
+                description,
+                backend,
+            })
+            .collect())
     }
 
     /// The file being read.
@@ -141,15 +187,16 @@ impl CaseReader {
         st.query_map([], |r| Ok((r.get(0)?, r.get(1)?)))?.collect()
     }
 
-    /// Every recorded iteration, in order.
+    /// Every recorded iteration, in order (by attempt, then iteration).
     pub fn iterations(&self) -> Result<Vec<IterationCase>> {
         self.iterations_where("")
     }
 
-    /// Iteration `n`, if recorded.
+    /// The `n`-th recorded iteration (from 0, over the attempts in order: the iteration
+    /// number itself when the run solved once), if recorded.
     pub fn iteration(&self, n: usize) -> Result<Option<IterationCase>> {
         Ok(self
-            .iterations_where(&format!("WHERE iter = {}", n as i64))?
+            .iterations_where(&format!("LIMIT 1 OFFSET {}", n as i64))?
             .pop())
     }
 
@@ -163,15 +210,16 @@ impl CaseReader {
             .map_err(sql_err(&self.path, "counting the iterations"))
     }
 
-    fn iterations_where(&self, filter: &str) -> Result<Vec<IterationCase>> {
+    fn iterations_where(&self, limit: &str) -> Result<Vec<IterationCase>> {
+        let (attempt, order) = self.attempt_order();
         let q = format!(
-            "SELECT iter, objective, inf_pr, inf_du, mu, alpha_pr, elapsed_s, x, g FROM iterations {filter} ORDER BY iter"
+            "SELECT iter, objective, inf_pr, inf_du, mu, alpha_pr, elapsed_s, x, g, {attempt} FROM iterations {order} {limit}"
         );
         let mut st = self
             .conn
             .prepare(&q)
             .map_err(sql_err(&self.path, "reading the iterations"))?;
-        type Raw = (i64, [Option<f64>; 6], Option<Vec<u8>>, Option<Vec<u8>>);
+        type Raw = (i64, [Option<f64>; 6], Option<Vec<u8>>, Option<Vec<u8>>, i64);
         let raw: Vec<Raw> = st
             .query_map([], |r: &Row<'_>| {
                 let f = |i| r.get::<_, Option<f64>>(i);
@@ -180,12 +228,13 @@ impl CaseReader {
                     [f(1)?, f(2)?, f(3)?, f(4)?, f(5)?, f(6)?],
                     r.get(7)?,
                     r.get(8)?,
+                    r.get(9)?,
                 ))
             })
             .and_then(|rows| rows.collect())
             .map_err(sql_err(&self.path, "reading the iterations"))?;
         raw.into_iter()
-            .map(|(iter, v, x, g)| {
+            .map(|(iter, v, x, g, attempt)| {
                 let iter = usize::try_from(iter)
                     .map_err(|_| self.corrupt(format!("negative iteration number {iter}")))?;
                 let vec = |b: Option<Vec<u8>>, what: &str| -> Result<Option<Vec<f64>>> {
@@ -201,6 +250,7 @@ impl CaseReader {
                 };
                 let n = |o: Option<f64>| o.unwrap_or(f64::NAN);
                 Ok(IterationCase {
+                    attempt: attempt.max(0) as usize,
                     iter,
                     objective: n(v[0]),
                     inf_pr: n(v[1]),
@@ -298,15 +348,21 @@ impl CaseReader {
 
     /// Every case, iterations first then the final one (when there is one).
     pub fn cases(&self) -> Result<Vec<CaseSummary>> {
+        let (attempt, order) = self.attempt_order();
         let mut st = self
             .conn
-            .prepare("SELECT iter, objective, inf_pr, inf_du FROM iterations ORDER BY iter")
+            .prepare(&format!(
+                "SELECT iter, objective, inf_pr, inf_du, {attempt} FROM iterations {order}"
+            ))
             .map_err(sql_err(&self.path, "listing the cases"))?;
         let mut out: Vec<CaseSummary> = st
             .query_map([], |r| {
                 let f = |i| r.get::<_, Option<f64>>(i).map(|v| v.unwrap_or(f64::NAN));
+                let n = |i| r.get::<_, i64>(i).map(|v| v.max(0) as usize);
                 Ok(CaseSummary {
-                    id: CaseId::Iteration(r.get::<_, i64>(0)?.max(0) as usize),
+                    id: CaseId::Iteration(0),
+                    attempt: n(4)?,
+                    iter: n(0)?,
                     objective: f(1)?,
                     inf_pr: f(2)?,
                     inf_du: f(3)?,
@@ -314,6 +370,9 @@ impl CaseReader {
             })
             .and_then(|rows| rows.collect())
             .map_err(sql_err(&self.path, "listing the cases"))?;
+        for (k, c) in out.iter_mut().enumerate() {
+            c.id = CaseId::Iteration(k);
+        }
         let fin = self
             .conn
             .query_row("SELECT objective FROM final_case WHERE id = 1", [], |r| {
@@ -324,6 +383,8 @@ impl CaseReader {
         if let Some(obj) = fin {
             out.push(CaseSummary {
                 id: CaseId::Final,
+                attempt: 0,
+                iter: 0,
                 objective: obj.unwrap_or(f64::NAN),
                 inf_pr: f64::NAN,
                 inf_du: f64::NAN,

@@ -8,7 +8,8 @@
 //! | `run` | file (`id = 1`) | `problem`, `solver`, `deriv_mode`, `dymos_version`, `started_unix_s` |
 //! | `run_options` | option | `name`, `value` |
 //! | `nlp_names` | NLP variable or constraint entry | `kind` (`x` or `g`), `idx`, `name` |
-//! | `iterations` | solver iteration | `iter` (key), `objective`, `inf_pr`, `inf_du`, `mu`, `alpha_pr`, `elapsed_s`, `x`, `g` |
+//! | `attempts` | solve of the run (the first attempt, each recovery retry) | `attempt` (key, from 0), `description`, `backend` |
+//! | `iterations` | solver iteration | `attempt`, `iter` (key together), `objective`, `inf_pr`, `inf_du`, `mu`, `alpha_pr`, `elapsed_s`, `x`, `g` |
 //! | `final_case` | file (`id = 1`) | `status`, `success` (0/1), `objective`, `iterations` |
 //! | `final_values` | named result | `name`, `value` |
 //! | `columns` | timeseries column | `kind` (`solution` or `simulation`), `pos`, `name`, `units`, `data` |
@@ -16,9 +17,17 @@
 //! Vectors (`x`, `g`, `data`) are BLOBs of little-endian IEEE-754 doubles, 8 bytes per
 //! value; `x` and `g` are NULL when the iterate was not available. `x` and `g` are in model
 //! units, in the order of `nlp_names`.
+//!
+//! Version 2 added the `attempts` table and the `attempt` column of `iterations`: a run
+//! whose first solve fails is retried (recovery), and each retry counts its iterations from
+//! 0 again; in version 1 a retry's iterations replaced the first attempt's. Version 1
+//! files are still read, as one attempt (every iteration in attempt 0, no `attempts` rows).
 
-/// The version of the schema this build writes and reads.
-pub const SCHEMA_VERSION: i64 = 1;
+/// The version of the schema this build writes (and the newest it reads).
+pub const SCHEMA_VERSION: i64 = 2;
+
+/// The oldest schema version this build reads.
+pub const OLDEST_READABLE: i64 = 1;
 
 /// The `meta.format` text that marks a dymos-rs recording.
 pub const FORMAT: &str = "dymos-rs case recording";
@@ -33,9 +42,12 @@ CREATE TABLE run (
 CREATE TABLE run_options (name TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE nlp_names (kind TEXT NOT NULL, idx INTEGER NOT NULL, name TEXT NOT NULL,
     PRIMARY KEY (kind, idx));
+CREATE TABLE attempts (attempt INTEGER PRIMARY KEY, description TEXT NOT NULL,
+    backend TEXT NOT NULL);
 CREATE TABLE iterations (
-    iter INTEGER PRIMARY KEY, objective REAL, inf_pr REAL, inf_du REAL, mu REAL,
-    alpha_pr REAL, elapsed_s REAL, x BLOB, g BLOB);
+    attempt INTEGER NOT NULL DEFAULT 0, iter INTEGER NOT NULL, objective REAL, inf_pr REAL,
+    inf_du REAL, mu REAL, alpha_pr REAL, elapsed_s REAL, x BLOB, g BLOB,
+    PRIMARY KEY (attempt, iter));
 CREATE TABLE final_case (
     id INTEGER PRIMARY KEY CHECK (id = 1),
     status TEXT NOT NULL, success INTEGER NOT NULL, objective REAL, iterations INTEGER NOT NULL);

@@ -24,7 +24,10 @@ pub struct RunInfo {
 /// One solver iteration.
 #[derive(Debug, Clone, PartialEq)]
 pub struct IterationCase {
-    /// Iteration number (0 is the starting point).
+    /// The solve of the run it belongs to (0: the first; a recovery retry counts its
+    /// iterations from 0 again; see [`AttemptRecord`]).
+    pub attempt: usize,
+    /// Iteration number within its attempt (0 is the attempt's starting point).
     pub iter: usize,
     /// Objective (unscaled).
     pub objective: f64,
@@ -42,6 +45,19 @@ pub struct IterationCase {
     pub x: Option<Vec<f64>>,
     /// The constraints at this iteration, in model units, when available.
     pub g: Option<Vec<f64>>,
+}
+
+/// The start of one solve of a run: the first attempt, or a retry of the recovery with
+/// what it changed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AttemptRecord {
+    /// Its number in the recording, from 0 (the [`IterationCase::attempt`] of its
+    /// iterations).
+    pub attempt: usize,
+    /// What it is: `first attempt`, `mu_strategy monotone from the guess`, ...
+    pub description: String,
+    /// The backend.
+    pub backend: String,
 }
 
 /// A named column of values at every node (a timeseries variable), with its units.
@@ -75,7 +91,8 @@ pub struct FinalCase {
 /// Which case: an iteration or the final one.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum CaseId {
-    /// Solver iteration `n`.
+    /// The `n`-th recorded iteration of the run (from 0, over all attempts in order; the
+    /// iteration number itself when the run solved once).
     Iteration(usize),
     /// The final case.
     Final,
@@ -107,6 +124,10 @@ impl std::str::FromStr for CaseId {
 pub struct CaseSummary {
     /// Which case.
     pub id: CaseId,
+    /// The attempt of an iteration (0 for the final case).
+    pub attempt: usize,
+    /// The iteration number within its attempt (0 for the final case).
+    pub iter: usize,
     /// Its objective.
     pub objective: f64,
     /// Primal infeasibility (`NaN` for the final case, which does not store it).

@@ -2,7 +2,7 @@
 
 use crate::error::{RecorderError, Result, sql_err};
 use crate::schema::{CREATE, FORMAT, SCHEMA_VERSION, encode};
-use crate::types::{Column, FinalCase, IterationCase, RunInfo};
+use crate::types::{AttemptRecord, Column, FinalCase, IterationCase, RunInfo};
 use rusqlite::{Connection, params};
 use std::path::Path;
 
@@ -155,17 +155,37 @@ impl CaseRecorder {
             .map_err(sql_err(&self.path, "committing the run"))
     }
 
-    /// Record one solver iteration (committed before returning). An iteration number
-    /// recorded twice keeps the later values.
-    pub fn record_iteration(&mut self, it: &IterationCase) -> Result<()> {
-        let iter = i64::try_from(it.iter).map_err(|_| RecorderError::Invalid {
-            path: self.path.clone(),
-            reason: format!("iteration number {} is too large", it.iter),
-        })?;
+    /// Record the start of a solve of the run (the first attempt, a recovery retry), before
+    /// its iterations; the same attempt number recorded twice keeps the later values.
+    pub fn record_attempt(&mut self, a: &AttemptRecord) -> Result<()> {
+        let attempt = self.index(a.attempt, "attempt")?;
         self.conn
             .execute(
-                "INSERT OR REPLACE INTO iterations (iter, objective, inf_pr, inf_du, mu, alpha_pr, elapsed_s, x, g) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)",
+                "INSERT OR REPLACE INTO attempts (attempt, description, backend) VALUES (?1, ?2, ?3)",
+                params![attempt, a.description, a.backend],
+            )
+            .map_err(sql_err(&self.path, "recording an attempt"))?;
+        Ok(())
+    }
+
+    /// `n` as an SQLite integer (`what` names it in the error).
+    fn index(&self, n: usize, what: &str) -> Result<i64> {
+        i64::try_from(n).map_err(|_| RecorderError::Invalid {
+            path: self.path.clone(),
+            reason: format!("{what} number {n} is too large"),
+        })
+    }
+
+    /// Record one solver iteration (committed before returning). An iteration number
+    /// recorded twice in one attempt keeps the later values.
+    pub fn record_iteration(&mut self, it: &IterationCase) -> Result<()> {
+        let iter = self.index(it.iter, "iteration")?;
+        let attempt = self.index(it.attempt, "attempt")?;
+        self.conn
+            .execute(
+                "INSERT OR REPLACE INTO iterations (attempt, iter, objective, inf_pr, inf_du, mu, alpha_pr, elapsed_s, x, g) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)",
                 params![
+                    attempt,
                     iter,
                     it.objective,
                     it.inf_pr,

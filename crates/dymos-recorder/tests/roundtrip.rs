@@ -7,6 +7,7 @@ use dymos_recorder::{
 fn iteration(k: usize) -> IterationCase {
     let kf = k as f64;
     IterationCase {
+        attempt: 0,
         iter: k,
         objective: 10.0 - kf,
         inf_pr: 0.5f64.powi(k as i32),

@@ -57,7 +57,7 @@ pub(super) fn drive_point(
             coloring_s: problem.coloring_time_s(),
         });
     }
-    let scaling_report = crate::scaling::prepare(problem, run.auto_scale)?;
+    let scaling_report = crate::scaling::prepare(problem, run.auto_scale, run.scaling_report)?;
     let (source, warning) = problem
         .coloring_source()
         .map(|(s, w)| (s.to_string(), w.map(str::to_string)))

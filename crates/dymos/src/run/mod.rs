@@ -65,7 +65,9 @@ mod settings;
 
 pub use active::{ActiveConstraint, ActiveKind, Side, active_constraints};
 pub use fault::OdeFault;
-pub use observe::{IterateCallback, IterationCallback, SetupCallback, SetupInfo};
+pub use observe::{
+    AttemptCallback, AttemptStart, IterateCallback, IterationCallback, SetupCallback, SetupInfo,
+};
 pub use recover::{Attempt, Change, Recovery, Retry, Start};
 pub use restart::{RestartGuess, apply_restart, warm_start_settings};
 pub use result::{RunResult, Timings};

@@ -103,3 +103,44 @@ impl std::fmt::Debug for IterationCallback {
         f.write_str("IterationCallback(..)")
     }
 }
+
+/// The start of one solve of a run: the first attempt, or a retry of the recovery
+/// ([`RunSettings::recovery`](super::RunSettings::recovery)), whose iterations count from
+/// 0 again. What a recorder needs to keep the attempts apart.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AttemptStart {
+    /// Its index in [`RunResult::attempts`](super::RunResult::attempts) (0: the first).
+    pub index: usize,
+    /// What it changes against the first attempt (`None` for the first).
+    pub change: Option<super::Change>,
+    /// Where it starts.
+    pub start: super::Start,
+    /// The backend.
+    pub backend: String,
+    /// A short description, as [`Attempt::describe`](super::Attempt::describe) gives it:
+    /// `first attempt`, `mu_strategy monotone from the guess`, ...
+    pub description: String,
+}
+
+/// A function called when each solve of a run starts, before its first iteration (a
+/// recorder marks where each attempt begins). Cheap to clone.
+#[derive(Clone)]
+pub struct AttemptCallback(Arc<dyn Fn(&AttemptStart) + Send + Sync>);
+
+impl AttemptCallback {
+    /// Wrap `f`.
+    pub fn new(f: impl Fn(&AttemptStart) + Send + Sync + 'static) -> Self {
+        AttemptCallback(Arc::new(f))
+    }
+
+    /// Call the function.
+    pub fn call(&self, start: &AttemptStart) {
+        (self.0)(start)
+    }
+}
+
+impl std::fmt::Debug for AttemptCallback {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("AttemptCallback(..)")
+    }
+}

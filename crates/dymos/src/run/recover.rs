@@ -213,23 +213,7 @@ pub struct Attempt {
 impl Attempt {
     /// A short description: `first attempt`, `L-BFGS Hessian from the best point`, ...
     pub fn describe(&self) -> String {
-        let what = match &self.change {
-            None => return "first attempt".into(),
-            Some(Change::Hessian) => match self.hessian {
-                HessianMode::Exact => "exact Hessian".to_string(),
-                HessianMode::LimitedMemory => "L-BFGS Hessian".to_string(),
-            },
-            Some(Change::Barrier) => format!(
-                "mu_strategy {}",
-                option_str(&self.options, "mu_strategy").unwrap_or("?")
-            ),
-            Some(Change::Backend(b)) => format!("backend {b}"),
-        };
-        let from = match self.start {
-            Start::Guess => "the guess",
-            Start::Best => "the best point",
-        };
-        format!("{what} from {from}")
+        describe(&self.change, self.start, self.hessian, &self.options)
     }
 
     /// The attempts' ranking key: success first, then lower infeasibility (any violation
@@ -246,6 +230,53 @@ impl Attempt {
             minimized
         };
         (u8::from(!self.status.is_success()), inf, obj)
+    }
+}
+
+/// What an attempt is: `change` from `start` with the Hessian and options it uses.
+fn describe(
+    change: &Option<Change>,
+    start: Start,
+    hessian: HessianMode,
+    options: &[(String, OptionValue)],
+) -> String {
+    let what = match change {
+        None => return "first attempt".into(),
+        Some(Change::Hessian) => match hessian {
+            HessianMode::Exact => "exact Hessian".to_string(),
+            HessianMode::LimitedMemory => "L-BFGS Hessian".to_string(),
+        },
+        Some(Change::Barrier) => format!(
+            "mu_strategy {}",
+            option_str(options, "mu_strategy").unwrap_or("?")
+        ),
+        Some(Change::Backend(b)) => format!("backend {b}"),
+    };
+    let from = match start {
+        Start::Guess => "the guess",
+        Start::Best => "the best point",
+    };
+    format!("{what} from {from}")
+}
+
+/// Tell `run.on_attempt` that attempt `index` starts.
+fn announce(
+    run: &RunSettings,
+    index: usize,
+    change: Option<&Change>,
+    start: Start,
+    backend: &str,
+    nlp: &NlpSettings,
+) {
+    if let Some(cb) = &run.on_attempt {
+        let change = change.cloned();
+        cb.call(&super::AttemptStart {
+            index,
+            description: describe(&change, start, nlp.hessian, &nlp.options),
+            change,
+            start,
+            backend: backend.to_string(),
+        });
     }
 }
 
@@ -338,6 +369,9 @@ pub(super) fn solve(
 ) -> Result<RunResult, DymosError> {
     let guess = current_point(problem);
     let nlp0 = settings_for(first.name());
+    if !run.setup_only {
+        announce(run, 0, None, Start::Guess, first.name(), &nlp0);
+    }
     let d0 = drive::drive_point(problem, first, &nlp0, run, t_start)?;
     let mut attempts = vec![attempt(&d0, None, Start::Guess, first.name(), &nlp0)];
     let plan = run.recovery.plan(first.name());
@@ -375,6 +409,15 @@ pub(super) fn solve(
             _ => dymos_nlp::solver_by_name(first.name())?,
         };
         set_point(problem, &x0);
+        let index = attempts.len();
+        announce(
+            run,
+            index,
+            Some(&retry.change),
+            retry.start,
+            solver.name(),
+            &nlp,
+        );
         let d = match drive::drive_point(problem, &*solver, &nlp, run, t_start) {
             Ok(d) => d,
             Err(e) => {

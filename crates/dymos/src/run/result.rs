@@ -79,7 +79,9 @@ pub struct RunResult {
     pub active_constraints: Vec<ActiveConstraint>,
     /// The scaling the solve used, at its initial point (per design variable, constraint
     /// and the objective: scaler and adder, where they came from, scaled values and
-    /// Jacobian entries, flags); `None` when it could not be evaluated there.
+    /// Jacobian entries, flags), when
+    /// [`RunSettings::scaling_report`](super::RunSettings::scaling_report) asked for it;
+    /// `None` otherwise or when it could not be evaluated there.
     pub scaling: Option<dymos_model::ScalingReport>,
     /// Total-Jacobian evaluations during the solve.
     pub n_totals: usize,

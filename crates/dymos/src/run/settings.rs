@@ -1,7 +1,7 @@
 //! What a run does: the backend and its settings, and the optional steps around the solve
 //! (restart, grid refinement, simulation), with the observers that watch it.
 
-use super::observe::{IterateCallback, IterationCallback, SetupCallback};
+use super::observe::{AttemptCallback, IterateCallback, IterationCallback, SetupCallback};
 use super::recover::Recovery;
 use super::restart::RestartGuess;
 use crate::refine::RefineOptions;
@@ -53,12 +53,21 @@ pub struct RunSettings {
     /// constraint always wins. The scaling chosen is in
     /// [`RunResult::scaling`](super::RunResult::scaling).
     pub auto_scale: AutoScale,
+    /// Build the scaling report at the initial point of each solve into
+    /// [`RunResult::scaling`](super::RunResult::scaling) (default `false`: it costs one
+    /// model evaluation and one total Jacobian per solve and per recovery attempt, so it
+    /// is built only when asked for, as `dymos run -v`, `--scaling-report` and `--report`
+    /// do). The automatic scaling itself does not need it.
+    pub scaling_report: bool,
     /// Called after every solver iteration, while the solve runs.
     pub on_iteration: Option<IterationCallback>,
     /// Called after every solver iteration with the current iterate too (a recorder).
     pub on_iterate: Option<IterateCallback>,
     /// Called once setup is done, before the solve.
     pub on_setup: Option<SetupCallback>,
+    /// Called when each solve starts: the first attempt and every recovery retry (whose
+    /// iterations count from 0 again).
+    pub on_attempt: Option<AttemptCallback>,
     /// What to do when a solve fails: retry with another Hessian, barrier update or
     /// backend ([`Recovery::Default`], the default), a custom order, or nothing
     /// ([`Recovery::Off`]).
@@ -76,9 +85,11 @@ impl Default for RunSettings {
             restart: None,
             setup_only: false,
             auto_scale: crate::scaling::DEFAULT_AUTO_SCALE,
+            scaling_report: false,
             on_iteration: None,
             on_iterate: None,
             on_setup: None,
+            on_attempt: None,
             recovery: Recovery::Default,
         }
     }
@@ -134,6 +145,11 @@ impl RunSettings {
         self.auto_scale = mode;
         self
     }
+    /// Build the scaling report of each solve (see [`scaling_report`](Self::scaling_report)).
+    pub fn scaling_report(mut self, on: bool) -> Self {
+        self.scaling_report = on;
+        self
+    }
     /// Call `cb` after every solver iteration.
     pub fn on_iteration(mut self, cb: IterationCallback) -> Self {
         self.on_iteration = Some(cb);
@@ -147,6 +163,11 @@ impl RunSettings {
     /// Call `cb` once setup is done.
     pub fn on_setup(mut self, cb: SetupCallback) -> Self {
         self.on_setup = Some(cb);
+        self
+    }
+    /// Call `cb` when each solve (attempt) starts.
+    pub fn on_attempt(mut self, cb: AttemptCallback) -> Self {
+        self.on_attempt = Some(cb);
         self
     }
     /// Retry failed solves as `recovery` says (see [`Recovery`]).

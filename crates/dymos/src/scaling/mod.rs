@@ -5,7 +5,8 @@
 //! each solve (see [`dymos_model::AutoScale`] for the rules: GPOPS-II's bounds-and-guess
 //! scaling of the variables with constraint rows from the Jacobian, or an equilibration of
 //! the Jacobian), and returns the scaling it used in
-//! [`RunResult::scaling`](crate::RunResult::scaling). A state's `ref`/`ref0`, `scaler`,
+//! [`RunResult::scaling`](crate::RunResult::scaling) when
+//! [`RunSettings::scaling_report`](crate::RunSettings::scaling_report) asks for it. A state's `ref`/`ref0`, `scaler`,
 //! `defect_ref` (or any other scaling option given, other than the identity) wins over the
 //! automatic choice for that variable or constraint; its defects follow the state's
 //! scaling as in Dymos when the user scaled the state, and are scaled from the Jacobian
@@ -24,15 +25,18 @@ use dymos_model::{AutoScale, ModelError, Problem, ScalingReport};
 /// scaling (issue 14)").
 pub const DEFAULT_AUTO_SCALE: AutoScale = AutoScale::Off;
 
-/// Apply `mode` at the problem's current point and report the scaling there. A model that
-/// cannot be evaluated at the initial point keeps the user's scaling alone and reports
-/// none (the solve then says what fails).
+/// Apply `mode` at the problem's current point and, with `report`, report the scaling
+/// there (a model evaluation and a total Jacobian; [`AutoScale::Off`] needs neither). A
+/// model that cannot be evaluated at the initial point keeps the user's scaling alone and
+/// reports none (the solve then says what fails).
 pub(crate) fn prepare(
     problem: &mut Problem,
     mode: AutoScale,
+    report: bool,
 ) -> Result<Option<ScalingReport>, DymosError> {
     match problem.auto_scale(mode) {
-        Ok(()) => Ok(problem.scaling_report().ok()),
+        Ok(()) if report => Ok(problem.scaling_report().ok()),
+        Ok(()) => Ok(None),
         Err(ModelError::Evaluation(_)) => {
             problem.auto_scale(AutoScale::Off)?;
             Ok(None)
