@@ -240,7 +240,7 @@ fn failing_component_is_reported_not_panicked() {
     p.setup().unwrap();
     let e = p.run_model().unwrap_err().to_string();
     assert!(
-        e.contains("component 'r'") && e.contains("'y' is not finite"),
+        e.contains("component 'r'") && e.contains("output 'y' is NaN at node 0"),
         "{e}"
     );
 }

@@ -173,6 +173,13 @@ impl ProblemBuilder {
         let mut warnings = Vec::new();
         for ph in &self.traj.phases {
             let name = ph.phase_name().to_string();
+            if name.is_empty() || name.contains('.') {
+                return Err(DymosError::Phase {
+                    phase: name,
+                    variable: "name".into(),
+                    reason: "a phase name must be non-empty and contain no '.' (it is a path in the model and the timeseries, '<phase>.<variable>'); rename the phase (Phase::new)".into(),
+                });
+            }
             if names.contains(&name) || self.systems.iter().any(|s| s.0 == name) {
                 return Err(DymosError::Phase {
                     phase: name,
