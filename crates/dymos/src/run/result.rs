@@ -29,6 +29,13 @@ pub struct Timings {
 pub struct RunResult {
     /// How the solve ended (printed as `optimal`, `iteration_limit`, ...).
     pub status: Status,
+    /// The backend's message about how the solve ended (possibly empty); after an
+    /// evaluation failure it ends with the model's last failure.
+    pub message: String,
+    /// When a failed solve is due to a phase's ODE (an output NaN or infinite at a node, a
+    /// panic in its `compute`): the phase, the variable, the node and its time; see
+    /// [`OdeFault`](super::OdeFault). `None` after a success.
+    pub fault: Option<super::OdeFault>,
     /// The objective at the solution, with its user-facing sign: the value of the
     /// objective variable in its own units, so a maximization (a negative objective
     /// scaler) reports the maximum, not the negated value the solver minimized.
@@ -72,7 +79,9 @@ pub struct RunResult {
     pub active_constraints: Vec<ActiveConstraint>,
     /// The scaling the solve used, at its initial point (per design variable, constraint
     /// and the objective: scaler and adder, where they came from, scaled values and
-    /// Jacobian entries, flags); `None` when it could not be evaluated there.
+    /// Jacobian entries, flags), when
+    /// [`RunSettings::scaling_report`](super::RunSettings::scaling_report) asked for it;
+    /// `None` otherwise or when it could not be evaluated there.
     pub scaling: Option<dymos_model::ScalingReport>,
     /// Total-Jacobian evaluations during the solve.
     pub n_totals: usize,
