@@ -127,6 +127,18 @@ pub enum DymosError {
         /// What is wrong and the fix.
         reason: String,
     },
+    /// A string expression of a phase (a constraint, the objective or a timeseries output
+    /// given as `name = expression`, see [`Phase::add_timeseries_output`](crate::Phase::add_timeseries_output))
+    /// cannot be used.
+    #[error("phase '{phase}', expression '{expression}': {problem}")]
+    PhaseExpression {
+        /// The phase.
+        phase: String,
+        /// The expression (or name) as given.
+        expression: String,
+        /// What is wrong, with the fix in its message.
+        problem: crate::phase::ExpressionProblem,
+    },
     /// The phase's grid is invalid.
     #[error("phase '{phase}': {source}")]
     Grid {

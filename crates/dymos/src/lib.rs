@@ -147,8 +147,8 @@ pub use memory::MemoryLimit;
 pub use ode::Ode;
 pub use ode_system::{OdeModel, OdeSignature, OdeSystem, OdeVar};
 pub use phase::{
-    Bound, ControlOptions, ElementBounds, Loc, ObjectiveOptions, ParameterOptions, Phase,
-    PhaseLayout, PolynomialControlOptions, StateOptions, TimeOptions,
+    Bound, ControlOptions, ElementBounds, ExpressionProblem, Loc, ObjectiveOptions,
+    ParameterOptions, Phase, PhaseLayout, PolynomialControlOptions, StateOptions, TimeOptions,
 };
 pub use problem::OptimalControlProblem;
 pub use run::{RunResult, RunSettings, run_problem};

@@ -451,8 +451,8 @@ impl OptimalControlProblem {
         Ok(self.problem.run_driver(solver, &tuned)?)
     }
 
-    /// The values of `name` (`time`, a state, control, `<control>_rate`, an ODE output, or a
-    /// parameter with [`include_timeseries`](crate::ParameterOptions::include_timeseries),
+    /// The values of `name` (`time`, a state, control, `<control>_rate`, an ODE output, a
+    /// quantity given as `name = expression`, or a parameter with [`include_timeseries`](crate::ParameterOptions::include_timeseries),
     /// repeated) at every node of the phase, node-major (`size` entries per node).
     pub fn timeseries(&self, phase: &str, name: &str) -> Result<Vec<f64>, DymosError> {
         let l = self.layout(phase)?;
@@ -490,13 +490,16 @@ impl OptimalControlProblem {
         if l.outputs.iter().any(|o| o.0 == name) {
             return Ok(self.problem.get_val(&l.path(&format!("rhs.{name}")))?);
         }
+        if let Some((path, _)) = l.expression(name).and_then(|_| l.locate(name, None)) {
+            return Ok(self.problem.get_val(&l.path(&path))?);
+        }
         if let Some(v) = self.parameter_timeseries(l, name) {
             return v;
         }
         Err(DymosError::Phase {
             phase: phase.into(),
             variable: name.into(),
-            reason: "is not in the timeseries (time, states, controls, control rates, polynomial controls and their rates, ODE outputs, parameters with include_timeseries)"
+            reason: "is not in the timeseries (time, states, controls, control rates, polynomial controls and their rates, ODE outputs, expression quantities, parameters with include_timeseries)"
                 .into(),
         })
     }
@@ -519,7 +522,7 @@ impl OptimalControlProblem {
     }
 
     /// Every phase's timeseries as named columns: `<phase>.time`, then each state, control,
-    /// control rate, ODE output and parameter with
+    /// control rate, ODE output, expression quantity and parameter with
     /// [`include_timeseries`](crate::ParameterOptions::include_timeseries) (vector entries
     /// as `name[k]`), one value per node.
     pub fn timeseries_table(&self) -> Result<Vec<(String, Vec<f64>)>, DymosError> {
@@ -542,6 +545,7 @@ impl OptimalControlProblem {
                 }
             }
             vars.extend(l.outputs.iter().map(|(n, s, _)| (n.clone(), *s)));
+            vars.extend(l.expressions.iter().map(|(n, _)| (n.clone(), 1)));
             vars.extend(
                 l.param_details
                     .iter()

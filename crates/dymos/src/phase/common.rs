@@ -328,11 +328,11 @@ impl<'a, O: OdeSystem> Build<'a, O> {
         if let Some(v) = self.sig.output(name) {
             return Ok((format!("rhs.{}", v.name), pick(v.size, node)?));
         }
-        Err(self.err(
-            name,
-            "is not a state, control, control rate, parameter, ODE output or 'time' of this phase"
-                .into(),
-        ))
+        if ph.exprs.defines(name) {
+            let path = format!("{}.{name}", super::expression_nodes::COMPONENT);
+            return Ok((path, pick(1, node)?));
+        }
+        Err(self.unknown_name(name))
     }
 
     /// The finished phase.
@@ -383,6 +383,7 @@ impl<'a, O: OdeSystem> Build<'a, O> {
                 .map(|(p, o)| (p.clone(), o.val.len()))
                 .collect(),
             polynomial_controls: super::polynomial::layouts(ph),
+            expressions: ph.exprs.quantities(),
             guesses: ph.guesses.clone(),
             time_guess: ph.time_guess,
             param_details: ph

@@ -146,7 +146,8 @@ impl<O: OdeSystem> Build<'_, O> {
         Ok(())
     }
 
-    /// Path constraints: states at `state_nodes`, parameters once, everything else at `nodes`.
+    /// Path constraints: states (and expressions of states, parameters and time) at
+    /// `state_nodes`, parameters once, everything else at `nodes`.
     pub fn path_constraints(
         &mut self,
         state_nodes: &[usize],
@@ -161,7 +162,9 @@ impl<O: OdeSystem> Build<'_, O> {
                     "path constraint is declared linear (Bound::linear) but is not a linear function of the design variables (only time, states, controls and parameters are); drop Bound::linear".into(),
                 ));
             }
-            let at = if ph.states.iter().any(|(s, _)| s == name) {
+            let at = if ph.states.iter().any(|(s, _)| s == name)
+                || (ph.exprs.defines(name) && self.reads_node_values_only(name))
+            {
                 state_nodes
             } else if ph.params.iter().any(|(p, _)| p == name) {
                 // The same value at every node: once is the whole path.

@@ -182,6 +182,8 @@ pub(super) fn transcribe<O: OdeSystem>(
         }
     }
 
+    // Quantities given as `name = expression`, from every node's values.
+    b.expressions()?;
     b.time_and_parameter_dvs();
     b.boundary_constraints()?;
     // Path constraints at every node; a compressed grid's shared boundary nodes only once.

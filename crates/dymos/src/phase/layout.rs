@@ -23,6 +23,8 @@ pub struct PhaseLayout {
     pub params: Vec<(String, usize)>,
     /// Polynomial controls (name, size, units, the phase tau of their design values).
     pub(crate) polynomial_controls: Vec<super::PolyLayout>,
+    /// Quantities given as `name = expression` (name, units), one value per node.
+    pub expressions: Vec<(String, Option<String>)>,
     /// Guesses set on the phase (applied once when the problem is set up).
     pub(crate) guesses: Vec<(String, crate::guess::Guess)>,
     /// Initial time and duration guessed on the phase.
@@ -73,6 +75,12 @@ impl PhaseLayout {
                 find(&self.controls, base)
             })
             .or_else(|| self.param(name).map(|p| p.size))
+            .or_else(|| self.expression(name).map(|_| 1))
+    }
+
+    /// A quantity given as `name = expression`, with its units.
+    pub(crate) fn expression(&self, name: &str) -> Option<&(String, Option<String>)> {
+        self.expressions.iter().find(|e| e.0 == name)
     }
 
     /// Whether a variable is a linear function of the design values (time, a state, a
@@ -131,6 +139,10 @@ impl PhaseLayout {
         {
             return Some((format!("ci_{c}.u_rate"), flat(&nodes)));
         }
+        if self.expression(name).is_some() {
+            let path = format!("{}.{name}", super::expression_nodes::COMPONENT);
+            return Some((path, nodes));
+        }
         if self.outputs.iter().all(|o| o.0 != name) && self.param(name).is_some() {
             // One value, repeated at every node asked for.
             let idx = nodes.iter().flat_map(|_| 0..size).collect();
@@ -187,6 +199,9 @@ impl PhaseLayout {
             if name == format!("{c}_rate2") {
                 return per(u, "**2");
             }
+        }
+        if let Some(e) = self.expression(name) {
+            return e.1.clone();
         }
         var(&self.outputs)
             .flatten()

@@ -6,6 +6,10 @@ mod constraint;
 mod constraints;
 mod control_options;
 mod controls;
+mod expression_component;
+mod expression_error;
+mod expression_nodes;
+mod expressions;
 mod gauss_lobatto;
 mod layout;
 mod parameter;
@@ -19,6 +23,7 @@ mod validate;
 pub use constraint::{Bound, Loc, ObjectiveOptions};
 pub(crate) use constraint::{BoundaryCon, PhaseObjective};
 pub use control_options::ControlOptions;
+pub use expression_error::ExpressionProblem;
 pub use layout::PhaseLayout;
 pub use parameter::ParameterOptions;
 pub(crate) use polynomial::PolyLayout;
@@ -66,6 +71,8 @@ pub struct Phase<O: OdeSystem> {
     pub(crate) guesses: Vec<(String, crate::guess::Guess)>,
     /// Initial time and duration guessed on the phase.
     pub(crate) time_guess: Option<(f64, f64)>,
+    /// Quantities given as `name = expression`, and plain timeseries outputs.
+    pub(crate) exprs: expressions::PhaseExprs,
 }
 
 /// What a transcribed phase contributes to the problem (names relative to the phase group).
@@ -98,6 +105,7 @@ impl<O: OdeSystem> Phase<O> {
             polynomial_controls: Vec::new(),
             guesses: Vec::new(),
             time_guess: None,
+            exprs: expressions::PhaseExprs::default(),
         }
     }
     /// Set the time options.
@@ -124,6 +132,18 @@ impl<O: OdeSystem> Phase<O> {
     /// initial or final node. `index` picks one entry of a shaped variable (the same as
     /// [`Bound::indices`] with one index; give one or the other); the bound's scaling and
     /// [`linear`](Bound::linear) flag apply.
+    ///
+    /// `name` may be an equation `"r = sqrt(x**2 + y**2)"`: it defines the quantity `r`,
+    /// computed from the phase's variables, and constrains it (as Dymos does; see
+    /// [`add_timeseries_output`](Self::add_timeseries_output) for what an expression reads).
+    ///
+    /// ```
+    /// # use dymos::{Bound, Loc};
+    /// # fn f<O: dymos::OdeSystem>(p: &mut dymos::Phase<O>) {
+    /// // End on the circle of radius sqrt(125) about the origin.
+    /// p.add_boundary_constraint("r = sqrt(x**2 + y**2)", Loc::Final, Bound::equals(125f64.sqrt()), None);
+    /// # }
+    /// ```
     pub fn add_boundary_constraint(
         &mut self,
         name: &str,
@@ -131,8 +151,9 @@ impl<O: OdeSystem> Phase<O> {
         bound: Bound,
         index: Option<usize>,
     ) -> &mut Self {
+        let name = self.exprs.register(name, None, "add_boundary_constraint");
         self.boundary.push(BoundaryCon {
-            name: name.into(),
+            name,
             loc,
             bound,
             index,
@@ -142,14 +163,28 @@ impl<O: OdeSystem> Phase<O> {
     /// Constrain a state, control, control rate, parameter or ODE output at every node
     /// ([`Bound::indices`] picks entries of a shaped variable at each node). A parameter is
     /// the same at every node, so it is constrained once.
+    ///
+    /// `name` may be an equation `"q = 0.5 * rho * v**2"`: it defines the quantity `q` at
+    /// every node and bounds it there (as Dymos does; see
+    /// [`add_timeseries_output`](Self::add_timeseries_output) for what an expression reads).
+    ///
+    /// ```
+    /// # use dymos::Bound;
+    /// # fn f<O: dymos::OdeSystem>(p: &mut dymos::Phase<O>) {
+    /// p.add_path_constraint("q = 0.5 * rho * v**2", Bound::upper(5e4));
+    /// # }
+    /// ```
     pub fn add_path_constraint(&mut self, name: &str, bound: Bound) -> &mut Self {
-        self.path.push((name.into(), bound));
+        let name = self.exprs.register(name, None, "add_path_constraint");
+        self.path.push((name, bound));
         self
     }
     /// Minimize `scaler * value` of a state, control, parameter, ODE output or `time` at
     /// `loc` (a negative scaler maximizes); entry 0 of a shaped variable. A phase (and a
     /// problem) has one objective: a second call is refused when the problem is built, with
-    /// both named.
+    /// both named. `name` may be an equation `"cost = time + 0.1 * x"` (a quantity
+    /// computed from the phase's variables, as in Dymos; see
+    /// [`add_timeseries_output`](Self::add_timeseries_output)).
     pub fn add_objective(&mut self, name: &str, loc: Loc, scaler: f64) -> &mut Self {
         self.add_objective_with(name, loc, ObjectiveOptions::new().scaler(scaler, 0.0))
     }
@@ -161,11 +196,8 @@ impl<O: OdeSystem> Phase<O> {
         loc: Loc,
         opts: ObjectiveOptions,
     ) -> &mut Self {
-        self.objective.push(PhaseObjective {
-            name: name.into(),
-            loc,
-            opts,
-        });
+        let name = self.exprs.register(name, None, "add_objective");
+        self.objective.push(PhaseObjective { name, loc, opts });
         self
     }
     /// A state's options, to change them after [`add_state`](Self::add_state).
@@ -252,11 +284,12 @@ impl<O: OdeSystem> Phase<O> {
         )
     }
 
-    /// Whether a constraint or the objective refers to `name`.
+    /// Whether a constraint, the objective or an expression refers to `name`.
     pub(crate) fn refers_to(&self, name: &str) -> bool {
         self.boundary.iter().any(|b| b.name == name)
             || self.path.iter().any(|(p, _)| p == name)
             || self.objective.iter().any(|o| o.name == name)
+            || self.exprs.reads(name)
     }
 
     /// Turn the phase into model systems, design variables and constraints.

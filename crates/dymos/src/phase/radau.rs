@@ -91,6 +91,8 @@ pub(super) fn transcribe<O: OdeSystem>(
         ));
         b.state_dvs_and_continuity(s, o);
     }
+    // Quantities given as `name = expression`, from every node's values.
+    b.expressions()?;
     b.time_and_parameter_dvs();
     b.boundary_constraints()?;
     // States once per design value (shared boundary nodes only once); the rest everywhere.
