@@ -10,14 +10,17 @@ use dymos_problems::brachistochrone::{BrachistochroneOde, phase, problem_of};
 
 const BOTH: [Transcription; 2] = [Transcription::Radau, Transcription::GaussLobatto];
 
-/// The brachistochrone with an expression in a boundary constraint, a path constraint and
-/// a timeseries output that reads a parameter, a control rate, `time_phase` and another
+/// The brachistochrone with expressions in a boundary constraint and two path constraints,
+/// one reading a parameter, a control rate, `time_phase`, ODE outputs and the other
 /// quantity.
 fn with_expressions(t: Transcription, mode: DerivMode) -> OptimalControlProblem {
     let mut ph = phase(GridSpec::new(t, 3, 3));
     ph.add_boundary_constraint("r = sqrt(x**2 + y**2)", Loc::Final, Bound::lower(1.0), None);
     ph.add_path_constraint("q = 0.5 * v**2 * sin(theta * pi / 180)", Bound::upper(80.0));
-    ph.add_path_constraint("w = g * theta_rate + time_phase * q", Bound::upper(1e4));
+    ph.add_path_constraint(
+        "w = g * theta_rate + time_phase * q + xdot * vdot",
+        Bound::upper(1e4),
+    );
     let mut p = problem_of(ph, mode).unwrap();
     // Away from the guess's straight lines, so that second derivatives are not zero.
     p.set_linear_guess("phase0", "v", &[1.0], &[9.0]).unwrap();

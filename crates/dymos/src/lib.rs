@@ -12,7 +12,10 @@
 //!   ([`ParameterOptions`]), boundary and path constraints ([`Bound`], [`Loc`]) and the
 //!   objective, on a grid ([`grid::GridSpec`]: `GridSpec::radau(segments, order)` or
 //!   `GridSpec::gauss_lobatto(segments, order)`, uniform or with chosen segment ends and
-//!   orders, compressed or not).
+//!   orders, compressed or not). A constraint, the objective or a timeseries output may
+//!   name a derived quantity as an equation, `"q = 0.5 * rho * v**2"` (as Dymos), computed
+//!   at every node from the phase's variables with exact derivatives
+//!   ([`Phase::add_timeseries_output`]).
 //! * **The transcriptions** are Dymos' two (paper II.B): the Radau pseudospectral method
 //!   on flipped Legendre-Gauss-Radau nodes, and high-order Gauss-Lobatto collocation with
 //!   Hermite interpolation of the states. [`grid`] holds their mathematics: LGL and LGR

@@ -1,17 +1,17 @@
 //! The phase's expressions as one component after the ODE (`exprs`): every quantity
 //! `name = expression` evaluated at every node from where the phase keeps its values (the
 //! same sources the boundary and path constraints read), so that constraints, the
-//! objective and the timeseries find it at `exprs.<name>`. The component
-//! (`expression_component.rs`) evaluates the compiled [`Program`] with exact derivatives.
+//! objective and the timeseries find it at `exprs.<name>`. The component is an
+//! [`ExprComponent`] of the compiled [`Program`]: first and second derivatives are exact
+//! (dual numbers through the tape), and each quantity depends only on the inputs it reads.
 
 use super::common::{Build, rate_units, rate2_units};
-use super::expression_component::ExprNodes;
 use super::expression_error::ExpressionProblem;
 use super::expression_error::nearest;
 use super::expressions::{PhaseExpr, is_name};
 use crate::error::DymosError;
 use crate::ode_system::{OdeSignature, OdeSystem};
-use dymos_expr::Program;
+use dymos_expr::{ExprComponent, Program};
 
 /// The component's name in the phase group.
 pub(crate) const COMPONENT: &str = "exprs";
@@ -226,7 +226,24 @@ impl<O: OdeSystem> Build<'_, O> {
                 .unwrap_or(&defs[0]);
             self.parse_err(d, e.clone())
         })?;
-        let f = ExprNodes::new(program, self.n, inputs.clone(), outputs);
+        // Inputs unitless: each is read in the units the phase declares for it.
+        let mut f = ExprComponent::new(program).nodes(self.n);
+        for (name, units) in &outputs {
+            if let Some(u) = units {
+                // Units were checked above (a quantity's) or are the phase's time units.
+                f = f.units(name, u).map_err(|e| {
+                    let text = defs
+                        .iter()
+                        .find(|d| &d.name == name)
+                        .map_or("", |d| &d.text);
+                    let problem = ExpressionProblem::BadUnits {
+                        units: u.clone(),
+                        reason: e.to_string(),
+                    };
+                    self.expr_err(text, problem)
+                })?;
+            }
+        }
         self.g.add_ad(COMPONENT, f, &[]);
         for (name, _) in &inputs {
             let (path, idx) = self.at_every_node(name)?;

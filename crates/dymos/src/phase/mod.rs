@@ -6,7 +6,6 @@ mod constraint;
 mod constraints;
 mod control_options;
 mod controls;
-mod expression_component;
 mod expression_error;
 mod expression_nodes;
 mod expressions;
