@@ -242,9 +242,10 @@ fn expressions_read_every_kind_of_variable() {
         let x = p.timeseries("phase0", "x").unwrap();
         let w = p.timeseries("phase0", "w").unwrap();
         let w2 = p.timeseries("phase0", "w2").unwrap();
-        for k in 0..rate.len() {
-            close(w[k], G * rate[k], 1e-9 * rate[k].abs().max(1.0), "w");
-            close(w2[k], 2.0 * w[k] + x[k], 1e-9 * w[k].abs().max(1.0), "w2");
+        assert!(!rate.is_empty() && w.len() == rate.len() && w2.len() == rate.len());
+        for ((r, x), (w, w2)) in rate.iter().zip(&x).zip(w.iter().zip(&w2)) {
+            close(*w, G * r, 1e-9 * r.abs().max(1.0), "w");
+            close(*w2, 2.0 * w + x, 1e-9 * w.abs().max(1.0), "w2");
         }
     }
 }
