@@ -67,7 +67,7 @@ fn problem(e: DymosError, expression: &str) -> ExpressionProblem {
             phase, problem: p, ..
         } => {
             assert_eq!(phase, "phase0");
-            p
+            *p
         }
         other => panic!("not an expression error: {other}"),
     }

@@ -136,8 +136,8 @@ pub enum DymosError {
         phase: String,
         /// The expression (or name) as given.
         expression: String,
-        /// What is wrong, with the fix in its message.
-        problem: crate::phase::ExpressionProblem,
+        /// What is wrong, with the fix in its message (boxed: it may hold an `ExprError`).
+        problem: Box<crate::phase::ExpressionProblem>,
     },
     /// The phase's grid is invalid.
     #[error("phase '{phase}': {source}")]

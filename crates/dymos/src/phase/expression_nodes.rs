@@ -107,7 +107,7 @@ impl<O: OdeSystem> Build<'_, O> {
         DymosError::PhaseExpression {
             phase: self.ph.name.clone(),
             expression: text.into(),
-            problem,
+            problem: Box::new(problem),
         }
     }
 
