@@ -162,8 +162,10 @@ fn one_name_with_two_expressions_is_refused() {
 
 #[test]
 fn other_mistakes_are_refused_by_kind() {
+    // What to add to the phase, the expression the error names, its kind, the fix.
     type Add = fn(&mut Phase<BrachistochroneOde>);
-    let cases: [(Add, &str, fn(&ExpressionProblem) -> bool, &str); 8] = [
+    type Kind = fn(&ExpressionProblem) -> bool;
+    let cases: [(Add, &str, Kind, &str); 8] = [
         (
             |p| {
                 p.add_path_constraint("v / sin(theta)", Bound::upper(1.0));
