@@ -95,6 +95,9 @@ fn phase(p: &Parsed, i: usize, ode: ExprOde) -> Phase<ExprOde> {
     for c in &spec.path_constraints {
         ph.add_path_constraint(&c.name, options::bound(c));
     }
+    for t in &spec.timeseries_outputs {
+        ph.add_timeseries_output(&t.name, t.units.as_deref());
+    }
     if let Some(o) = &p.spec.objective
         && let Some((phn, var)) = o.name.split_once('.')
         && phn == spec.name
@@ -233,11 +236,13 @@ pub(crate) fn pose_err(p: &Parsed, fallback: KeyPath, e: DymosError) -> FileErro
         | DymosError::OdeSetup { phase, .. }
         | DymosError::OdeSetupPanicked { phase, .. }
         | DymosError::TooLarge { phase, .. }
-        | DymosError::UnknownLinkedPhase { phase, .. } => Some(phase.clone()),
+        | DymosError::UnknownLinkedPhase { phase, .. }
+        | DymosError::PhaseExpression { phase, .. } => Some(phase.clone()),
         _ => None,
     };
     let variable = match &e {
         DymosError::Phase { variable, .. } => Some(variable.clone()),
+        DymosError::PhaseExpression { expression, .. } => Some(expression.clone()),
         _ => None,
     };
     let mut path = fallback;
@@ -268,6 +273,16 @@ pub(crate) fn pose_err(p: &Parsed, fallback: KeyPath, e: DymosError) -> FileErro
                 path.extend(path!["boundary_constraints", k]);
             } else if let Some(k) = ph.path_constraints.iter().position(|c| &c.name == v) {
                 path.extend(path!["path_constraints", k]);
+            } else if let Some(k) = ph.timeseries_outputs.iter().position(|t| &t.name == v) {
+                path.extend(path!["timeseries_outputs", k]);
+            } else if p
+                .spec
+                .objective
+                .as_ref()
+                .and_then(|o| o.name.split_once('.'))
+                == Some((ph.name.as_str(), v.as_str()))
+            {
+                path = path!["objective", "name"];
             }
         }
     } else if let Some(v) = &variable

@@ -239,7 +239,9 @@ fn check_constraint(
     known: &[&str],
 ) -> Result<(), Fail> {
     let at = |key: &str| path!["phase", i, kind, k, key];
-    if !known.contains(&c.name.as_str()) {
+    // An equation (`r = sqrt(x**2 + y**2)`) is checked by the phase, which names the
+    // unknown names it reads; its refusal is mapped back to this key.
+    if !is_equation(&c.name) && !known.contains(&c.name.as_str()) {
         return Err((
             at("name"),
             format!(
@@ -275,6 +277,18 @@ fn check_constraint(
         ));
     }
     Ok(())
+}
+
+/// Whether a constraint's name is an equation `q = EXPR`: a lone `=` (not part of `==`,
+/// `<=`, `>=`, `!=`), as the phase API reads it.
+fn is_equation(text: &str) -> bool {
+    let b = text.as_bytes();
+    (0..b.len()).any(|i| {
+        let prev = i.checked_sub(1).map(|j| b[j]);
+        b[i] == b'='
+            && !matches!(prev, Some(b'=' | b'<' | b'>' | b'!'))
+            && b.get(i + 1) != Some(&b'=')
+    })
 }
 
 /// A guess: two ends, or samples with as many values as times; each entry one number (a

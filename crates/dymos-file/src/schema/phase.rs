@@ -55,6 +55,18 @@ pub(crate) struct PhaseSpec {
     pub boundary_constraints: Vec<ConstraintSpec>,
     #[serde(default)]
     pub path_constraints: Vec<ConstraintSpec>,
+    /// `[[phase.timeseries_outputs]]`: derived quantities (`name = "q = 0.5 * v**2"`).
+    #[serde(default)]
+    pub timeseries_outputs: Vec<TimeseriesSpec>,
+}
+
+/// An extra timeseries output: an equation `q = EXPR` of the phase's variables (or the
+/// name of one already in the timeseries), as Dymos' `add_timeseries_output`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct TimeseriesSpec {
+    pub name: String,
+    pub units: Option<String>,
 }
 
 /// `[phase.time]`.
