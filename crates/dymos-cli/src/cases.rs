@@ -98,19 +98,10 @@ pub fn cases(args: CasesArgs) -> Result<Outcome> {
         }
     }
     let value = Value::Object(js);
-    match args.json.as_deref() {
-        Some(p) if p.as_os_str() == "-" => {
-            let mut out = std::io::stdout().lock();
-            serde_json::to_writer_pretty(&mut out, &value)?;
-            writeln!(out)?;
-        }
-        Some(p) => {
-            std::io::stdout().lock().write_all(text.as_bytes())?;
-            std::fs::write(p, serde_json::to_string_pretty(&value)? + "\n")
-                .with_context(|| format!("writing {}", p.display()))?;
-        }
-        None => std::io::stdout().lock().write_all(text.as_bytes())?,
+    if args.json.as_deref().is_none_or(|p| p.as_os_str() != "-") {
+        std::io::stdout().lock().write_all(text.as_bytes())?;
     }
+    crate::output::write_json(args.json.as_deref(), &value)?;
     Ok(Outcome::Success)
 }
 

@@ -22,7 +22,8 @@ Problem options:
 Exit codes: 0 converged, 2 solved without converging (the summary is still printed),
 1 misuse (unknown problem, solver or option, bad value).";
 
-/// Optimal control and MDO problems, solved with exact sparse derivatives.
+/// Optimal control and MDO problems, built in or written as problem files (TOML), solved with
+/// exact sparse derivatives.
 #[derive(Debug, Parser)]
 #[command(name = "dymos", version, about, long_about = None, propagate_version = true)]
 pub struct Cli {
@@ -38,7 +39,8 @@ pub struct Cli {
 pub enum Command {
     /// List the built-in problems, with their options.
     List,
-    /// Solve a built-in problem and print the iteration log and a summary.
+    /// Solve a built-in problem or a problem file (`.toml`) and print the iteration log and
+    /// a summary.
     #[command(after_help = RUN_AFTER_HELP)]
     Run(RunArgs),
     /// List the compiled-in solver backends and the default.

@@ -67,18 +67,7 @@ pub fn coloring(args: ColoringArgs) -> Result<Outcome> {
         out.write(&format!("plot          {}\n", path.display()));
     }
     let j = to_json(&s, c);
-    match args.json.as_deref() {
-        None => {}
-        Some(p) if p.as_os_str() == "-" => {
-            let mut stdout = std::io::stdout().lock();
-            serde_json::to_writer_pretty(&mut stdout, &j)?;
-            writeln!(stdout)?;
-        }
-        Some(p) => {
-            let body = serde_json::to_string_pretty(&j)? + "\n";
-            std::fs::write(p, body).with_context(|| format!("writing {}", p.display()))?;
-        }
-    }
+    crate::output::write_json(args.json.as_deref(), &j)?;
     Ok(Outcome::Success)
 }
 

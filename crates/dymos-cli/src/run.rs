@@ -225,18 +225,7 @@ pub fn run(mut args: RunArgs) -> Result<Outcome> {
         }
     }
     let json = output::to_json(&summary);
-    match args.json.as_deref() {
-        None => {}
-        Some(p) if p.as_os_str() == "-" => {
-            let mut stdout = std::io::stdout().lock();
-            serde_json::to_writer_pretty(&mut stdout, &json)?;
-            writeln!(stdout)?;
-        }
-        Some(p) => {
-            let text = serde_json::to_string_pretty(&json)? + "\n";
-            std::fs::write(p, text).with_context(|| format!("writing {}", p.display()))?;
-        }
-    }
+    crate::output::write_json(args.json.as_deref(), &json)?;
     Ok(if summary.status.is_success() {
         Outcome::Success
     } else {

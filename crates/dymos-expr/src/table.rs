@@ -57,6 +57,23 @@ impl Table {
         wide_form(&name, &text, method)
     }
 
+    /// [`Table::from_csv`] on the text of a CSV file already read (`name` is the file's name
+    /// in messages): for callers that read the file themselves, such as problem files.
+    pub fn from_csv_text(
+        name: &str,
+        text: &str,
+        input_columns: &[&str],
+        output_column: &str,
+        method: Method,
+    ) -> Result<Table, ExprError> {
+        long_form(name, text, input_columns, output_column, method)
+    }
+
+    /// [`Table::from_csv_wide`] on the text of a CSV file already read.
+    pub fn from_csv_wide_text(name: &str, text: &str, method: Method) -> Result<Table, ExprError> {
+        wide_form(name, text, method)
+    }
+
     /// The number of arguments (axes).
     pub fn ndim(&self) -> usize {
         self.grid.ndim()
@@ -164,18 +181,7 @@ pub(crate) fn long_form(
     // (line, coordinates, value)
     let mut pts: Vec<(usize, Vec<f64>, f64)> = Vec::new();
     for (line, cells) in it {
-        if cells.len() != header.len() {
-            return Err(err(
-                path,
-                line,
-                cells.len().min(header.len()) + 1,
-                format!(
-                    "has {} cells but the header has {}",
-                    cells.len(),
-                    header.len()
-                ),
-            ));
-        }
+        row_length(path, line, cells.len(), header.len())?;
         let x = cols
             .iter()
             .map(|&c| number(path, line, c + 1, cells[c]))
@@ -238,6 +244,20 @@ pub(crate) fn long_form(
     interp(path, axes, &vals, method)
 }
 
+/// A data row with another number of cells than the header is refused at its line, pointing
+/// at the first missing or extra cell.
+fn row_length(path: &str, line: usize, cells: usize, header: usize) -> Result<(), ExprError> {
+    if cells == header {
+        return Ok(());
+    }
+    Err(err(
+        path,
+        line,
+        cells.min(header) + 1,
+        format!("has {cells} cells but the header has {header}"),
+    ))
+}
+
 pub(crate) fn wide_form(path: &str, text: &str, method: Method) -> Result<Table, ExprError> {
     let mut it = rows(text);
     let Some((hl, header)) = it.next() else {
@@ -256,18 +276,7 @@ pub(crate) fn wide_form(path: &str, text: &str, method: Method) -> Result<Table,
         .collect::<Result<_, _>>()?;
     let (mut first, mut vals) = (Vec::new(), Vec::new());
     for (line, cells) in it {
-        if cells.len() != header.len() {
-            return Err(err(
-                path,
-                line,
-                cells.len().min(header.len()) + 1,
-                format!(
-                    "has {} cells but the header has {}",
-                    cells.len(),
-                    header.len()
-                ),
-            ));
-        }
+        row_length(path, line, cells.len(), header.len())?;
         first.push(number(path, line, 1, cells[0])?);
         for (c, cell) in cells.iter().enumerate().skip(1) {
             vals.push(number(path, line, c + 1, cell)?);
