@@ -118,25 +118,37 @@ impl<O: OdeSystem> Build<'_, O> {
                         "fix_final on a control needs a control value at the phase's last node, which the Radau transcription does not have (its end value is interpolated); use a final boundary constraint on the control instead".into(),
                     ));
                 }
-                let idx: Vec<usize> = (0..n_ci)
-                    .filter(|&k| !((o.fix_initial && k == 0) || (o.fix_final && k == last)))
-                    .flat_map(|k| (0..o.size).map(move |e| k * o.size + e))
-                    .collect();
-                if !idx.is_empty() {
-                    let mut dv = DesignVar::new()
-                        .bounds(o.lower, o.upper)
-                        .scaler(o.scaling().scaler, o.scaling().adder);
-                    if o.bounds_per_element.is_some() {
-                        dv = dv.bounds_per_index(
-                            idx.iter().map(|&i| o.bounds_of(i % o.size)).collect(),
-                        );
-                    }
-                    self.dvs.push((format!("controls:{c}"), dv.indices(idx)));
+                if let Some(dv) = control_design_var(o, n_ci, last) {
+                    self.dvs.push((format!("controls:{c}"), dv));
                 }
             }
         }
         Ok(())
     }
+}
+
+/// A control's design variable over its `n_inputs` input nodes: every element but those
+/// fixed by `fix_initial` (node 0) and `fix_final` (node `last`), bounded per element.
+/// `None` when every value is fixed. Shared by every transcription with control inputs.
+pub(super) fn control_design_var(
+    o: &ControlOptions,
+    n_inputs: usize,
+    last: usize,
+) -> Option<DesignVar> {
+    let idx: Vec<usize> = (0..n_inputs)
+        .filter(|&k| !((o.fix_initial && k == 0) || (o.fix_final && k == last)))
+        .flat_map(|k| (0..o.size).map(move |e| k * o.size + e))
+        .collect();
+    if idx.is_empty() {
+        return None;
+    }
+    let mut dv = DesignVar::new()
+        .bounds(o.lower, o.upper)
+        .scaler(o.scaling().scaler, o.scaling().adder);
+    if o.bounds_per_element.is_some() {
+        dv = dv.bounds_per_index(idx.iter().map(|&i| o.bounds_of(i % o.size)).collect());
+    }
+    Some(dv.indices(idx))
 }
 
 /// The value of every control input before any guess is set: per element, 0 or the bound

@@ -169,20 +169,8 @@ impl<O: OdeSystem> Build<'_, O> {
             }
             if o.opt {
                 let last = plan.n_inputs - 1;
-                let idx: Vec<usize> = (0..plan.n_inputs)
-                    .filter(|&k| !((o.fix_initial && k == 0) || (o.fix_final && k == last)))
-                    .flat_map(|k| (0..o.size).map(move |e| k * o.size + e))
-                    .collect();
-                if !idx.is_empty() {
-                    let mut dv = DesignVar::new()
-                        .bounds(o.lower, o.upper)
-                        .scaler(o.scaling().scaler, o.scaling().adder);
-                    if o.bounds_per_element.is_some() {
-                        dv = dv.bounds_per_index(
-                            idx.iter().map(|&i| o.bounds_of(i % o.size)).collect(),
-                        );
-                    }
-                    self.dvs.push((format!("controls:{c}"), dv.indices(idx)));
+                if let Some(dv) = super::controls::control_design_var(o, plan.n_inputs, last) {
+                    self.dvs.push((format!("controls:{c}"), dv));
                 }
             }
         }
