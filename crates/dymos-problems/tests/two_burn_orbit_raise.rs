@@ -87,10 +87,6 @@ fn the_coast_and_the_second_burn_start_at_optimized_times() {
 }
 
 #[test]
-#[ignore = "fails on main since ControlInterp stopped declaring its structural zeros (a sparser \
-            Jacobian, another rounding path): the first attempt hits the iteration limit and the \
-            retries stop at the false optimum 0.6759; the default solve of this problem is \
-            rounding-fragile (issue 14 note, SOLVER_NOTES finding 7)"]
 fn the_default_solve_reaches_dymos_deltav() {
     let (oc, r) = solve(&RunSettings::new());
     println!("{}", describe(&r));

@@ -17,15 +17,18 @@
 //! 3. every other compiled-in backend (`ripopt`, `ipopt`), with the collocation defaults
 //!    of that backend and the user's own options.
 //!
-//! The retries stop one attempt after the first success: that success is confirmed by
-//! the next retry of the plan with another change, from the guess, and the better of the
-//! two is kept (lower infeasibility, then lower objective). A solve that failed once is
-//! not well conditioned from that guess, and a retry's "optimal" can be a worse local
-//! optimum: Dymos' two-burn orbit raise on Radau 5x3 fails its first attempt, the
-//! monotone retry ends "optimal" at deltav 0.8065, the L-BFGS one at Dymos' 0.3995
-//! (crates/dymos-nlp/SOLVER_NOTES.md, finding 7); on the brachistochrone of finding 1 it
-//! is the other way round. The confirmation costs one solve, and only when the first
-//! attempt failed. The user's explicit settings (tolerance,
+//! When to go on is the plan's decision (`Plan::next`, plan.rs): the retries stop
+//! at the second successful one. The first success is confirmed by a later retry of the
+//! plan with another change, from the guess, and the best of all attempts is kept (lower
+//! infeasibility, then lower objective). A solve that failed once is not well
+//! conditioned from that guess, and a retry's "optimal" can be a worse local optimum:
+//! Dymos' two-burn orbit raise on Radau 5x3 fails its first attempt, the monotone retry
+//! ends "optimal" at deltav 0.8065, the L-BFGS one at Dymos' 0.3995; on Gauss-Lobatto 5x3
+//! the monotone retry ends "optimal" at 0.6759, the L-BFGS one fails (restoration), and
+//! the ripopt one reaches 0.3990 (crates/dymos-nlp/SOLVER_NOTES.md, finding 7). A failed
+//! confirmation confirms nothing, so the run goes on to the next change from the guess;
+//! on the brachistochrone of finding 1 the order of the good and the bad retry is the
+//! other way round. The confirmation costs solves only when the first attempt failed. The user's explicit settings (tolerance,
 //! iteration limit, wall-time limit per attempt, backend options) are kept in every retry
 //! except the one being varied. A solve stopped by the user's callback (`user_stop`), by
 //! the wall-time limit (`time_limit`) or refused as an invalid problem is not retried.
@@ -38,6 +41,7 @@ mod plan;
 
 pub use attempt::Attempt;
 pub use plan::{Change, Recovery, Retry, Start};
+use plan::{Outcome, Plan};
 
 use super::drive;
 use super::result::RunResult;
@@ -136,24 +140,23 @@ pub(super) fn solve(
     }
     let d0 = drive::drive_point(problem, first, &nlp0, run, t_start)?;
     let mut attempts = vec![attempt(&d0, None, Start::Guess, first.name(), &nlp0)];
-    let plan = run.recovery.plan(first.name());
-    if run.setup_only || d0.result.is_success() || !retryable(d0.result.status) || plan.is_empty() {
+    if run.setup_only
+        || d0.result.is_success()
+        || !retryable(d0.result.status)
+        || run.recovery.plan(first.name()).is_empty()
+    {
         return Ok(finish(d0.result, attempts, 0));
     }
     let exact_available = d0.exact_available;
     let mut best = d0;
     let mut best_k = 0;
     let mut last_k = 0;
-    // The change of the first successful retry, once one succeeded: one more attempt,
-    // with another change from the guess, then confirms it (module docs).
-    let mut confirming: Option<Change> = None;
-    for retry in plan {
-        if confirming
-            .as_ref()
-            .is_some_and(|c| *c == retry.change || retry.start == Start::Best)
-        {
-            continue;
-        }
+    let mut outcomes = vec![Outcome {
+        change: None,
+        success: false,
+    }];
+    let mut plan = Plan::new(&run.recovery, first.name());
+    while let Some(retry) = plan.next(&outcomes) {
         let x0 = match retry.start {
             Start::Guess => guess.clone(),
             Start::Best => Some(best.x.clone()),
@@ -205,16 +208,13 @@ pub(super) fn solve(
         );
         last_k = attempts.len();
         attempts.push(a);
-        let success = d.result.is_success();
+        outcomes.push(Outcome {
+            change: Some(retry.change),
+            success: d.result.is_success(),
+        });
         if attempts[last_k].key(d.minimized) < attempts[best_k].key(best.minimized) {
             best = d;
             best_k = last_k;
-        }
-        if confirming.is_some() {
-            break;
-        }
-        if success {
-            confirming = Some(retry.change.clone());
         }
     }
     if best_k != last_k {

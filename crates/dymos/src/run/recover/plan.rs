@@ -1,6 +1,6 @@
 //! The recovery plan: what a retry changes ([`Change`]), where it starts ([`Start`]),
-//! and the order of the retries ([`Recovery`], also parsed from the command line's
-//! `--recovery`).
+//! the order of the retries ([`Recovery`], also parsed from the command line's
+//! `--recovery`), and when a run goes on to the next retry ([`Plan`]).
 
 /// What a retry changes against the first attempt (one thing at a time).
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -105,6 +105,60 @@ impl Recovery {
     }
 }
 
+/// Successful retries after which a run stops: the first success and the one that
+/// confirms it (see [`Plan::next`]).
+const SUCCESSES_TO_STOP: usize = 2;
+
+/// How a finished attempt ended, as the plan sees it.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct Outcome {
+    /// What the attempt changed (`None` for the first attempt).
+    pub change: Option<Change>,
+    /// Whether it ended in a success (optimal or acceptable).
+    pub success: bool,
+}
+
+/// The retries of one run and the rule that decides whether the run goes on: the one
+/// place where recovery decides what to try next (the module docs of
+/// `recover` give the reasons).
+#[derive(Debug, Clone)]
+pub(super) struct Plan {
+    retries: std::vec::IntoIter<Retry>,
+}
+
+impl Plan {
+    /// The plan of `recovery` for a run whose first attempt used `backend`.
+    pub(super) fn new(recovery: &Recovery, backend: &str) -> Self {
+        Plan {
+            retries: recovery.plan(backend).into_iter(),
+        }
+    }
+
+    /// The next retry after the attempts `done` (the first attempt included), or `None`
+    /// when the run should stop.
+    ///
+    /// Until a retry succeeds, the retries come in the plan's order. A success after a
+    /// failed first attempt is not trusted alone (a retry's "optimal" can be a worse
+    /// local optimum): it must be confirmed by another success with another change,
+    /// started from the guess, so the retries of a change that already succeeded and the
+    /// retries from the best point (which is then that success's own point) are passed
+    /// over. A retry that fails confirms nothing, so the run goes on until a second
+    /// success or the end of the plan.
+    pub(super) fn next(&mut self, done: &[Outcome]) -> Option<Retry> {
+        let succeeded: Vec<&Change> = done
+            .iter()
+            .filter(|o| o.success)
+            .filter_map(|o| o.change.as_ref())
+            .collect();
+        if succeeded.len() >= SUCCESSES_TO_STOP {
+            return None;
+        }
+        self.retries.by_ref().find(|r| {
+            succeeded.is_empty() || (r.start == Start::Guess && !succeeded.contains(&&r.change))
+        })
+    }
+}
+
 impl std::str::FromStr for Recovery {
     type Err = String;
     /// `off`, `default`, or a comma-separated list of `hessian`, `barrier`,
@@ -141,5 +195,64 @@ impl std::str::FromStr for Recovery {
             out.extend(starts.into_iter().map(|st| Retry::new(change.clone(), st)));
         }
         Ok(Recovery::Custom(out))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn order() -> Recovery {
+        "barrier,hessian,backend=ripopt".parse().unwrap()
+    }
+
+    fn outcome(change: Option<Change>, success: bool) -> Outcome {
+        Outcome { change, success }
+    }
+
+    /// Without a success every retry runs, in order.
+    #[test]
+    fn failures_run_the_whole_plan_in_order() {
+        let mut plan = Plan::new(&order(), "pounce");
+        let mut done = vec![outcome(None, false)];
+        let mut seen = Vec::new();
+        while let Some(r) = plan.next(&done) {
+            done.push(outcome(Some(r.change.clone()), false));
+            seen.push(r);
+        }
+        assert_eq!(seen, order().plan("pounce"));
+    }
+
+    /// After a success, the best-point retries and the successful change are passed over;
+    /// a failed confirmation does not stop the run, a second success does.
+    #[test]
+    fn a_success_is_confirmed_by_a_second_success_from_the_guess() {
+        let mut plan = Plan::new(&order(), "pounce");
+        let mut done = vec![outcome(None, false)];
+        let r = plan.next(&done).unwrap();
+        assert_eq!(r, Retry::new(Change::Barrier, Start::Guess));
+        done.push(outcome(Some(r.change), true));
+        // barrier@best is passed over: the next is the Hessian from the guess.
+        let r = plan.next(&done).unwrap();
+        assert_eq!(r, Retry::new(Change::Hessian, Start::Guess));
+        done.push(outcome(Some(r.change), false));
+        // The failed confirmation confirms nothing: on to the next change from the guess.
+        let r = plan.next(&done).unwrap();
+        assert_eq!(
+            r,
+            Retry::new(Change::Backend("ripopt".into()), Start::Guess)
+        );
+        done.push(outcome(Some(r.change), true));
+        assert_eq!(plan.next(&done), None);
+    }
+
+    /// A plan that ends before a confirmation simply ends.
+    #[test]
+    fn an_unconfirmed_success_ends_with_the_plan() {
+        let mut plan = Plan::new(&"hessian@guess".parse().unwrap(), "pounce");
+        let mut done = vec![outcome(None, false)];
+        let r = plan.next(&done).unwrap();
+        done.push(outcome(Some(r.change), true));
+        assert_eq!(plan.next(&done), None);
     }
 }
