@@ -461,8 +461,10 @@ impl OptimalControlProblem {
         }
         if let Some((_, sz, _)) = l.states.iter().find(|s| s.0 == name) {
             // Gauss-Lobatto phases interleave every node's state in `state_all`.
-            if let Ok(v) = self.problem.get_val(&l.path(&format!("state_all.{name}"))) {
-                return Ok(v);
+            // (Probed with `has_val`: a failed `get_val` builds a suggestion list.)
+            let all = l.path(&format!("state_all.{name}"));
+            if self.problem.has_val(&all) {
+                return Ok(self.problem.get_val(&all)?);
             }
             let v = self.problem.get_val(&l.path(&format!("states:{name}")))?;
             return Ok(l
@@ -480,9 +482,18 @@ impl OptimalControlProblem {
                 .get_val(&l.path(&format!("ci_{}.u_rate", c.0)))?);
         }
         if let Some(c) = l.controls.iter().find(|c| name == format!("{}_rate2", c.0)) {
-            return Ok(self
-                .problem
-                .get_val(&l.path(&format!("ci2_{}.u_rate2", c.0)))?);
+            let path = l.path(&format!("ci2_{}.u_rate2", c.0));
+            if !self.problem.has_val(&path) {
+                return Err(DymosError::Phase {
+                    phase: phase.into(),
+                    variable: name.into(),
+                    reason: format!(
+                        "is the second rate of control '{}', which this phase does not compute (it does when the ODE, a constraint or the objective uses it, or with rate2 continuity)",
+                        c.0
+                    ),
+                });
+            }
+            return Ok(self.problem.get_val(&path)?);
         }
         if let Some((path, _)) = l.polynomial(name) {
             return Ok(self.problem.get_val(&l.path(&path))?);

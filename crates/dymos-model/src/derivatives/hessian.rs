@@ -7,7 +7,7 @@
 //! `H = Z^T W Z`. Every product has its structure planned once; each evaluation only
 //! refreshes values.
 
-use super::totals::{TotalJac, reach};
+use super::totals::{SolveScratch, TotalJac, keep, reach};
 use crate::component::{Vals, ValsMut};
 use crate::model::{CompKind, Model, catch};
 use dymos_sparse::{Coloring, Pattern};
@@ -38,6 +38,11 @@ pub(crate) struct HessianPlan {
     pub structure: Vec<(usize, usize)>,
     pub values: Vec<f64>,
     psi: Vec<f64>,
+    /// Buffers kept between evaluations: the solves of `Z`, a component's output weights
+    /// and `T = W Z`.
+    scratch: SolveScratch,
+    w_buf: Vec<f64>,
+    t_vals: Vec<f64>,
 }
 
 impl HessianPlan {
@@ -167,6 +172,9 @@ impl HessianPlan {
             h_plan,
             structure,
             psi: vec![0.0; n],
+            scratch: SolveScratch::default(),
+            w_buf: Vec::new(),
+            t_vals: Vec::new(),
         })
     }
 
@@ -174,26 +182,22 @@ impl HessianPlan {
     pub fn compute_z(&mut self, tj: &TotalJac) -> Result<(), String> {
         let n = tj.asm.u_range.len();
         let groups = self.z_coloring.fwd_groups();
-        let mut fwd = Vec::with_capacity(groups.len());
-        for chunk in groups.chunks(32) {
-            let mut rhs = vec![0.0; n * chunk.len()];
+        let sc = &mut self.scratch;
+        for (b, chunk) in groups.chunks(32).enumerate() {
+            let rhs = sc.rhs(n, chunk.len());
             for (c, g) in chunk.iter().enumerate() {
                 for &j in g {
                     rhs[c * n + tj.wrt_u[j]] += 1.0;
                 }
             }
-            tj.lu.solve(&mut rhs, chunk.len())?;
+            tj.lu.solve(rhs, chunk.len())?;
             for c in 0..chunk.len() {
-                fwd.push(
-                    self.support
-                        .iter()
-                        .map(|&u| rhs[c * n + u])
-                        .collect::<Vec<f64>>(),
-                );
+                let y = self.support.iter().map(|&u| sc.rhs[c * n + u]);
+                keep(&mut sc.fwd, b * 32 + c, y);
             }
         }
         self.z_coloring
-            .recover(&fwd, &[], &mut self.z_vals)
+            .recover(&sc.fwd[..groups.len()], &[], &mut self.z_vals)
             .map_err(|e| e.to_string())
     }
 
@@ -207,16 +211,18 @@ impl HessianPlan {
             let comp = &mut model.comps[ch.comp];
             let r = comp.u_range.clone();
             let inputs = Vals::new(&comp.in_layout, &comp.in_buf);
+            let w = &mut self.w_buf;
+            w.clear();
             let res = match &mut comp.kind {
                 CompKind::Explicit(e) => {
-                    let mut w: Vec<f64> = self.psi[r].iter().map(|p| -p).collect();
-                    let wv = ValsMut::new(&comp.out_layout, &mut w);
+                    w.extend(self.psi[r].iter().map(|p| -p));
+                    let wv = ValsMut::new(&comp.out_layout, w);
                     catch(|| e.compute_hessian(&inputs, &wv.as_vals(), &mut ch.buf))
                 }
                 CompKind::Implicit(im) => {
-                    let mut w: Vec<f64> = self.psi[r.clone()].to_vec();
+                    w.extend_from_slice(&self.psi[r.clone()]);
                     let outs = Vals::new(&comp.out_layout, &model.u[r]);
-                    let wv = ValsMut::new(&comp.out_layout, &mut w);
+                    let wv = ValsMut::new(&comp.out_layout, w);
                     catch(|| im.compute_hessian(&inputs, &outs, &wv.as_vals(), &mut ch.buf))
                 }
                 CompKind::Ivc => Ok(()),
@@ -226,7 +232,9 @@ impl HessianPlan {
                 self.w_vals[wi as usize] += f * ch.buf[k];
             }
         }
-        let mut t = vec![0.0; self.t_len];
+        let t = &mut self.t_vals;
+        t.clear();
+        t.resize(self.t_len, 0.0);
         for &(ti, wi, zk) in &self.t_plan {
             t[ti as usize] += self.w_vals[wi as usize] * self.z_vals[zk as usize];
         }

@@ -29,6 +29,8 @@ pub(crate) struct LinearRows {
     pub lin_pos: Vec<usize>,
     /// The linear rows' values, once computed.
     pub lin_values: Option<Vec<f64>>,
+    /// The nonlinear rows' values of the last evaluation (a buffer kept between them).
+    pub nl_values: Vec<f64>,
 }
 
 /// The rows (of `of_u`) declared linear whose output depends on the design variables only
@@ -113,6 +115,7 @@ impl LinearRows {
             lin_coloring: Coloring::compute(&lin_pattern, ColoringMode::ReverseUncolored),
             lin_pos,
             lin_values: None,
+            nl_values: Vec::new(),
         })
     }
 }

@@ -84,6 +84,36 @@ pub(crate) struct TotalJac {
     pub coloring_warning: Option<String>,
     /// Linear solves in the last evaluation.
     pub n_solves: usize,
+    /// Buffers of the colored solves, kept between evaluations.
+    scratch: SolveScratch,
+}
+
+/// The buffers of colored linear solves (right-hand sides and the products per color),
+/// reused from one evaluation to the next so that an evaluation allocates nothing.
+#[derive(Default)]
+pub(crate) struct SolveScratch {
+    pub rhs: Vec<f64>,
+    pub fwd: Vec<Vec<f64>>,
+    pub rev: Vec<Vec<f64>>,
+}
+
+impl SolveScratch {
+    /// `k` zeroed right-hand sides of length `n`, column-major.
+    pub(crate) fn rhs(&mut self, n: usize, k: usize) -> &mut [f64] {
+        self.rhs.clear();
+        self.rhs.resize(n * k, 0.0);
+        &mut self.rhs
+    }
+}
+
+/// Store `values` as product `slot` of `products`, reusing its buffer.
+pub(crate) fn keep(products: &mut Vec<Vec<f64>>, slot: usize, values: impl Iterator<Item = f64>) {
+    if products.len() <= slot {
+        products.resize_with(slot + 1, Vec::new);
+    }
+    let y = &mut products[slot];
+    y.clear();
+    y.extend(values);
 }
 
 /// The `u` indices reachable from `start` in the graph of `dR/du` (including itself).
@@ -167,6 +197,7 @@ impl TotalJac {
             coloring_source: cached.source,
             coloring_warning: cached.warning,
             n_solves: 0,
+            scratch: SolveScratch::default(),
         }
     }
 
@@ -181,31 +212,42 @@ impl TotalJac {
 
     /// Compute the totals (after [`TotalJac::linearize`]); linear rows only the first time.
     pub fn compute(&mut self) -> Result<(), String> {
-        let Some(mut lin) = self.linear.take() else {
-            let mut values = std::mem::take(&mut self.values);
-            let r = self.colored(&self.coloring, &self.of_u, &mut values);
-            self.values = values;
-            self.n_solves = r?;
-            return Ok(());
+        let mut sc = std::mem::take(&mut self.scratch);
+        let r = match self.linear.take() {
+            None => {
+                let mut values = std::mem::take(&mut self.values);
+                let r = self.colored(&mut sc, &self.coloring, &self.of_u, &mut values);
+                self.values = values;
+                r.map(|n| self.n_solves = n)
+            }
+            Some(mut lin) => {
+                let r = self.compute_split(&mut sc, &mut lin);
+                self.linear = Some(lin);
+                r
+            }
         };
-        let r = self.compute_split(&mut lin);
-        self.linear = Some(lin);
+        self.scratch = sc;
         r
     }
 
     /// [`compute`](Self::compute) with the linear rows apart.
-    fn compute_split(&mut self, lin: &mut LinearRows) -> Result<(), String> {
+    fn compute_split(&mut self, sc: &mut SolveScratch, lin: &mut LinearRows) -> Result<(), String> {
         let mut solves = 0;
         if lin.lin_values.is_none() {
             let mut v = vec![0.0; lin.lin_pos.len()];
-            solves += self.colored(&lin.lin_coloring, &lin.lin_u, &mut v)?;
+            solves += self.colored(sc, &lin.lin_coloring, &lin.lin_u, &mut v)?;
             lin.lin_values = Some(v);
         }
-        let mut v = vec![0.0; lin.nl_pos.len()];
-        solves += self.colored(&self.coloring, &lin.nl_u, &mut v)?;
-        for (&p, x) in lin.nl_pos.iter().zip(v) {
-            self.values[p] = x;
+        let mut v = std::mem::take(&mut lin.nl_values);
+        v.resize(lin.nl_pos.len(), 0.0);
+        let r = self.colored(sc, &self.coloring, &lin.nl_u, &mut v);
+        if r.is_ok() {
+            for (&p, &x) in lin.nl_pos.iter().zip(&v) {
+                self.values[p] = x;
+            }
         }
+        lin.nl_values = v;
+        solves += r?;
         for (&p, &x) in lin.lin_pos.iter().zip(lin.lin_values.iter().flatten()) {
             self.values[p] = x;
         }
@@ -217,48 +259,46 @@ impl TotalJac {
     /// (its CSC order); the number of linear solves.
     fn colored(
         &self,
+        sc: &mut SolveScratch,
         coloring: &Coloring,
         rows_u: &[usize],
         values: &mut [f64],
     ) -> Result<usize, String> {
         let n = self.asm.u_range.len();
         let groups = coloring.fwd_groups();
-        let mut fwd = Vec::with_capacity(groups.len());
-        for chunk in groups.chunks(BATCH) {
-            let mut rhs = vec![0.0; n * chunk.len()];
+        let n_fwd = groups.len();
+        for (b, chunk) in groups.chunks(BATCH).enumerate() {
+            let rhs = sc.rhs(n, chunk.len());
             for (c, g) in chunk.iter().enumerate() {
                 for &j in g {
                     rhs[c * n + self.wrt_u[j]] += 1.0;
                 }
             }
-            self.lu.solve(&mut rhs, chunk.len())?;
+            self.lu.solve(rhs, chunk.len())?;
             for c in 0..chunk.len() {
-                fwd.push(rows_u.iter().map(|&u| rhs[c * n + u]).collect::<Vec<f64>>());
+                let y = rows_u.iter().map(|&u| sc.rhs[c * n + u]);
+                keep(&mut sc.fwd, b * BATCH + c, y);
             }
         }
         let groups = coloring.rev_groups();
-        let mut rev = Vec::with_capacity(groups.len());
-        for chunk in groups.chunks(BATCH) {
-            let mut rhs = vec![0.0; n * chunk.len()];
+        let n_rev = groups.len();
+        for (b, chunk) in groups.chunks(BATCH).enumerate() {
+            let rhs = sc.rhs(n, chunk.len());
             for (c, g) in chunk.iter().enumerate() {
                 for &i in g {
                     rhs[c * n + rows_u[i]] += 1.0;
                 }
             }
-            self.lu.solve_transpose(&mut rhs, chunk.len())?;
+            self.lu.solve_transpose(rhs, chunk.len())?;
             for c in 0..chunk.len() {
-                rev.push(
-                    self.wrt_u
-                        .iter()
-                        .map(|&u| rhs[c * n + u])
-                        .collect::<Vec<f64>>(),
-                );
+                let z = self.wrt_u.iter().map(|&u| sc.rhs[c * n + u]);
+                keep(&mut sc.rev, b * BATCH + c, z);
             }
         }
         coloring
-            .recover(&fwd, &rev, values)
+            .recover(&sc.fwd[..n_fwd], &sc.rev[..n_rev], values)
             .map_err(|e| e.to_string())?;
-        Ok(fwd.len() + rev.len())
+        Ok(n_fwd + n_rev)
     }
 }
 

@@ -219,6 +219,17 @@ impl Problem {
         }
     }
 
+    /// Whether `name` is a variable of the set-up model (an output, or a promoted input
+    /// name), without building the "did you mean" suggestions of an unknown name's error:
+    /// for callers that probe for an optional variable, where [`Problem::get_val`]'s error
+    /// path (an edit distance against every name of the model) would cost more than the
+    /// read itself.
+    pub fn has_val(&self, name: &str) -> bool {
+        self.model
+            .as_ref()
+            .is_some_and(|m| m.out_names.contains_key(name) || m.in_names.contains_key(name))
+    }
+
     /// The units of a variable.
     pub fn units_of(&self, name: &str) -> Result<Option<String>, ModelError> {
         let model = self.model_ref()?;

@@ -28,14 +28,14 @@ impl<'a, 'c, 'f> ProblemNlp<'a, 'c, 'f> {
 
     /// Set the design variables and run the model, unless already done at `x`.
     fn ensure_run(&mut self, x: &[f64]) -> Result<(), EvalError> {
-        if self.layout.last_run.as_deref() != Some(x) {
+        if !self.layout.last_run.is_at(x) {
             for (j, &u) in self.layout.x_u.iter().enumerate() {
                 self.model.u[u] = self.layout.x_scale[j].invert(x[j]);
             }
             self.layout.run_result = crate::solvers::run_group(self.model, 0);
-            self.layout.last_run = Some(x.to_vec());
-            self.layout.last_lin = None;
-            self.layout.last_z = None;
+            self.layout.last_run.set(x);
+            self.layout.last_lin.clear();
+            self.layout.last_z.clear();
         }
         self.layout.run_result.clone().map_err(EvalError::new)
     }
@@ -43,11 +43,11 @@ impl<'a, 'c, 'f> ProblemNlp<'a, 'c, 'f> {
     /// Linearize and compute the totals at `x`, unless already done.
     fn ensure_lin(&mut self, x: &[f64]) -> Result<(), EvalError> {
         self.ensure_run(x)?;
-        if self.layout.last_lin.as_deref() != Some(x) {
+        if !self.layout.last_lin.is_at(x) {
             let t0 = Instant::now();
             let tj = &mut self.layout.tj;
             self.layout.lin_result = tj.linearize(self.model).and_then(|_| tj.compute());
-            self.layout.last_lin = Some(x.to_vec());
+            self.layout.last_lin.set(x);
             self.layout.n_totals += 1;
             self.layout.totals_time_s += t0.elapsed().as_secs_f64();
         }
@@ -129,17 +129,18 @@ impl Nlp for ProblemNlp<'_, '_, '_> {
         let Ok(plan) = l.hess.as_mut() else {
             return Err(EvalError::new("no exact Hessian for this model"));
         };
-        if l.last_z.as_deref() != Some(x) {
+        if !l.last_z.is_at(x) {
             plan.compute_z(&l.tj).map_err(EvalError::new)?;
-            l.last_z = Some(x.to_vec());
+            l.last_z.set(x);
         }
-        let mut c = vec![0.0; n];
+        let c = &mut l.hess_c;
+        c.clear();
+        c.resize(n, 0.0);
         c[l.obj_u] += obj_factor * l.obj_scale.scaler;
         for (i, &u) in l.g_u.iter().enumerate() {
             c[u] += lambda[i] * l.g_scale[i].scaler;
         }
-        plan.compute(self.model, &l.tj, &c)
-            .map_err(EvalError::new)?;
+        plan.compute(self.model, &l.tj, c).map_err(EvalError::new)?;
         for (k, &(a, b)) in plan.structure.iter().enumerate() {
             values[k] = plan.values[k] / (l.x_scale[a].scaler * l.x_scale[b].scaler);
         }
@@ -160,7 +161,7 @@ impl Nlp for ProblemNlp<'_, '_, '_> {
         let at = Iterate {
             x: &x,
             g: &g,
-            evaluated: l.last_run.is_some(),
+            evaluated: l.last_run.is_set(),
             x_names: &l.x_names,
             g_names: &l.g_names,
         };

@@ -43,11 +43,13 @@ pub(crate) struct Layout {
     pub jac_map: Vec<(usize, usize, usize)>,
     /// Objective gradient: (position in the totals, col).
     pub grad_map: Vec<(usize, usize)>,
-    pub last_run: Option<Vec<f64>>,
+    pub last_run: Memo,
     pub run_result: Result<(), String>,
-    pub last_lin: Option<Vec<f64>>,
+    pub last_lin: Memo,
     pub lin_result: Result<(), String>,
-    pub last_z: Option<Vec<f64>>,
+    pub last_z: Memo,
+    /// The Lagrangian's weights over `u` (a buffer of the Hessian callback).
+    pub hess_c: Vec<f64>,
     /// Counters and times of derivative work.
     pub n_totals: usize,
     pub totals_time_s: f64,
@@ -205,11 +207,12 @@ impl Layout {
             hess,
             jac_map,
             grad_map,
-            last_run: None,
+            last_run: Memo::default(),
             run_result: Ok(()),
-            last_lin: None,
+            last_lin: Memo::default(),
             lin_result: Ok(()),
-            last_z: None,
+            last_z: Memo::default(),
+            hess_c: Vec::new(),
             n_totals: 0,
             totals_time_s: 0.0,
             n_hess: 0,
@@ -227,9 +230,41 @@ impl Layout {
 
     /// Forget cached evaluations (the model's values changed outside the NLP).
     pub fn invalidate(&mut self) {
-        self.last_run = None;
-        self.last_lin = None;
-        self.last_z = None;
+        self.last_run.clear();
+        self.last_lin.clear();
+        self.last_z.clear();
+    }
+}
+
+/// The point an evaluation was last done at, in one buffer kept between iterations (an
+/// evaluation at a new point copies it there instead of allocating).
+#[derive(Debug, Default)]
+pub(crate) struct Memo {
+    x: Vec<f64>,
+    valid: bool,
+}
+
+impl Memo {
+    /// Whether the evaluation was done at exactly `x`.
+    pub fn is_at(&self, x: &[f64]) -> bool {
+        self.valid && self.x == x
+    }
+
+    /// Whether any evaluation is remembered.
+    pub fn is_set(&self) -> bool {
+        self.valid
+    }
+
+    /// Remember `x`.
+    pub fn set(&mut self, x: &[f64]) {
+        self.x.clear();
+        self.x.extend_from_slice(x);
+        self.valid = true;
+    }
+
+    /// Forget the point.
+    pub fn clear(&mut self) {
+        self.valid = false;
     }
 }
 

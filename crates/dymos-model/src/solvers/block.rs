@@ -22,15 +22,19 @@ struct DiagBlock {
 /// Block forward/back substitution for a block lower-triangular matrix.
 pub(crate) struct BlockTriangular {
     n: usize,
-    col_ptr: Vec<usize>,
-    row_idx: Vec<usize>,
-    /// Block id of each row/column.
-    block_of: Vec<usize>,
+    /// The entries outside the diagonal blocks, by column (CSC): only these take part in
+    /// the substitutions, so the solves need not test each entry's block.
+    off_ptr: Vec<usize>,
+    /// Row of each off-block entry.
+    off_row: Vec<usize>,
+    /// Position of each off-block entry in the matrix values.
+    off_pos: Vec<usize>,
+    /// The value of each off-block entry (taken at [`Self::factor`]).
+    off_val: Vec<f64>,
     /// Per block: `Some(k)` indexes `diag`; `None` is a unit diagonal singleton.
     kind: Vec<Option<usize>>,
     starts: Vec<usize>,
     diag: Vec<DiagBlock>,
-    values: Vec<f64>,
     /// Unit-diagonal singletons must really have a 1 on the diagonal: their positions.
     unit_pos: Vec<Option<usize>>,
 }
@@ -103,15 +107,26 @@ impl BlockTriangular {
                 piv: vec![0; len],
             });
         }
+        // The off-block entries in CSC order (the order the substitutions visit them).
+        let (mut off_ptr, mut off_row, mut off_pos) = (vec![0], Vec::new(), Vec::new());
+        for j in 0..n {
+            for (k, &i) in p.col(j).iter().enumerate() {
+                if block_of[i] != block_of[j] {
+                    off_row.push(i);
+                    off_pos.push(p.col_ptr()[j] + k);
+                }
+            }
+            off_ptr.push(off_row.len());
+        }
         Some(BlockTriangular {
             n,
-            col_ptr: p.col_ptr().to_vec(),
-            row_idx: p.row_idx().to_vec(),
-            block_of,
+            off_val: vec![0.0; off_pos.len()],
+            off_ptr,
+            off_row,
+            off_pos,
             kind,
             starts,
             diag,
-            values: vec![0.0; p.nnz()],
             unit_pos,
         })
     }
@@ -121,7 +136,9 @@ impl BlockTriangular {
         if values.iter().any(|v| !v.is_finite()) {
             return Err("the partial-derivative matrix has non-finite entries".into());
         }
-        self.values.copy_from_slice(values);
+        for (v, &p) in self.off_val.iter_mut().zip(&self.off_pos) {
+            *v = values[p];
+        }
         for b in 0..self.kind.len() {
             let Some(k) = self.kind[b] else { continue };
             let blk = &mut self.diag[k];
@@ -176,11 +193,8 @@ impl BlockTriangular {
                 if xj == 0.0 {
                     continue;
                 }
-                for p in self.col_ptr[j]..self.col_ptr[j + 1] {
-                    let i = self.row_idx[p];
-                    if self.block_of[i] != b {
-                        x[i] -= self.values[p] * xj;
-                    }
+                for p in self.off_ptr[j]..self.off_ptr[j + 1] {
+                    x[self.off_row[p]] -= self.off_val[p] * xj;
                 }
             }
         }
@@ -191,11 +205,8 @@ impl BlockTriangular {
             let (s, e) = (self.starts[b], self.starts[b + 1]);
             for j in s..e {
                 let mut acc = y[j];
-                for p in self.col_ptr[j]..self.col_ptr[j + 1] {
-                    let i = self.row_idx[p];
-                    if self.block_of[i] != b {
-                        acc -= self.values[p] * y[i];
-                    }
+                for p in self.off_ptr[j]..self.off_ptr[j + 1] {
+                    acc -= self.off_val[p] * y[self.off_row[p]];
                 }
                 y[j] = acc;
             }

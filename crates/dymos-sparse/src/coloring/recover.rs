@@ -26,11 +26,16 @@ impl Coloring {
         let p = &self.pattern;
         check_len("fwd", self.n_fwd(), fwd.len())?;
         check_len("rev", self.n_rev(), rev.len())?;
+        // The names are formatted only for a mismatch: this runs at every evaluation.
         for (c, y) in fwd.iter().enumerate() {
-            check_len(&format!("fwd[{c}]"), p.nrows(), y.len())?;
+            if y.len() != p.nrows() {
+                check_len(&format!("fwd[{c}]"), p.nrows(), y.len())?;
+            }
         }
         for (c, z) in rev.iter().enumerate() {
-            check_len(&format!("rev[{c}]"), p.ncols(), z.len())?;
+            if z.len() != p.ncols() {
+                check_len(&format!("rev[{c}]"), p.ncols(), z.len())?;
+            }
         }
         check_len("values", p.nnz(), values.len())?;
         if let Some(plan) = &self.subst {
