@@ -19,7 +19,13 @@ pub fn is_problem_file(arg: &str) -> bool {
 }
 
 /// The grid options that set every phase of a file (as the built-ins' options do).
-const GRID_KEYS: &[&str] = &["segments", "order", "transcription", "compressed"];
+const GRID_KEYS: &[&str] = &[
+    "segments",
+    "order",
+    "transcription",
+    "compressed",
+    "solve-segments",
+];
 
 /// The overrides of `--set` and of the problem options `--KEY VALUE`: a grid option sets
 /// every phase of the file, any other key is a key path.
@@ -40,7 +46,9 @@ pub fn overrides(
             .map(|f| f.phase_names())
             .unwrap_or_default();
         for (k, v) in grid {
-            out.extend(names.iter().map(|n| format!("phases.{n}.{k}={v}")));
+            // The file spells the key with underscores (`solve_segments`).
+            let key = k.replace('-', "_");
+            out.extend(names.iter().map(|n| format!("phases.{n}.{key}={v}")));
         }
     }
     out.extend(

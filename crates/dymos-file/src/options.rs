@@ -148,6 +148,9 @@ pub(crate) fn state(s: &StateSpec) -> StateOptions {
     if let Some(v) = s.adder {
         o = o.adder(v);
     }
+    if let Some(v) = s.solve_segments {
+        o = o.solve_segments(v.option());
+    }
     if let Some(v) = s.defect_ref {
         o = o.defect_ref(v);
     }

@@ -56,6 +56,9 @@ fn grid(ph: &PhaseSpec) -> GridSpec {
     if let Some(c) = ph.compressed {
         g = g.with_compressed(c);
     }
+    if let Some(s) = ph.solve_segments {
+        g = g.with_solve_segments(s.option());
+    }
     g
 }
 

@@ -4,7 +4,7 @@
 //! `theta_f = 100.12 deg` (known-answers.md).
 
 use crate::run::{BuiltinProblem, ProblemError, RunOptions, RunSummary};
-use dymos::grid::{GridSpec, RungeKutta, ShootingOptions, Transcription};
+use dymos::grid::{GridSpec, RungeKutta, ShootingOptions, SolveSegments, Transcription};
 use dymos::{
     Bound, ControlOptions, DymosError, Loc, Ode, OdeSystem, OptimalControlProblem,
     ParameterOptions, Phase, StateOptions, TimeOptions, Trajectory,
@@ -51,11 +51,15 @@ pub fn phase(grid: GridSpec) -> Phase<BrachistochroneOde> {
 /// The brachistochrone phase with any ODE of the same variables (`v`, `theta`, `g` in;
 /// `xdot`, `ydot`, `vdot` out), e.g. an [`OdeModel`](dymos::OdeModel) group.
 ///
-/// Under explicit shooting the final `x` and `y` are integrated, not design values, so they
-/// are final boundary constraints instead of `fix_final` (as Dymos' shooting example poses
-/// them).
+/// Under explicit shooting and `solve_segments` forward the final `x` and `y` are
+/// integrated or solved, not design values, so they are final boundary constraints instead
+/// of `fix_final` (as Dymos' shooting and solve-segments examples pose them); under
+/// `solve_segments` backward the initial values are solved, so they are initial boundary
+/// constraints instead of `fix_initial`.
 pub fn phase_with<O: OdeSystem>(ode: O, grid: GridSpec) -> Phase<O> {
-    let shooting = matches!(grid.transcription, Transcription::ExplicitShooting(_));
+    let backward = grid.solve_segments == SolveSegments::Backward;
+    let shooting = matches!(grid.transcription, Transcription::ExplicitShooting(_))
+        || grid.solve_segments == SolveSegments::Forward;
     let mut p = Phase::new("phase0", ode, grid);
     p.set_time_options(
         TimeOptions::new()
@@ -67,14 +71,14 @@ pub fn phase_with<O: OdeSystem>(ode: O, grid: GridSpec) -> Phase<O> {
         "x",
         StateOptions::new("xdot")
             .units("m")
-            .fix_initial(true)
+            .fix_initial(!backward)
             .fix_final(!shooting),
     );
     p.add_state(
         "y",
         StateOptions::new("ydot")
             .units("m")
-            .fix_initial(true)
+            .fix_initial(!backward)
             .fix_final(!shooting),
     );
     if shooting {
@@ -83,8 +87,15 @@ pub fn phase_with<O: OdeSystem>(ode: O, grid: GridSpec) -> Phase<O> {
     }
     p.add_state(
         "v",
-        StateOptions::new("vdot").units("m/s").fix_initial(true),
+        StateOptions::new("vdot")
+            .units("m/s")
+            .fix_initial(!backward),
     );
+    if backward {
+        p.add_boundary_constraint("x", Loc::Initial, Bound::equals(0.0), None);
+        p.add_boundary_constraint("y", Loc::Initial, Bound::equals(10.0), None);
+        p.add_boundary_constraint("v", Loc::Initial, Bound::equals(0.0), None);
+    }
     p.add_control(
         "theta",
         ControlOptions::new()
@@ -147,11 +158,23 @@ pub fn grid_with_defaults(
     let segments: usize = opts.get("segments", default_segments)?;
     let order: usize = opts.get("order", 3)?;
     let compressed: bool = opts.get("compressed", default_compressed)?;
-    Ok(GridSpec::new(t, segments, order).with_compressed(compressed))
+    Ok(GridSpec::new(t, segments, order)
+        .with_compressed(compressed)
+        .with_solve_segments(solve_segments_from(opts)?))
+}
+
+/// `solve_segments` from the option `solve-segments` (`forward|backward|off`, default off).
+pub fn solve_segments_from(opts: &RunOptions) -> Result<SolveSegments, ProblemError> {
+    let key: String = opts.get("solve-segments", "off".to_string())?;
+    SolveSegments::from_key(&key).ok_or(ProblemError::BadOption {
+        option: "solve-segments".into(),
+        value: key,
+    })
 }
 
 /// Refuse the options of one transcription given with another (`nodes`/`grid-type` belong
-/// to Birkhoff, `steps`/`method` to explicit shooting), which would otherwise be ignored.
+/// to Birkhoff, `steps`/`method` to explicit shooting, `solve-segments` to Radau and
+/// Gauss-Lobatto), which would otherwise be ignored.
 pub fn check_transcription_options(opts: &RunOptions, chosen: &str) -> Result<(), ProblemError> {
     for (option, applies_to) in [
         ("nodes", "birkhoff"),
@@ -166,6 +189,14 @@ pub fn check_transcription_options(opts: &RunOptions, chosen: &str) -> Result<()
                 applies_to,
             });
         }
+    }
+    // `solve-segments` belongs to the two collocation transcriptions.
+    if !matches!(chosen, "radau" | "gauss-lobatto") && opts.extra.contains_key("solve-segments") {
+        return Err(ProblemError::OptionNotApplicable {
+            option: "solve-segments".into(),
+            transcription: chosen.into(),
+            applies_to: "radau|gauss-lobatto",
+        });
     }
     Ok(())
 }
@@ -220,6 +251,10 @@ pub const GRID_OPTIONS: &[(&str, &str)] = &[
     (
         "method",
         "euler|midpoint|ralston|rk3|rk4 under explicit shooting (default rk4)",
+    ),
+    (
+        "solve-segments",
+        "forward|backward|off: solve the states inside each segment by Newton (Radau, Gauss-Lobatto; default off)",
     ),
     ("segments", "number of segments (default 10)"),
     ("order", "order of each segment (default 3)"),

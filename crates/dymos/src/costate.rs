@@ -62,6 +62,15 @@ impl OptimalControlProblem {
         if let Transcription::ExplicitShooting(_) = spec.transcription {
             return Err(no_shooting_costates(phase));
         }
+        // A state solved by `solve_segments` has no defect constraints, hence no multipliers.
+        if let Some(s) = l.solved_states.first() {
+            return Err(DymosError::UnsupportedByTranscription {
+                phase: phase.into(),
+                option: format!("costate estimates of state '{s}' with solve_segments"),
+                transcription: spec.transcription.name(),
+                fix: "the solved defects are not constraints and have no multipliers; solve with solve_segments off to estimate the costates".into(),
+            });
+        }
         let grid = GridData::new(spec).map_err(|source| DymosError::Grid {
             phase: phase.into(),
             source,

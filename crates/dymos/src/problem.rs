@@ -352,11 +352,7 @@ impl OptimalControlProblem {
             for (node, &k) in l.state_input_of_node.iter().enumerate().rev() {
                 nodes[k] = node;
             }
-            let var = if l.input_initial.iter().any(|s| s == name) {
-                "free_states"
-            } else {
-                "states"
-            };
+            let var = l.state_design_var(name);
             let taus = nodes.iter().map(|&k| l.ptau[k]).collect();
             Ok((l.path(&format!("{var}:{name}")), taus, *sz))
         } else if let Some((_, sz, _)) = l.controls.iter().find(|c| c.0 == name) {

@@ -37,6 +37,30 @@ pub(crate) enum RkSpec {
     Rk4,
 }
 
+/// `solve_segments = "forward"` (Dymos' option): states inside each segment solved by Newton.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub(crate) enum SolveSpec {
+    /// Every state value a design variable (the default).
+    Off,
+    /// Solved from each segment's first value.
+    Forward,
+    /// Solved from each segment's last value.
+    Backward,
+}
+
+impl SolveSpec {
+    /// The library's option.
+    pub(crate) fn option(self) -> dymos::grid::SolveSegments {
+        use dymos::grid::SolveSegments;
+        match self {
+            SolveSpec::Off => SolveSegments::Off,
+            SolveSpec::Forward => SolveSegments::Forward,
+            SolveSpec::Backward => SolveSegments::Backward,
+        }
+    }
+}
+
 /// `initial` / `final` (a boundary constraint's or the objective's `loc`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
 #[serde(rename_all = "lowercase")]
@@ -63,6 +87,8 @@ pub(crate) struct PhaseSpec {
     pub steps: Option<usize>,
     /// Explicit shooting: the Runge-Kutta method.
     pub method: Option<RkSpec>,
+    /// Radau and Gauss-Lobatto: solve the states inside each segment by Newton.
+    pub solve_segments: Option<SolveSpec>,
     #[serde(default)]
     pub time: TimeSpec,
     pub ode: Option<OdeSpec>,
@@ -190,6 +216,8 @@ pub(crate) struct StateSpec {
     pub defect_scaler: Option<f64>,
     pub targets: Option<Vec<String>>,
     pub guess: Option<GuessSpec>,
+    /// This state's own `solve_segments` (else the phase's).
+    pub solve_segments: Option<SolveSpec>,
 }
 
 /// `[phase.controls.NAME]`.

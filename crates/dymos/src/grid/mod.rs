@@ -26,6 +26,7 @@ mod newton;
 mod quadrature;
 mod segments;
 mod shooting;
+mod solve_segments;
 mod spec;
 
 pub use barycentric::scaled_barycentric_weights;
@@ -40,4 +41,5 @@ pub use matrix::Matrix;
 pub use quadrature::Quadrature;
 pub use segments::GridData;
 pub use shooting::{RungeKutta, ShootingGrid, ShootingOptions, Tableau};
+pub use solve_segments::SolveSegments;
 pub use spec::{GridSpec, MAX_BIRKHOFF_NODES, MAX_ORDER, SegmentOrders, Transcription};

@@ -4,6 +4,7 @@
 use super::birkhoff::BirkhoffNodes;
 use super::segments::GridData;
 use super::shooting::ShootingOptions;
+use super::solve_segments::SolveSegments;
 use crate::error::GridError;
 
 /// The collocation scheme of a phase.
@@ -109,6 +110,9 @@ pub struct GridSpec {
     pub segment_ends: Option<Vec<f64>>,
     /// Whether boundary state (and Gauss-Lobatto control) values are shared between segments.
     pub compressed: bool,
+    /// Whether the states inside each segment are solved by Newton (Dymos'
+    /// `solve_segments`; a state's own option overrides it). Radau and Gauss-Lobatto only.
+    pub solve_segments: SolveSegments,
 }
 
 impl GridSpec {
@@ -120,6 +124,7 @@ impl GridSpec {
             orders: SegmentOrders::Uniform(order),
             segment_ends: None,
             compressed: true,
+            solve_segments: SolveSegments::Off,
         }
     }
 
@@ -187,6 +192,21 @@ impl GridSpec {
     /// Sets whether the grid is compressed.
     pub fn with_compressed(mut self, compressed: bool) -> Self {
         self.compressed = compressed;
+        self
+    }
+
+    /// Solve the states inside each segment by Newton from the segment's first
+    /// ([`SolveSegments::Forward`]) or last ([`SolveSegments::Backward`]) value, for every
+    /// state that does not set its own [`StateOptions::solve_segments`](crate::StateOptions::solve_segments)
+    /// (Dymos' `Radau(..., solve_segments='forward')`).
+    ///
+    /// ```
+    /// use dymos::grid::{GridSpec, SolveSegments};
+    /// let g = GridSpec::radau(10, 3).with_solve_segments(SolveSegments::Forward);
+    /// assert_eq!(g.solve_segments, SolveSegments::Forward);
+    /// ```
+    pub fn with_solve_segments(mut self, solve: SolveSegments) -> Self {
+        self.solve_segments = solve;
         self
     }
 

@@ -134,7 +134,7 @@ impl<'a, O: OdeSystem> Build<'a, O> {
         }
         with_units(ivc.add_output("t_duration", 1).val(&[t.duration]), &t.units);
         for (s, o) in &ph.states {
-            let v = ivc.add_output(&state_design_name(s, o), n_si * o.size);
+            let v = ivc.add_output(&self.design_name(s, o), n_si * o.size);
             with_units(v.val(&state_default_values(o, n_si)), &o.units);
         }
         for (c, o) in &ph.controls {
@@ -369,6 +369,12 @@ impl<'a, O: OdeSystem> Build<'a, O> {
             .iter()
             .map(|&k| self.grid.node_ptau()[k])
             .collect();
+        let solved_states = ph
+            .states
+            .iter()
+            .filter(|(_, o)| self.solved(o).is_on())
+            .map(|(s, _)| s.clone())
+            .collect();
         let layout = PhaseLayout {
             control_input_ptau,
             integrated_states: self.integrated_states,
@@ -437,6 +443,7 @@ impl<'a, O: OdeSystem> Build<'a, O> {
                 .map(|(s, _)| s.clone())
                 .chain(ph.time.input_initial.then(|| "time".to_string()))
                 .collect(),
+            solved_states,
         };
         Ok(Transcribed {
             warnings: ph.warnings(),

@@ -55,11 +55,16 @@ impl<O: OdeSystem> Build<'_, O> {
     /// Whether `name` is a linear function of the design values in both transcriptions:
     /// time (`t0 + (tau + 1) / 2 * duration`), a state (its design values, or the linear
     /// Gauss-Lobatto interpolation at the ends, which are design nodes), a control
-    /// (interpolated linearly from its design values) or a parameter.
+    /// (interpolated linearly from its design values) or a parameter; a state solved by
+    /// `solve_segments` is not (it comes out of the Newton solve through the ODE).
     fn is_linear(&self, name: &str) -> bool {
         let ph = self.ph;
         name == "time"
-            || (!self.integrated_states && ph.states.iter().any(|(s, _)| s == name))
+            || (!self.integrated_states
+                && ph
+                    .states
+                    .iter()
+                    .any(|(s, o)| s == name && !self.solved(o).is_on()))
             || ph.controls.iter().any(|(c, _)| c == name)
             || ph.params.iter().any(|(p, _)| p == name)
     }

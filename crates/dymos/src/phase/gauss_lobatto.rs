@@ -15,7 +15,6 @@ use crate::error::DymosError;
 use crate::grid::GridData;
 use crate::ode_system::{OdeSignature, OdeSystem};
 use crate::transcription::{GlDefects, GlStateInterp, Interleave, gl_segments};
-use dymos_model::Constraint;
 
 pub(super) fn transcribe<O: OdeSystem>(
     ph: &Phase<O>,
@@ -44,6 +43,7 @@ pub(super) fn transcribe<O: OdeSystem>(
     b.indep_and_time();
     b.controls(value_continuity)?;
     b.polynomial_controls()?;
+    b.solved_states()?;
 
     // Rates (`f`) of a state at the disc or col nodes, from the ODE instance `ode` there,
     // as (source, src_indices); `interp_<s>.x_c` gives the collocation-node states.
@@ -132,10 +132,7 @@ pub(super) fn transcribe<O: OdeSystem>(
         let (src, idx) = rate_src(o, "rhs_col", true);
         b.g.connect_indices(&src, &format!("{name}.f_c"), idx);
         b.g.connect_indices("dt_dstau", &format!("{name}.dt_dstau"), col.clone());
-        b.cons.push((
-            format!("{name}.defect"),
-            Constraint::equals(0.0).scaler(o.defect_multiplier(), 0.0),
-        ));
+        b.defects(s, o, &format!("{name}.defect"));
         b.state_dvs_and_continuity(s, o);
     }
 
@@ -191,5 +188,7 @@ pub(super) fn transcribe<O: OdeSystem>(
         .filter(|&k| !(compressed && k > 0 && seg[k] != seg[k - 1]))
         .collect();
     b.path_constraints(&path_nodes, &path_nodes)?;
-    b.finish()
+    let mut t = b.finish()?;
+    t.warnings.extend(super::solve_segments::warnings(ph));
+    Ok(t)
 }

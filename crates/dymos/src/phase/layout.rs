@@ -53,6 +53,9 @@ pub struct PhaseLayout {
     /// and `rhs_col`), with the phase node of each of their nodes; empty when one instance
     /// `rhs` evaluates every node (Radau). Names the phase node of an ODE fault.
     pub(crate) ode_nodes: Vec<(&'static str, Vec<usize>)>,
+    /// States solved inside each segment by Newton (`solve_segments`): their design values
+    /// (and guesses) are in `free_states:<s>`, their solved values in `states:<s>`.
+    pub(crate) solved_states: Vec<String>,
 }
 
 /// What the timeseries and linkages need to know of a parameter.
@@ -68,6 +71,18 @@ pub(crate) struct ParamLayout {
 }
 
 impl PhaseLayout {
+    /// The independent variable holding a state's design values and guesses:
+    /// `free_states` when its initial value is connected or it is solved by Newton
+    /// (then `states:<s>` is computed from it), else `states`.
+    pub(crate) fn state_design_var(&self, name: &str) -> &'static str {
+        let is = |v: &[String]| v.iter().any(|s| s == name);
+        if is(&self.input_initial) || is(&self.solved_states) {
+            "free_states"
+        } else {
+            "states"
+        }
+    }
+
     /// Size per node of a timeseries variable.
     pub fn size_of(&self, name: &str) -> Option<usize> {
         if name == "time" {

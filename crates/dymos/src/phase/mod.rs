@@ -19,6 +19,7 @@ mod parameter;
 mod polynomial;
 mod radau;
 mod setters;
+mod solve_segments;
 mod state_options;
 mod states;
 mod time_options;
@@ -350,6 +351,7 @@ impl<O: OdeSystem> Phase<O> {
         self.validate(&sig)?;
         self.validate_polynomial_controls(&sig)?;
         self.check_guesses()?;
+        solve_segments::check(self)?;
         let grid = self.grid.build().map_err(|e| DymosError::Grid {
             phase: self.name.clone(),
             source: e,

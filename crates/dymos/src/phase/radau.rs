@@ -12,7 +12,6 @@ use crate::error::DymosError;
 use crate::grid::GridData;
 use crate::ode_system::{OdeSignature, OdeSystem};
 use crate::transcription::{RadauDefects, SegmentMaps};
-use dymos_model::Constraint;
 
 pub(super) fn transcribe<O: OdeSystem>(
     ph: &Phase<O>,
@@ -35,6 +34,7 @@ pub(super) fn transcribe<O: OdeSystem>(
     b.indep_and_time();
     b.controls(true)?;
     b.polynomial_controls()?;
+    b.solved_states()?;
 
     // The ODE at every node, fed by name.
     ph.ode.add_instance(&mut b.g, "rhs", n);
@@ -85,10 +85,7 @@ pub(super) fn transcribe<O: OdeSystem>(
             b.g.connect_indices("t", &f, col.clone());
         }
         b.g.connect_indices("dt_dstau", &format!("{name}.dt_dstau"), col.clone());
-        b.cons.push((
-            format!("{name}.defect"),
-            Constraint::equals(0.0).scaler(o.defect_multiplier(), 0.0),
-        ));
+        b.defects(s, o, &format!("{name}.defect"));
         b.state_dvs_and_continuity(s, o);
     }
     // Quantities given as `name = expression`, from every node's values.
@@ -100,5 +97,7 @@ pub(super) fn transcribe<O: OdeSystem>(
         .filter(|&k| k == 0 || input_of_node[k] != input_of_node[k - 1])
         .collect();
     b.path_constraints(&state_nodes, &all)?;
-    b.finish()
+    let mut t = b.finish()?;
+    t.warnings.extend(super::solve_segments::warnings(ph));
+    Ok(t)
 }

@@ -2,6 +2,7 @@
 //! ends), which ends are fixed, and the scaling of its values and defects.
 
 use super::setters::setters;
+use crate::grid::SolveSegments;
 use dymos_model::Scaling;
 
 /// Bounds of a shaped variable: the same pair for every element, or one per element
@@ -95,6 +96,10 @@ pub struct StateOptions {
     /// The initial value comes from a connection (`sx_<name>.initial` of the phase), e.g.
     /// the end of the previous phase; it is then not a design variable.
     pub input_initial: bool,
+    /// Solve this state inside each segment by Newton from one end (Dymos' per-state
+    /// `solve_segments`); `None` takes the grid's
+    /// [`GridSpec::solve_segments`](crate::grid::GridSpec::solve_segments).
+    pub solve_segments: Option<SolveSegments>,
 }
 
 impl StateOptions {
@@ -122,6 +127,7 @@ impl StateOptions {
             defect_scaler: None,
             targets: None,
             input_initial: false,
+            solve_segments: None,
         }
     }
     setters! {
@@ -202,6 +208,20 @@ impl StateOptions {
     /// Take the initial value from a connection.
     pub fn input_initial(mut self, b: bool) -> Self {
         self.input_initial = b;
+        self
+    }
+    /// Solve this state's values inside each segment by Newton from the segment's first
+    /// (`Forward`) or last (`Backward`) value, whatever the grid says; `SolveSegments::Off`
+    /// keeps it a design variable at every node even when the grid solves the others.
+    ///
+    /// ```
+    /// use dymos::StateOptions;
+    /// use dymos::grid::SolveSegments;
+    /// let o = StateOptions::new("xdot").fix_initial(true).solve_segments(SolveSegments::Forward);
+    /// assert_eq!(o.solve_segments, Some(SolveSegments::Forward));
+    /// ```
+    pub fn solve_segments(mut self, solve: SolveSegments) -> Self {
+        self.solve_segments = Some(solve);
         self
     }
     /// The multiplier of the state's defects (and continuity constraints): `1 /

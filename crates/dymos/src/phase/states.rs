@@ -3,7 +3,7 @@
 //! segment boundaries on an uncompressed grid.
 
 use super::StateOptions;
-use super::common::{Build, state_design_name};
+use super::common::Build;
 use super::state_options::default_guess;
 use crate::ode_system::OdeSystem;
 use crate::transcription::Difference;
@@ -38,9 +38,11 @@ impl<O: OdeSystem> Build<'_, O> {
             ));
         }
         let last = self.input_of_node[self.n - 1];
+        let design = self.design_inputs(o);
         let free = |k: usize, e: usize| {
-            !((k == 0 && (o.input_initial || o.initial_fixed(e)))
-                || (k == last && o.final_fixed(e)))
+            design[k]
+                && !((k == 0 && (o.input_initial || o.initial_fixed(e)))
+                    || (k == last && o.final_fixed(e)))
         };
         let entries: Vec<(usize, usize)> = (0..n_si)
             .flat_map(|k| (0..o.size).map(move |e| (k, e)))
@@ -65,7 +67,7 @@ impl<O: OdeSystem> Build<'_, O> {
             dv = dv.bounds_per_index(entries.iter().map(|&(k, e)| bound(k, e)).collect());
         }
         let idx = entries.iter().map(|&(k, e)| k * o.size + e).collect();
-        self.dvs.push((state_design_name(s, o), dv.indices(idx)));
+        self.dvs.push((self.design_name(s, o), dv.indices(idx)));
     }
 }
 

@@ -78,11 +78,7 @@ impl OptimalControlProblem {
                 }
             }
             for (name, size, _) in &l.states {
-                let var = if l.input_initial.iter().any(|s| s == name) {
-                    "free_states"
-                } else {
-                    "states"
-                };
+                let var = l.state_design_var(name);
                 let mut nodes = vec![0usize; l.n_state_inputs];
                 for (node, &k) in l.state_input_of_node.iter().enumerate().rev() {
                     nodes[k] = node;

@@ -34,7 +34,8 @@ impl Segments {
         Segments { ends, orders }
     }
 
-    /// The grid specification with these segments (transcription and compression of `like`).
+    /// The grid specification with these segments (transcription, compression and
+    /// `solve_segments` of `like`).
     pub fn to_spec(&self, like: &GridSpec) -> GridSpec {
         GridSpec {
             transcription: like.transcription,
@@ -42,6 +43,7 @@ impl Segments {
             orders: SegmentOrders::PerSegment(self.orders.clone()),
             segment_ends: Some(self.ends.clone()),
             compressed: like.compressed,
+            solve_segments: like.solve_segments,
         }
     }
 }

@@ -1,0 +1,236 @@
+//! `solve_segments` on Radau and Gauss-Lobatto phases (Dymos' option of that name): the
+//! states inside each segment are outputs of an implicit component whose residuals are the
+//! collocation defects, converged by a Newton solver on the phase's group from the first
+//! (`Forward`) or last (`Backward`) value of each segment, which stay the optimizer's.
+//!
+//! As in Dymos: on a compressed grid the optimizer sees one value per state (the phase's
+//! first or last), on an uncompressed grid one per segment, and the segments are then tied
+//! by the (now nonlinear) state continuity constraints; the defects of a solved state are
+//! not constraints. A fixed value at the solved end (`fix_final` under `Forward`,
+//! `fix_initial` or a connected initial value under `Backward`) cannot be honoured and is
+//! refused, as Dymos refuses it; bounds at the solved nodes are not enforced (a warning
+//! says so, as Dymos warns).
+
+use super::common::Build;
+use super::{Phase, StateOptions};
+use crate::error::DymosError;
+use crate::grid::{SolveSegments, Transcription};
+use crate::ode_system::OdeSystem;
+use crate::transcription::SolvedStates;
+use dymos_model::{Constraint, NewtonOptions, NonlinearSolver};
+
+/// The Newton iteration limit on a phase with solved segments (Dymos sets 100).
+const MAX_NEWTON_ITER: usize = 100;
+
+/// The tolerance on the residual 2-norm of the phase, relative to the largest defect
+/// reference of its solved states: the defects are then converged to about 1e-10 of the
+/// scale the optimizer sees them in.
+const NEWTON_TOL: f64 = 1e-10;
+
+impl<O: OdeSystem> Build<'_, O> {
+    /// The effective `solve_segments` of a state: its own option, else the grid's.
+    pub fn solved(&self, o: &StateOptions) -> SolveSegments {
+        o.solve_segments.unwrap_or(self.ph.grid.solve_segments)
+    }
+
+    /// The independent variable of a state's design values: `free_states:<s>` when its
+    /// initial value is connected or it is solved (then `states:<s>` is computed), else
+    /// `states:<s>`.
+    pub fn design_name(&self, s: &str, o: &StateOptions) -> String {
+        if o.input_initial || self.solved(o).is_on() {
+            format!("free_states:{s}")
+        } else {
+            format!("states:{s}")
+        }
+    }
+
+    /// The state inputs the optimizer moves under `solve`: the first (forward) or last
+    /// (backward) of the phase and, on an uncompressed grid, of every segment.
+    fn indep_inputs(&self, solve: SolveSegments) -> Vec<usize> {
+        let seg = self.grid.node_segment();
+        let n = self.n;
+        let mut v: Vec<usize> = (0..n)
+            .filter(|&k| match solve {
+                SolveSegments::Off => true,
+                SolveSegments::Forward => {
+                    k == 0 || (!self.grid.compressed() && seg[k] != seg[k - 1])
+                }
+                SolveSegments::Backward => {
+                    k == n - 1 || (!self.grid.compressed() && seg[k] != seg[k + 1])
+                }
+            })
+            .map(|k| self.input_of_node[k])
+            .collect();
+        v.dedup();
+        v
+    }
+
+    /// Per state input, whether the optimizer may move it (every input unless solved).
+    pub fn design_inputs(&self, o: &StateOptions) -> Vec<bool> {
+        let mut d = vec![false; self.grid.num_state_inputs()];
+        for k in self.indep_inputs(self.solved(o)) {
+            d[k] = true;
+        }
+        d
+    }
+
+    /// The implicit components of the solved states (`solve_<s>`, output `states:<s>`)
+    /// and, when there is any, the Newton solver on the phase group. Added right after the
+    /// independent variables, before anything reads the states.
+    pub fn solved_states(&mut self) -> Result<(), DymosError> {
+        let ph = self.ph;
+        let n_si = self.grid.num_state_inputs();
+        let n_col = self.grid.num_col_nodes();
+        let mut scale: f64 = 1.0;
+        for (s, o) in &ph.states {
+            let solve = self.solved(o);
+            if !solve.is_on() {
+                continue;
+            }
+            let indep = self.indep_inputs(solve);
+            let solved: Vec<usize> = (0..n_si).filter(|k| !indep.contains(k)).collect();
+            if solved.len() != n_col {
+                return Err(self.err(
+                    s,
+                    format!(
+                        "solve_segments: {} solved state values for {n_col} defects (a grid this option cannot pair); use solve_segments off",
+                        solved.len()
+                    ),
+                ));
+            }
+            let (free, out) = (self.design_name(s, o), format!("states:{s}"));
+            let comp = SolvedStates {
+                n: n_si,
+                size: o.size,
+                units: o.units.clone(),
+                indep,
+                solved,
+                n_defects: n_col,
+                free: free.clone(),
+                out: out.clone(),
+                seen: None,
+            };
+            self.g
+                .add_implicit(&format!("solve_{s}"), comp, &[out.as_str(), free.as_str()]);
+            scale = scale.max(1.0 / o.defect_multiplier().abs());
+        }
+        if ph.states.iter().any(|(_, o)| self.solved(o).is_on()) {
+            self.g
+                .nonlinear_solver(NonlinearSolver::Newton(NewtonOptions {
+                    max_iter: MAX_NEWTON_ITER,
+                    atol: NEWTON_TOL * scale,
+                    rtol: NEWTON_TOL,
+                    ..Default::default()
+                }));
+        }
+        Ok(())
+    }
+
+    /// The defects `defect` of state `s`: residuals of its solved values when it is
+    /// solved, else equality constraints.
+    pub fn defects(&mut self, s: &str, o: &StateOptions, defect: &str) {
+        if self.solved(o).is_on() {
+            self.g.connect(defect, &format!("solve_{s}.defect"));
+        } else {
+            self.cons.push((
+                defect.to_string(),
+                Constraint::equals(0.0).scaler(o.defect_multiplier(), 0.0),
+            ));
+        }
+    }
+}
+
+/// Refuse `solve_segments` where it cannot be honoured: on transcriptions other than
+/// Radau and Gauss-Lobatto, and with a fixed, bounded or connected value at the solved end
+/// of a state (Dymos refuses the fixed and connected ends too).
+pub(super) fn check<O: OdeSystem>(ph: &Phase<O>) -> Result<(), DymosError> {
+    let t = ph.grid.transcription;
+    let refuse = |option: String, transcription: &'static str, fix: &str| {
+        DymosError::UnsupportedByTranscription {
+            phase: ph.name.clone(),
+            option,
+            transcription,
+            fix: fix.into(),
+        }
+    };
+    let pseudospectral = matches!(t, Transcription::Radau | Transcription::GaussLobatto);
+    if !pseudospectral && ph.grid.solve_segments.is_on() {
+        return Err(refuse(
+            format!("solve_segments {}", ph.grid.solve_segments.key()),
+            t.name(),
+            "use a Radau or Gauss-Lobatto grid, or leave solve_segments off",
+        ));
+    }
+    for (s, o) in &ph.states {
+        let solve = o.solve_segments.unwrap_or(ph.grid.solve_segments);
+        let opt = |what: &str| format!("{what} of state '{s}' with solve_segments {}", solve.key());
+        if !solve.is_on() {
+            continue;
+        }
+        if !pseudospectral {
+            return Err(refuse(
+                opt("solve_segments"),
+                t.name(),
+                "use a Radau or Gauss-Lobatto grid, or leave solve_segments off",
+            ));
+        }
+        let any = |f: &dyn Fn(usize) -> bool| (0..o.size).any(f);
+        match solve {
+            SolveSegments::Forward if any(&|e| o.final_fixed(e)) => {
+                return Err(refuse(
+                    opt("fix_final"),
+                    t.name(),
+                    "the final value is solved: constrain it with a final boundary constraint, or use solve_segments backward",
+                ));
+            }
+            SolveSegments::Forward if o.final_bounds.is_some() => {
+                return Err(refuse(
+                    opt("final_bounds"),
+                    t.name(),
+                    "the final value is solved: bound it with a final boundary constraint (lower/upper)",
+                ));
+            }
+            SolveSegments::Backward if any(&|e| o.initial_fixed(e)) => {
+                return Err(refuse(
+                    opt("fix_initial"),
+                    t.name(),
+                    "the initial value is solved: constrain it with an initial boundary constraint, or use solve_segments forward",
+                ));
+            }
+            SolveSegments::Backward if o.initial_bounds.is_some() => {
+                return Err(refuse(
+                    opt("initial_bounds"),
+                    t.name(),
+                    "the initial value is solved: bound it with an initial boundary constraint (lower/upper)",
+                ));
+            }
+            _ => {}
+        }
+        if o.input_initial {
+            return Err(refuse(
+                opt("input_initial"),
+                t.name(),
+                "link the phases by a linkage constraint instead of a connection, or leave solve_segments off for this state",
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Warnings for bounds that a solved state cannot honour at its solved nodes (the Newton
+/// solve does not see them; Dymos warns the same way).
+pub(super) fn warnings<O: OdeSystem>(ph: &Phase<O>) -> Vec<String> {
+    ph.states
+        .iter()
+        .filter(|(_, o)| o.solve_segments.unwrap_or(ph.grid.solve_segments).is_on())
+        .filter(|(_, o)| {
+            o.bounds_per_element.is_some() || o.lower.is_finite() || o.upper.is_finite()
+        })
+        .map(|(s, _)| {
+            format!(
+                "phase '{}', variable '{s}': its bounds are not enforced at the nodes solved by solve_segments; add a path constraint on '{s}' to enforce them",
+                ph.name
+            )
+        })
+        .collect()
+}
