@@ -121,7 +121,9 @@ pub fn grid_with(
     let segments: usize = opts.get("segments", segments)?;
     let order: usize = opts.get("order", 3)?;
     let compressed: bool = opts.get("compressed", true)?;
-    Ok(GridSpec::new(t, segments, order).with_compressed(compressed))
+    Ok(GridSpec::new(t, segments, order)
+        .with_compressed(compressed)
+        .with_solve_segments(crate::brachistochrone::solve_segments_from(opts)?))
 }
 
 /// The built-in `min-time-climb`.
@@ -152,6 +154,10 @@ impl BuiltinProblem for MinTimeClimbProblem {
             (
                 "method",
                 "euler|midpoint|ralston|rk3|rk4 under explicit shooting (default rk4)",
+            ),
+            (
+                "solve-segments",
+                "forward|backward|off: solve the states inside each segment by Newton (Radau, Gauss-Lobatto; default off)",
             ),
             ("segments", "number of segments (default 15)"),
             ("order", "order of each segment (default 3)"),
