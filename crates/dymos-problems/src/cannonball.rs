@@ -9,8 +9,8 @@
 use crate::run::{BuiltinProblem, ProblemError, RunOptions, RunSummary};
 use dymos::grid::{GridSpec, Transcription};
 use dymos::{
-    Bound, DymosError, Loc, Ode, OptimalControlProblem, ParameterOptions, Phase, ProblemBuilder,
-    StateOptions, TimeOptions, Trajectory,
+    Bound, BoundaryBalance, DymosError, Loc, Ode, OptimalControlProblem, ParameterOptions, Phase,
+    ProblemBuilder, StateOptions, TimeOptions, Trajectory,
 };
 use dymos_components::atmosphere::UsAtmosphere1976;
 use dymos_model::{
@@ -94,10 +94,24 @@ fn state(rate: &str, units: &str) -> StateOptions {
     StateOptions::new(rate).units(units)
 }
 
+/// How the descent ends at h = 0.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Landing {
+    /// `fix_final` under collocation, a final boundary constraint under explicit shooting.
+    Constraint,
+    /// A boundary balance: the descent's duration is found by Newton so that h = 0 at its
+    /// end (Dymos' `add_boundary_balance(param='t_duration', name='h', tgt_val=0.0)`).
+    Balance,
+}
+
 /// The two phases. A final state fixed under collocation is a final boundary constraint
 /// under explicit shooting, where the final state is integrated, not a design value (as
 /// Dymos' shooting examples pose it).
-fn phases(grid_a: GridSpec, grid_d: GridSpec) -> (Phase<CannonballOde>, Phase<CannonballOde>) {
+fn phases(
+    grid_a: GridSpec,
+    grid_d: GridSpec,
+    landing: Landing,
+) -> (Phase<CannonballOde>, Phase<CannonballOde>) {
     let shooting = |g: &GridSpec| matches!(g.transcription, Transcription::ExplicitShooting(_));
     let (shoot_a, shoot_d) = (shooting(&grid_a), shooting(&grid_d));
     let mut a = Phase::new("ascent", CannonballOde::default(), grid_a);
@@ -130,12 +144,18 @@ fn phases(grid_a: GridSpec, grid_d: GridSpec) -> (Phase<CannonballOde>, Phase<Ca
             .duration_ref(100.0),
     );
     d.add_state("r", state("r_dot", "m").refs(0.0, 1000.0));
+    let by_constraint = landing == Landing::Constraint;
     d.add_state(
         "h",
-        state("h_dot", "m").fix_final(!shoot_d).refs(0.0, 1000.0),
+        state("h_dot", "m")
+            .fix_final(!shoot_d && by_constraint)
+            .refs(0.0, 1000.0),
     );
-    if shoot_d {
+    if shoot_d && by_constraint {
         d.add_boundary_constraint("h", Loc::Final, Bound::equals(0.0).scaled(1000.0), None);
+    }
+    if !by_constraint {
+        d.add_boundary_balance(BoundaryBalance::new("t_duration", "h").target(0.0));
     }
     d.add_state("gam", state("gam_dot", "rad"));
     d.add_state("v", state("v_dot", "m/s").refs(0.0, 100.0));
@@ -150,7 +170,26 @@ pub fn problem(
     grid_d: GridSpec,
     mode: DerivMode,
 ) -> Result<OptimalControlProblem, DymosError> {
-    let (a, d) = phases(grid_a, grid_d);
+    build(phases(grid_a, grid_d, Landing::Constraint), mode)
+}
+
+/// The same problem with the descent ended by a boundary balance on h = 0 (its duration an
+/// implicit output, found by Newton inside the model, no design variable), as Dymos'
+/// `test_cannonball_implicit_duration` poses it. The balance needs a descent under explicit
+/// shooting (the collocation grids refuse it: there the final height does not depend on
+/// the duration inside the model).
+pub fn problem_with_landing_balance(
+    grid_a: GridSpec,
+    grid_d: GridSpec,
+    mode: DerivMode,
+) -> Result<OptimalControlProblem, DymosError> {
+    build(phases(grid_a, grid_d, Landing::Balance), mode)
+}
+
+fn build(
+    (a, d): (Phase<CannonballOde>, Phase<CannonballOde>),
+    mode: DerivMode,
+) -> Result<OptimalControlProblem, DymosError> {
     let mut traj = Trajectory::new();
     traj.add_phase(a);
     traj.add_phase(d);

@@ -62,6 +62,14 @@ impl OptimalControlProblem {
         if let Transcription::ExplicitShooting(_) = spec.transcription {
             return Err(no_shooting_costates(phase));
         }
+        if let Transcription::Analytic = spec.transcription {
+            return Err(DymosError::UnsupportedByTranscription {
+                phase: phase.into(),
+                option: "costate estimation".into(),
+                transcription: "analytic",
+                fix: "an analytic phase has no collocation defects whose multipliers estimate the costates; pose the ODE on a Radau or Gauss-Lobatto grid for them".into(),
+            });
+        }
         let grid = GridData::new(spec).map_err(|source| DymosError::Grid {
             phase: phase.into(),
             source,
@@ -82,7 +90,9 @@ impl OptimalControlProblem {
                     Transcription::Radau => radau_costate(&grid, &mu_e),
                     Transcription::GaussLobatto => gl_costate(&grid, &mu_e),
                     Transcription::Birkhoff(_) => return Err(no_birkhoff_costates(phase)),
-                    Transcription::ExplicitShooting(_) => return Err(no_shooting_costates(phase)),
+                    Transcription::ExplicitShooting(_) | Transcription::Analytic => {
+                        return Err(no_shooting_costates(phase));
+                    }
                 }
                 .map_err(|source| DymosError::Grid {
                     phase: phase.into(),

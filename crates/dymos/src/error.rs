@@ -163,6 +163,18 @@ pub enum DymosError {
         /// What to do instead.
         fix: String,
     },
+    /// A boundary balance (`Phase::add_boundary_balance`) cannot be solved as declared.
+    #[error("phase '{phase}': the boundary balance of '{param}' on '{name}': {reason}")]
+    BoundaryBalance {
+        /// The phase.
+        phase: String,
+        /// The balanced variable (`t_duration` or a parameter).
+        param: String,
+        /// The quantity balanced at the boundary.
+        name: String,
+        /// What is wrong and the fix.
+        reason: String,
+    },
     /// A phase declaration is invalid.
     #[error("phase '{phase}', variable '{variable}': {reason}")]
     Phase {

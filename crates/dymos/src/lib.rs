@@ -158,8 +158,9 @@ pub use ode::Ode;
 pub use ode_system::{OdeModel, OdeSignature, OdeSystem, OdeVar};
 pub use phase::split_equation;
 pub use phase::{
-    Bound, ControlOptions, ElementBounds, ExpressionProblem, Loc, ObjectiveOptions,
-    ParameterOptions, Phase, PhaseLayout, PolynomialControlOptions, StateOptions, TimeOptions,
+    Bound, BoundaryBalance, ControlOptions, ElementBounds, ExpressionProblem, Loc,
+    ObjectiveOptions, ParameterOptions, Phase, PhaseLayout, PolynomialControlOptions, StateOptions,
+    TimeOptions,
 };
 pub use problem::OptimalControlProblem;
 pub use run::{RunResult, RunSettings, run_problem};

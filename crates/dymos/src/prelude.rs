@@ -10,7 +10,7 @@
 //! |---|---|
 //! | the ODE | [`Ode`], [`ExprOde`], [`OdeModel`], [`AdSetup`], [`AdVals`], [`AdValsMut`], [`Scalar`], the variable handles [`In`], [`InArray`], [`Out`], [`OutArray`] |
 //! | the grid | [`GridSpec`], [`Transcription`] |
-//! | a phase | [`Phase`], [`StateOptions`], [`ElementBounds`], [`ControlOptions`], [`PolynomialControlOptions`], [`ParameterOptions`], [`TimeOptions`], [`Bound`], [`Loc`], [`ObjectiveOptions`], [`Interp`] (guesses) |
+//! | a phase | [`Phase`], [`StateOptions`], [`ElementBounds`], [`ControlOptions`], [`PolynomialControlOptions`], [`ParameterOptions`], [`TimeOptions`], [`Bound`], [`Loc`], [`ObjectiveOptions`], [`BoundaryBalance`], [`Interp`] (guesses) |
 //! | a trajectory | [`Trajectory`], [`PhaseHandle`], [`LinkageConstraint`], [`LinkageExpression`] |
 //! | the problem | [`OptimalControlProblem`], [`ProblemBuilder`], [`DerivMode`], [`DymosError`], [`SimulateOptions`] |
 //! | the run call | [`run_problem`], [`RunSettings`], [`RunResult`] |
@@ -18,10 +18,11 @@
 
 pub use crate::grid::{GridSpec, Transcription};
 pub use crate::{
-    Bound, ControlOptions, DymosError, ElementBounds, ExprOde, Interp, LinkageConstraint,
-    LinkageExpression, Loc, ObjectiveOptions, Ode, OdeModel, OptimalControlProblem,
-    ParameterOptions, Phase, PhaseHandle, PolynomialControlOptions, ProblemBuilder, RunResult,
-    RunSettings, SimulateOptions, StateOptions, TimeOptions, Trajectory, run_problem,
+    Bound, BoundaryBalance, ControlOptions, DymosError, ElementBounds, ExprOde, Interp,
+    LinkageConstraint, LinkageExpression, Loc, ObjectiveOptions, Ode, OdeModel,
+    OptimalControlProblem, ParameterOptions, Phase, PhaseHandle, PolynomialControlOptions,
+    ProblemBuilder, RunResult, RunSettings, SimulateOptions, StateOptions, TimeOptions, Trajectory,
+    run_problem,
 };
 pub use dymos_model::{AdSetup, AdVals, AdValsMut, DerivMode, In, InArray, Out, OutArray, Scalar};
 pub use dymos_nlp::{HessianMode, NlpSettings, Status, default_solver, solver_by_name};

@@ -122,6 +122,19 @@ impl OptimalControlProblem {
     /// [`crate::simulate`]); a failure is a [`SimStatus::Failed`](crate::SimStatus) phase
     /// holding the nodes it reached.
     pub fn simulate(&self, opts: &SimulateOptions) -> Result<Simulation, DymosError> {
+        // An analytic phase has no rates to integrate (its states are the ODE's outputs).
+        if let Some((phase, _)) = self
+            .grids()
+            .into_iter()
+            .find(|(_, g)| g.transcription == crate::grid::Transcription::Analytic)
+        {
+            return Err(DymosError::UnsupportedByTranscription {
+                phase,
+                option: "simulation".into(),
+                transcription: "analytic",
+                fix: "the states of an analytic phase are its closed-form solution already; there are no rates to integrate (Dymos gives an AnalyticPhase no simulate options)".into(),
+            });
+        }
         let mut out = Vec::new();
         for (ph, l) in self.phases.iter().zip(&self.layouts) {
             let model = ph.sim_model()?;

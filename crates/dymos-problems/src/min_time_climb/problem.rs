@@ -103,6 +103,8 @@ pub fn grid_with(
         Transcription::GaussLobatto => "gauss-lobatto",
         Transcription::Birkhoff(_) => "birkhoff",
         Transcription::ExplicitShooting(_) => "explicit-shooting",
+        // No built-in problem is posed as a closed form: the CLI never asks for it.
+        Transcription::Analytic => "analytic",
     };
     let chosen: String = opts.get("transcription", default.to_string())?;
     crate::brachistochrone::check_transcription_options(opts, &chosen)?;

@@ -22,6 +22,7 @@ use crate::error::GridError;
 /// | Gauss-Lobatto ($k$ odd, $\ge 3$) | the $k$ LGL nodes | even indices $0, 2, \dots, k-1$ | odd indices | all $k$ nodes |
 /// | Radau ($k \ge 1$) | the $k$ LGR nodes and $\sigma = 1$ | all $k + 1$ nodes | the $k$ LGR nodes | the $k$ LGR nodes |
 /// | Birkhoff ($k \ge 3$, one segment) | the $k$ LGL or CGL nodes | all nodes | all nodes | all nodes |
+/// | analytic ($k \ge 2$) | the $k$ LGL nodes | first node (unused: the states are outputs) | none | none |
 ///
 /// Nodes on a segment boundary appear once per segment in the node list. With
 /// `compressed = true` the state values at a boundary are one design value shared by both
@@ -97,7 +98,7 @@ impl GridData {
                 v.push(1.0);
                 v
             }
-            Transcription::Birkhoff(BirkhoffNodes::Lgl) => lgl(k)?.nodes,
+            Transcription::Birkhoff(BirkhoffNodes::Lgl) | Transcription::Analytic => lgl(k)?.nodes,
             Transcription::Birkhoff(BirkhoffNodes::Cgl) => cgl(k)?.nodes,
             // The step points; the control nodes (LGL of order k) are the transcription's.
             Transcription::ExplicitShooting(o) => {
@@ -144,7 +145,7 @@ impl GridData {
                     self.control_disc.push(idx);
                 }
                 // One state design value per segment, at its start; no collocation.
-                Transcription::ExplicitShooting(_) => {
+                Transcription::ExplicitShooting(_) | Transcription::Analytic => {
                     if local == 0 {
                         self.state_disc.push(idx);
                     }

@@ -21,6 +21,10 @@ pub enum Transcription {
     /// fixed-step Runge-Kutta method, with state continuity between segments (Dymos'
     /// `ExplicitShooting`); see [`GridSpec::explicit_shooting`].
     ExplicitShooting(ShootingOptions),
+    /// No transcription of the dynamics: the states are outputs of a closed-form solution
+    /// evaluated at `order` LGL nodes per segment (Dymos' `AnalyticPhase(num_nodes)`); see
+    /// [`GridSpec::analytic`].
+    Analytic,
 }
 
 impl Transcription {
@@ -31,6 +35,7 @@ impl Transcription {
             Self::Radau => "Radau",
             Self::Birkhoff(_) => "Birkhoff",
             Self::ExplicitShooting(_) => "explicit shooting",
+            Self::Analytic => "analytic",
         }
     }
 
@@ -42,6 +47,7 @@ impl Transcription {
             Self::Radau => 1,
             Self::Birkhoff(_) => 3,
             Self::ExplicitShooting(_) => 2,
+            Self::Analytic => 2,
         }
     }
 
@@ -163,6 +169,19 @@ impl GridSpec {
     /// ```
     pub fn birkhoff(num_nodes: usize) -> Self {
         Self::new(Transcription::Birkhoff(BirkhoffNodes::Lgl), 1, num_nodes)
+    }
+
+    /// An analytic grid: `num_nodes` LGL nodes on one segment (Dymos'
+    /// `AnalyticPhase(num_nodes=..)`), where the phase's states are outputs of its ODE, a
+    /// closed-form solution of time and parameters (see [`Transcription::Analytic`]).
+    ///
+    /// ```
+    /// use dymos::grid::GridSpec;
+    /// let g = GridSpec::analytic(10).build().unwrap();
+    /// assert_eq!(g.num_nodes(), 10);
+    /// ```
+    pub fn analytic(num_nodes: usize) -> Self {
+        Self::new(Transcription::Analytic, 1, num_nodes)
     }
 
     /// Makes the grid a Birkhoff grid on nodes of this family (Dymos' `grid_type`), keeping

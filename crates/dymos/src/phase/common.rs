@@ -132,7 +132,10 @@ impl<'a, O: OdeSystem> Build<'a, O> {
         if !t.input_initial {
             with_units(ivc.add_output("t_initial", 1).val(&[t.initial]), &t.units);
         }
-        with_units(ivc.add_output("t_duration", 1).val(&[t.duration]), &t.units);
+        // A balanced duration or parameter is an output of its balance (`balance.rs`).
+        if !ph.balanced("t_duration") {
+            with_units(ivc.add_output("t_duration", 1).val(&[t.duration]), &t.units);
+        }
         for (s, o) in &ph.states {
             let v = ivc.add_output(&state_design_name(s, o), n_si * o.size);
             with_units(v.val(&state_default_values(o, n_si)), &o.units);
@@ -141,7 +144,11 @@ impl<'a, O: OdeSystem> Build<'a, O> {
             let v = ivc.add_output(&format!("controls:{c}"), n_ci * o.size);
             with_units(v.val(&control_default_values(o, n_ci)), &o.units);
         }
-        for (p, o) in ph.params.iter().filter(|(_, o)| !o.connected) {
+        for (p, o) in ph
+            .params
+            .iter()
+            .filter(|(p, o)| !o.connected && !ph.balanced(p))
+        {
             let v = ivc.add_output(&format!("parameters:{p}"), o.val.len());
             with_units(v.val(&o.val), &o.units);
         }
@@ -268,7 +275,7 @@ impl<'a, O: OdeSystem> Build<'a, O> {
                     .refs(t.initial_ref0, t.initial_ref),
             ));
         }
-        if !t.fix_duration {
+        if !t.fix_duration && !ph.balanced("t_duration") {
             self.dvs.push((
                 "t_duration".into(),
                 DesignVar::new()
@@ -277,7 +284,7 @@ impl<'a, O: OdeSystem> Build<'a, O> {
             ));
         }
         for (p, o) in &ph.params {
-            if o.opt && !o.connected {
+            if o.opt && !o.connected && !ph.balanced(p) {
                 self.dvs.push((format!("parameters:{p}"), o.design_var()));
             }
         }

@@ -266,6 +266,7 @@ pub(super) fn transcribe<O: OdeSystem>(
         .filter(|&k| !(k > 0 && seg[k] != seg[k - 1]))
         .collect();
     b.path_constraints(&path_nodes, &path_nodes)?;
+    b.boundary_balances()?;
     let mut t = b.finish()?;
     t.layout.control_input_ptau = plan.input_ptau;
     t.layout.ode_nodes = vec![("rhs", all)];

@@ -1,6 +1,8 @@
 //! A phase: time, states, controls and parameters of one continuous arc, its ODE, its grid
 //! and transcription, and its constraints and objective.
 
+mod analytic;
+mod balance;
 mod birkhoff;
 mod common;
 mod constraint;
@@ -24,6 +26,7 @@ mod states;
 mod time_options;
 mod validate;
 
+pub use balance::BoundaryBalance;
 pub use constraint::{Bound, Loc, ObjectiveOptions};
 pub(crate) use constraint::{BoundaryCon, PhaseObjective};
 pub use control_options::ControlOptions;
@@ -79,6 +82,8 @@ pub struct Phase<O: OdeSystem> {
     pub(crate) time_guess: Option<(f64, f64)>,
     /// Quantities given as `name = expression`, and plain timeseries outputs.
     pub(crate) exprs: expressions::PhaseExprs,
+    /// Boundary balances (`add_boundary_balance`), solved by Newton on the phase's group.
+    pub(crate) balances: Vec<BoundaryBalance>,
 }
 
 /// What a transcribed phase contributes to the problem (names relative to the phase group).
@@ -113,6 +118,7 @@ impl<O: OdeSystem> Phase<O> {
             guesses: Vec::new(),
             time_guess: None,
             exprs: expressions::PhaseExprs::default(),
+            balances: Vec::new(),
         }
     }
     /// Set the time options.
@@ -354,6 +360,7 @@ impl<O: OdeSystem> Phase<O> {
             phase: self.name.clone(),
             source: e,
         })?;
+        self.check_balances(grid.transcription())?;
         match grid.transcription() {
             Transcription::Radau => radau::transcribe(self, &sig, grid),
             Transcription::GaussLobatto => gauss_lobatto::transcribe(self, &sig, grid),
@@ -361,6 +368,7 @@ impl<O: OdeSystem> Phase<O> {
             Transcription::ExplicitShooting(o) => {
                 explicit_shooting::transcribe(self, &sig, grid, o)
             }
+            Transcription::Analytic => analytic::transcribe(self, &sig, grid),
         }
     }
 }

@@ -255,14 +255,14 @@ pub fn refine_with(
     if let Some((phase, g)) = oc.grids().into_iter().find(|(_, g)| {
         matches!(
             g.transcription,
-            crate::grid::Transcription::ExplicitShooting(_)
+            crate::grid::Transcription::ExplicitShooting(_) | crate::grid::Transcription::Analytic
         )
     }) {
         return Err(DymosError::UnsupportedByTranscription {
             phase,
             option: "grid refinement".into(),
             transcription: g.transcription.name(),
-            fix: "refine the shooting grid yourself (more steps per segment with with_steps, or more segments), or refine on a Radau or Gauss-Lobatto grid".into(),
+            fix: "refine the shooting grid yourself (more steps per segment with with_steps, or more segments), or refine on a Radau or Gauss-Lobatto grid (an analytic phase is exact at its nodes: give it more nodes for a finer timeseries)".into(),
         });
     }
     let mut passes = Vec::new();

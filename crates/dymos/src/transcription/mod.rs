@@ -1,6 +1,7 @@
 //! The model components that transcriptions are assembled from.
 
 mod birkhoff_defects;
+mod boundary_balance;
 mod continuity;
 mod control_interp;
 mod control_rate2;
@@ -19,6 +20,7 @@ mod step_gather;
 mod time_comp;
 
 pub(crate) use birkhoff_defects::{BirkhoffRateDefects, BirkhoffStateDefects};
+pub(crate) use boundary_balance::BalanceComp;
 pub(crate) use continuity::Difference;
 pub(crate) use control_interp::ControlInterp;
 pub(crate) use control_rate2::{ControlRate2, Rate2Spec};
