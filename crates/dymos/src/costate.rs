@@ -71,6 +71,14 @@ impl OptimalControlProblem {
                 fix: "the solved defects are not constraints and have no multipliers; solve with solve_segments off to estimate the costates".into(),
             });
         }
+        if let Transcription::Analytic = spec.transcription {
+            return Err(DymosError::UnsupportedByTranscription {
+                phase: phase.into(),
+                option: "costate estimation".into(),
+                transcription: "analytic",
+                fix: "an analytic phase has no collocation defects whose multipliers estimate the costates; pose the ODE on a Radau or Gauss-Lobatto grid for them".into(),
+            });
+        }
         let grid = GridData::new(spec).map_err(|source| DymosError::Grid {
             phase: phase.into(),
             source,
@@ -91,7 +99,9 @@ impl OptimalControlProblem {
                     Transcription::Radau => radau_costate(&grid, &mu_e),
                     Transcription::GaussLobatto => gl_costate(&grid, &mu_e),
                     Transcription::Birkhoff(_) => return Err(no_birkhoff_costates(phase)),
-                    Transcription::ExplicitShooting(_) => return Err(no_shooting_costates(phase)),
+                    Transcription::ExplicitShooting(_) | Transcription::Analytic => {
+                        return Err(no_shooting_costates(phase));
+                    }
                 }
                 .map_err(|source| DymosError::Grid {
                     phase: phase.into(),
