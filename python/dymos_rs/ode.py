@@ -1,0 +1,301 @@
+"""The ODE of a phase, two of the three ways (the third is a problem file, ``dm.load``).
+
+* :class:`ExprODE`: the right-hand side as expressions in the language of problem files,
+  compiled by the Rust core (exact first and second derivatives, Rust speed).
+* :class:`ODE`: a Python class in the manner of an OpenMDAO ``ExplicitComponent``: ``setup``
+  declares per-node inputs and outputs with ``add_input``/``add_output``, and a vectorized
+  ``compute(inputs, outputs)`` fills numpy arrays over all nodes at once. Partials come from
+  complex step (default) or finite differences, one evaluation per input column: the nodes
+  are independent, so perturbing one input entry at every node at once gives that column of
+  every node's Jacobian block.
+"""
+
+import numpy as np
+
+
+class ExprODE:
+    """An ODE given as expressions.
+
+    ``inputs`` maps each input to the units the expressions want it in (``None`` for none),
+    or to ``(units, size)`` for a vector input read as ``name[0]``, ... . ``outputs`` lists
+    the outputs in order, each ``(name, expr, units)``, a dict with keys ``name``, ``expr``,
+    ``units`` (as in a problem file), or an equation string ``"name = expr"`` (unitless);
+    an output may read the outputs before it. ``constants`` maps names to numbers.
+
+    >>> ode = ExprODE(inputs={'v': 'm/s', 'theta': 'rad', 'g': 'm/s**2'},
+    ...               outputs=[('xdot', 'v * sin(theta)', 'm/s'),
+    ...                        ('ydot', '-v * cos(theta)', 'm/s'),
+    ...                        ('vdot', 'g * cos(theta)', 'm/s**2')])
+    """
+
+    def __init__(self, inputs, outputs, constants=None):
+        self.inputs = []
+        for name, u in dict(inputs).items():
+            if isinstance(u, (tuple, list)):
+                units, size = u
+            else:
+                units, size = u, 1
+            self.inputs.append((str(name), None if units is None else str(units), int(size)))
+        self.outputs = []
+        for k, o in enumerate(outputs):
+            if isinstance(o, str):
+                if "=" not in o:
+                    raise ValueError(
+                        f"ExprODE output {k} {o!r} is not an equation 'name = expr'; "
+                        "give 'name = expr', (name, expr, units) or a dict"
+                    )
+                name, expr = o.split("=", 1)
+                self.outputs.append((name.strip(), expr.strip(), None))
+            elif isinstance(o, dict):
+                unknown = set(o) - {"name", "expr", "units"}
+                if unknown or "name" not in o or "expr" not in o:
+                    raise ValueError(
+                        f"ExprODE output {k} {o!r}: give the keys name, expr and optionally units"
+                    )
+                self.outputs.append((str(o["name"]), str(o["expr"]), o.get("units")))
+            else:
+                name, expr, units = o
+                self.outputs.append((str(name), str(expr), units))
+        self.constants = [(str(n), float(v)) for n, v in dict(constants or {}).items()]
+
+    def _spec(self):
+        return ("expr", self.inputs, self.outputs, self.constants)
+
+
+class _Options(dict):
+    """``self.options`` of an :class:`ODE`: ``declare(name, default=..., types=...)`` then
+    read and set by key, as OpenMDAO's options dictionary (the subset an ODE uses)."""
+
+    def __init__(self):
+        super().__init__()
+        self._declared = {}
+
+    def declare(self, name, default=None, types=None, desc="", values=None, **_):
+        self._declared[name] = (types, values)
+        if name not in self:
+            super().__setitem__(name, default)
+
+    def __setitem__(self, name, value):
+        if name not in self._declared:
+            raise KeyError(
+                f"option '{name}' was not declared; declare it in initialize() with "
+                f"self.options.declare('{name}', ...)"
+            )
+        types, values = self._declared[name]
+        if types is not None and value is not None and not isinstance(value, types):
+            raise TypeError(f"option '{name}' must be of type {types}, got {value!r}")
+        if values is not None and value not in values:
+            raise ValueError(f"option '{name}' must be one of {values}, got {value!r}")
+        super().__setitem__(name, value)
+
+
+class ODE:
+    """A Python ODE evaluated at all nodes at once with numpy.
+
+    Subclass it and write ``setup`` (declare the variables with :meth:`add_input` and
+    :meth:`add_output`, per node: ``shape=(nn,)`` or ``val=np.zeros(nn)`` is a scalar per
+    node, ``shape=(nn, 3)`` a 3-vector; ``self.options['num_nodes']`` is ``nn``), and
+    ``compute(inputs, outputs)`` (``inputs['v']`` is an array of shape ``(nn,)`` or
+    ``(nn, 3)``; assign ``outputs['xdot'] = ...``). ``initialize`` may declare more options,
+    set by the keyword arguments of the constructor (``ode_init_kwargs`` in Dymos).
+    ``declare_partials(of, wrt, method='cs'|'fd')`` says which outputs depend on which
+    inputs (default: every output on every input, by complex step). ``compute`` must then
+    accept complex arrays (numpy's functions do; ``abs`` and comparisons do not: use
+    ``method='fd'`` for those).
+    """
+
+    def __init__(self, **kwargs):
+        self.options = _Options()
+        self.options.declare("num_nodes", default=1, types=int)
+        self.initialize()
+        for k, v in kwargs.items():
+            self.options[k] = v
+        self._inputs = []
+        self._outputs = []
+        self._partials = []
+
+    def initialize(self):
+        """Declare options (``self.options.declare``); called by the constructor."""
+
+    def setup(self):
+        """Declare inputs, outputs and partials."""
+        raise NotImplementedError(f"{type(self).__name__} must define setup()")
+
+    def compute(self, inputs, outputs):
+        """Fill ``outputs`` from ``inputs`` at every node."""
+        raise NotImplementedError(f"{type(self).__name__} must define compute(inputs, outputs)")
+
+    def add_input(self, name, val=1.0, shape=None, units=None, desc="", tags=None, **_):
+        """Declare an input; its per-node shape is ``shape`` (or ``val``'s shape) without
+        the leading ``num_nodes``."""
+        self._inputs.append((name, self._per_node(name, val, shape), units))
+
+    def add_output(self, name, val=1.0, shape=None, units=None, desc="", tags=None, **_):
+        """Declare an output (see :meth:`add_input` for the shape)."""
+        self._outputs.append((name, self._per_node(name, val, shape), units))
+
+    def declare_partials(self, of, wrt, method="cs", rows=None, cols=None, val=None, **_):
+        """Declare that outputs ``of`` depend on inputs ``wrt`` (names, lists or ``'*'``),
+        computed by ``method`` (``'cs'``: complex step, ``'fd'``: central differences).
+        ``rows``/``cols`` of the per-node diagonal pattern are accepted and not needed:
+        the per-node structure is taken as given."""
+        if method not in ("cs", "fd", "exact"):
+            raise ValueError(f"declare_partials method must be 'cs' or 'fd', got {method!r}")
+        if method == "exact":
+            raise NotImplementedError(
+                "compute_partials is not supported by dymos_rs yet; declare the partials "
+                "with method='cs' or method='fd'"
+            )
+        self._partials.append((of, wrt, method))
+
+    def declare_coloring(self, *args, **kwargs):
+        """Accepted for Dymos scripts: the partials are always colored per node."""
+
+    def _per_node(self, name, val, shape):
+        nn = self.options["num_nodes"]
+        if shape is None:
+            shape = np.shape(val)
+        shape = (shape,) if isinstance(shape, int) else tuple(shape)
+        if len(shape) == 0 or (len(shape) == 1 and shape[0] == 1 and nn != 1):
+            raise ValueError(
+                f"{type(self).__name__} variable '{name}' has shape {shape} without the node "
+                f"dimension num_nodes = {nn}; declare it with shape=(nn,) or val=np.zeros(nn) "
+                "(static, once-per-phase inputs are not supported yet)"
+            )
+        if shape[0] != nn:
+            raise ValueError(
+                f"{type(self).__name__} variable '{name}' has shape {shape}; its first "
+                f"dimension must be num_nodes = {nn}"
+            )
+        return shape[1:]
+
+
+def _names(pattern, names):
+    if isinstance(pattern, str):
+        pattern = [pattern]
+    out = []
+    for p in pattern:
+        if p == "*":
+            out.extend(names)
+        elif p.endswith("*"):
+            out.extend(n for n in names if n.startswith(p[:-1]))
+        elif p in names:
+            out.append(p)
+        else:
+            raise ValueError(f"declare_partials names '{p}', which is not one of {names}")
+    return out
+
+
+class _PyOdeEvaluator:
+    """The ODE class instantiated for ``n`` nodes, evaluated on the flat node-major vectors
+    the Rust component passes (little-endian float64 bytes in and out)."""
+
+    def __init__(self, ode_class, kwargs, n):
+        self.ode = ode_class(num_nodes=n, **kwargs)
+        self.ode.setup()
+        self.n = n
+        self.inputs = [(name, tuple(shape)) for name, shape, _ in self.ode._inputs]
+        self.outputs = [(name, tuple(shape)) for name, shape, _ in self.ode._outputs]
+        in_names = [v[0] for v in self.inputs]
+        out_names = [v[0] for v in self.outputs]
+        decl = self.ode._partials or [("*", "*", "cs")]
+        self.methods = {}
+        for of, wrt, method in decl:
+            for o in _names(of, out_names):
+                for w in _names(wrt, in_names):
+                    self.methods[(o, w)] = method
+        # The partial blocks in output order, then input order (the Rust side declares them
+        # in the same order, from `pairs()`).
+        self.pairs = [(o, w) for o in out_names for w in in_names if (o, w) in self.methods]
+
+    @staticmethod
+    def _size(shape):
+        return int(np.prod(shape, dtype=int)) if shape else 1
+
+    def _split(self, x):
+        out, k = {}, 0
+        for name, shape in self.inputs:
+            m = self.n * self._size(shape)
+            out[name] = x[k:k + m].reshape((self.n,) + shape)
+            k += m
+        return out
+
+    def _eval(self, inputs, dtype):
+        outputs = {name: np.zeros((self.n,) + shape, dtype=dtype) for name, shape in self.outputs}
+        self.ode.compute(inputs, outputs)
+        return outputs
+
+    def _flat_outputs(self, outputs):
+        parts = []
+        for name, shape in self.outputs:
+            v = np.asarray(outputs[name])
+            parts.append(np.broadcast_to(v, (self.n,) + shape).reshape(-1))
+        return np.concatenate(parts) if parts else np.zeros(0)
+
+    def compute(self, data):
+        x = np.frombuffer(data, dtype="<f8").copy()
+        y = self._flat_outputs(self._eval(self._split(x), float))
+        return np.ascontiguousarray(y, dtype="<f8").tobytes()
+
+    def partials(self, data):
+        """Every declared block, per node ``(out entries) x (in entries)`` row-major, in the
+        order of ``pairs``, node by node."""
+        x = np.frombuffer(data, dtype="<f8").copy()
+        base = self._split(x)
+        n = self.n
+        blocks = {p: np.zeros((n, self._size(dict(self.outputs)[p[0]]),
+                               self._size(dict(self.inputs)[p[1]]))) for p in self.pairs}
+        base_out = None
+        for w, wshape in self.inputs:
+            methods = {self.methods[(o, w)] for o, _ in self.outputs if (o, w) in self.methods}
+            if not methods:
+                continue
+            for e in range(self._size(wshape)):
+                cols = {}
+                if "cs" in methods:
+                    h = 1e-30
+                    inp = {k: v.astype(complex) for k, v in base.items()}
+                    inp[w].reshape(n, -1)[:, e] += 1j * h
+                    out = self._eval(inp, complex)
+                    cols["cs"] = {o: np.imag(np.asarray(out[o])).reshape(n, -1) / h
+                                  for o, _ in self.outputs}
+                if "fd" in methods:
+                    xw = base[w].reshape(n, -1)[:, e]
+                    h = 1e-6 * np.maximum(1.0, np.abs(xw))
+                    plus = {k: v.copy() for k, v in base.items()}
+                    minus = {k: v.copy() for k, v in base.items()}
+                    plus[w].reshape(n, -1)[:, e] += h
+                    minus[w].reshape(n, -1)[:, e] -= h
+                    op, om = self._eval(plus, float), self._eval(minus, float)
+                    cols["fd"] = {o: ((np.asarray(op[o]) - np.asarray(om[o])).reshape(n, -1)
+                                      / (2.0 * h[:, None])) for o, _ in self.outputs}
+                for o, _ in self.outputs:
+                    if (o, w) in self.methods:
+                        blocks[(o, w)][:, :, e] = cols[self.methods[(o, w)]][o]
+        del base_out
+        flat = [blocks[p].reshape(-1) for p in self.pairs]
+        y = np.concatenate(flat) if flat else np.zeros(0)
+        return np.ascontiguousarray(y, dtype="<f8").tobytes()
+
+
+def _python_ode_spec(ode, kwargs):
+    """The signature of an ODE class (instantiated once with 2 nodes to read it) and the
+    factory the Rust side calls for each node count."""
+    if isinstance(ode, ODE):
+        raise TypeError(
+            "give the ODE class itself (ode_class=MyODE), not an instance: dymos_rs builds "
+            "it once per node count with num_nodes set"
+        )
+    probe = _PyOdeEvaluator(ode, kwargs, 2)
+    sig = lambda vs: [(name, shape, units) for name, shape, units in vs]  # noqa: E731
+    inputs = [(name, _PyOdeEvaluator._size(s), u) for name, s, u in sig(probe.ode._inputs)]
+    outputs = [(name, _PyOdeEvaluator._size(s), u) for name, s, u in sig(probe.ode._outputs)]
+    for name, _, u in probe.ode._inputs + probe.ode._outputs:
+        if u is not None and not isinstance(u, str):
+            raise TypeError(f"units of '{name}' must be a string or None, got {u!r}")
+
+    def factory(n):
+        return _PyOdeEvaluator(ode, kwargs, n)
+
+    pairs = probe.pairs
+    return ("python", factory, inputs, outputs, pairs)

@@ -1,0 +1,335 @@
+"""A phase, with Dymos' method names and keyword arguments.
+
+The calls are recorded and handed to the Rust core when the problem is set up
+(:meth:`dymos_rs.Problem.setup`); a keyword Dymos has and dymos_rs does not is a
+``TypeError`` at the call, never ignored.
+"""
+
+import math
+
+import numpy as np
+
+from .ode import ExprODE, ODE, _python_ode_spec
+from .transcriptions import Radau, _Transcription
+
+_UNSET = object()
+
+
+def _num(name, v):
+    if v is None:
+        return None
+    a = np.asarray(v, dtype=float)
+    if a.ndim == 0:
+        return float(a)
+    return [float(x) for x in a.reshape(-1)]
+
+
+def _bounds(name, pair):
+    if pair is None:
+        return None
+    lo, hi = pair
+    return (-math.inf if lo is None else float(lo), math.inf if hi is None else float(hi))
+
+
+def _drop_none(d):
+    return {k: v for k, v in d.items() if v is not None}
+
+
+class Phase:
+    """One phase: ``Phase(ode_class=MyODE, transcription=dm.Radau(num_segments=10))``.
+
+    ``ode_class`` (or ``ode``) is an :class:`~dymos_rs.ODE` subclass, an
+    :class:`~dymos_rs.ExprODE`; ``ode_init_kwargs`` are passed to the ODE class's
+    constructor.
+    """
+
+    def __init__(self, ode_class=None, transcription=None, ode_init_kwargs=None, ode=None,
+                 **options):
+        if options:
+            raise TypeError(f"Phase() got unknown option(s) {sorted(options)}")
+        if ode is not None and ode_class is not None:
+            raise TypeError("give the ODE once: ode_class= or ode=, not both")
+        ode = ode if ode is not None else ode_class
+        if ode is None:
+            raise TypeError("Phase() needs an ODE: ode_class=MyODE or ode=dm.ExprODE(...)")
+        if isinstance(ode, ExprODE):
+            self._ode = ode._spec()
+        elif isinstance(ode, type) and issubclass(ode, ODE):
+            self._ode = _python_ode_spec(ode, dict(ode_init_kwargs or {}))
+        else:
+            raise TypeError(
+                f"the ODE must be a dymos_rs.ODE subclass or a dymos_rs.ExprODE, got {ode!r}"
+            )
+        transcription = transcription if transcription is not None else Radau()
+        if not isinstance(transcription, _Transcription):
+            raise TypeError(
+                f"transcription must be dm.Radau(...) or dm.GaussLobatto(...), got {transcription!r}"
+            )
+        self.transcription = transcription
+        self.name = None
+        self._problem = None
+        self._time = {}
+        self._states = []
+        self._controls = []
+        self._parameters = []
+        self._boundary = []
+        self._path = []
+        self._objectives = []
+        self._timeseries = []
+        # Guesses given before set-up, applied right after it.
+        self._pending = []
+
+    # --- options -------------------------------------------------------------------------
+
+    def _check_open(self, call):
+        if self._problem is not None:
+            raise RuntimeError(
+                f"phase '{self.name}': {call} after Problem.setup(); add options before setup"
+            )
+
+    def set_time_options(self, fix_initial=None, fix_duration=None, initial_val=None,
+                         duration_val=None, initial_bounds=None, duration_bounds=None,
+                         initial_ref=None, initial_ref0=None, duration_ref=None,
+                         duration_ref0=None, units=None, targets=None, input_initial=None,
+                         name=None):
+        """Time options (Dymos' names). ``*_bounds`` are ``(lower, upper)`` pairs."""
+        self._check_open("set_time_options")
+        if name not in (None, "time"):
+            raise NotImplementedError("a time variable named other than 'time' is not supported")
+        if isinstance(targets, str):
+            targets = [targets]
+        self._time.update(_drop_none(dict(
+            fix_initial=fix_initial, fix_duration=fix_duration,
+            initial_val=_num("initial_val", initial_val),
+            duration_val=_num("duration_val", duration_val),
+            initial_bounds=_bounds("initial_bounds", initial_bounds),
+            duration_bounds=_bounds("duration_bounds", duration_bounds),
+            initial_ref=initial_ref, initial_ref0=initial_ref0, duration_ref=duration_ref,
+            duration_ref0=duration_ref0, units=units,
+            targets=None if targets is None else list(targets), input_initial=input_initial)))
+
+    def add_state(self, name, rate_source=None, units=_UNSET, shape=None, targets=None,
+                  fix_initial=False, fix_final=False, lower=None, upper=None, ref=None,
+                  ref0=None, scaler=None, adder=None, defect_ref=None, defect_scaler=None,
+                  initial_bounds=None, final_bounds=None, input_initial=False, opt=True,
+                  solve_segments=False):
+        """A state whose rate is the ODE output (or any phase variable) ``rate_source``."""
+        self._check_open("add_state")
+        if rate_source is None:
+            raise TypeError(f"add_state('{name}') needs rate_source=")
+        if not opt:
+            raise NotImplementedError(f"state '{name}': opt=False is not supported")
+        if solve_segments:
+            raise NotImplementedError(f"state '{name}': solve_segments is not supported")
+        self._states.append((name, _drop_none(dict(
+            rate_source=rate_source, units=None if units is _UNSET else units,
+            shape=None if shape is None else [int(s) for s in np.atleast_1d(shape)],
+            targets=None if targets is None else list(np.atleast_1d(targets)),
+            fix_initial=_flags(fix_initial), fix_final=_flags(fix_final),
+            lower=_num("lower", lower), upper=_num("upper", upper), ref=ref, ref0=ref0,
+            scaler=scaler, adder=adder, defect_ref=defect_ref, defect_scaler=defect_scaler,
+            initial_bounds=_bounds("initial_bounds", initial_bounds),
+            final_bounds=_bounds("final_bounds", final_bounds),
+            input_initial=input_initial or None))))
+
+    def add_control(self, name, units=_UNSET, shape=None, opt=True, fix_initial=False,
+                    fix_final=False, lower=None, upper=None, ref=None, ref0=None, scaler=None,
+                    adder=None, targets=None, rate_targets=None, rate2_targets=None,
+                    continuity=True, rate_continuity=True, rate2_continuity=False,
+                    continuity_scaler=None, rate_continuity_scaler=None,
+                    rate2_continuity_scaler=None, control_type="full", order=None):
+        """A control, with its value at the nodes as design variables."""
+        self._check_open("add_control")
+        if control_type not in ("full", "polynomial"):
+            raise ValueError(f"control '{name}': control_type must be 'full' or 'polynomial'")
+        if rate2_targets is not None:
+            raise NotImplementedError(f"control '{name}': rate2_targets is not supported")
+        if control_type == "polynomial":
+            raise NotImplementedError(
+                f"control '{name}': polynomial controls are not in dymos_rs yet")
+        lst = lambda t: None if t is None else list(np.atleast_1d(t))  # noqa: E731
+        self._controls.append((name, _drop_none(dict(
+            units=None if units is _UNSET else units,
+            shape=None if shape is None else [int(s) for s in np.atleast_1d(shape)],
+            opt=opt, fix_initial=fix_initial, fix_final=fix_final,
+            lower=_num("lower", lower), upper=_num("upper", upper), ref=ref, ref0=ref0,
+            scaler=scaler, adder=adder, targets=lst(targets), rate_targets=lst(rate_targets),
+            continuity=continuity,
+            rate_continuity=rate_continuity, rate2_continuity=rate2_continuity,
+            continuity_scaler=continuity_scaler, rate_continuity_scaler=rate_continuity_scaler,
+            rate2_continuity_scaler=rate2_continuity_scaler))))
+
+    def add_parameter(self, name, val=0.0, units=_UNSET, opt=True, lower=None, upper=None,
+                      ref=None, ref0=None, scaler=None, adder=None, targets=None,
+                      static_target=False, include_timeseries=False, shape=None):
+        """A parameter: one value for the whole phase, a design variable unless ``opt=False``
+        (Dymos' default is ``opt=True``)."""
+        self._check_open("add_parameter")
+        self._parameters.append((name, _parameter_options(
+            name, val, units, opt, lower, upper, ref, ref0, scaler, adder, targets,
+            static_target, include_timeseries, shape)))
+
+    def add_boundary_constraint(self, name, loc, lower=None, upper=None, equals=None,
+                                indices=None, ref=None, ref0=None, scaler=None, adder=None,
+                                linear=False, units=None, shape=None):
+        """Constrain a variable (or ``"name = expr"``) at ``loc`` = ``'initial'`` or ``'final'``."""
+        self._check_open("add_boundary_constraint")
+        if loc not in ("initial", "final"):
+            raise ValueError(f"boundary constraint '{name}': loc must be 'initial' or 'final', got {loc!r}")
+        if units is not None:
+            raise NotImplementedError(f"boundary constraint '{name}': units= is not supported")
+        self._boundary.append((name, loc, _bound(name, lower, upper, equals, indices, ref,
+                                                 ref0, scaler, adder, linear)))
+
+    def add_path_constraint(self, name, lower=None, upper=None, equals=None, indices=None,
+                            ref=None, ref0=None, scaler=None, adder=None, units=None,
+                            shape=None):
+        """Constrain a variable (or ``"name = expr"``) at every node."""
+        self._check_open("add_path_constraint")
+        if units is not None:
+            raise NotImplementedError(f"path constraint '{name}': units= is not supported")
+        self._path.append((name, _bound(name, lower, upper, equals, indices, ref, ref0,
+                                        scaler, adder, False)))
+
+    def add_objective(self, name, loc="final", index=None, ref=None, ref0=None, scaler=None,
+                      adder=None, shape=None):
+        """Minimize a variable (or ``"name = expr"``) at ``loc``; a negative ``scaler`` or
+        ``ref`` maximizes."""
+        self._check_open("add_objective")
+        if loc not in ("initial", "final"):
+            raise ValueError(f"objective '{name}': loc must be 'initial' or 'final', got {loc!r}")
+        self._objectives.append((name, loc, _drop_none(dict(
+            index=index, ref=ref, ref0=ref0, scaler=scaler, adder=adder))))
+
+    def add_timeseries_output(self, name, output_name=None, units=None, shape=None):
+        """Add an ODE output or an expression ``"name = expr"`` to the timeseries (every ODE
+        output is already there)."""
+        self._check_open("add_timeseries_output")
+        if output_name is not None or units is not None:
+            raise NotImplementedError("add_timeseries_output: output_name/units are not supported")
+        self._timeseries.append(name)
+
+    # --- guesses (Dymos 1.10 names) ------------------------------------------------------
+
+    def set_time_val(self, initial=None, duration=None, units=None):
+        """Guess (or fix, with ``fix_initial``/``fix_duration``) the initial time and duration."""
+        if units is not None:
+            raise NotImplementedError("set_time_val: units= is not supported; give the time units")
+        self._guess(("time", None if initial is None else float(initial),
+                     None if duration is None else float(duration)))
+
+    def set_state_val(self, name, vals=None, time_vals=None, units=None,
+                      interpolation_kind="linear"):
+        """Guess a state: ``vals`` from the phase's start to its end (two values: a line), or
+        at ``time_vals``."""
+        self._guess_var("set_state_val", name, vals, time_vals, units, interpolation_kind)
+
+    def set_control_val(self, name, vals=None, time_vals=None, units=None,
+                        interpolation_kind="linear"):
+        """Guess a control, as :meth:`set_state_val`."""
+        self._guess_var("set_control_val", name, vals, time_vals, units, interpolation_kind)
+
+    def set_parameter_val(self, name, val=None, units=None):
+        """Set a parameter's value."""
+        if units is not None:
+            raise NotImplementedError("set_parameter_val: units= is not supported")
+        self._guess(("parameter", name, _as_list(val)))
+
+    def interp(self, name=None, ys=None, xs=None, nodes=None, kind="linear", axis=0):
+        """A guess for ``problem.set_val('traj.<phase>.states:<name>', ...)``: ``ys`` at
+        ``xs`` (times; default: evenly from the phase's start to its end), interpolated onto
+        the nodes when it is set. (Unlike Dymos, it is not an array.)"""
+        if nodes is not None:
+            raise NotImplementedError("interp: nodes= is not supported (the nodes are chosen by the variable)")
+        return _Interp(self, name, ys, xs, kind)
+
+    def _guess_var(self, call, name, vals, time_vals, units, kind):
+        if units is not None:
+            raise NotImplementedError(
+                f"{call}('{name}'): units= is not supported; give the values in the variable's units")
+        if vals is None:
+            raise TypeError(f"{call}('{name}') needs vals")
+        if kind not in ("linear", "cubic"):
+            raise ValueError(f"{call}: interpolation_kind must be 'linear' or 'cubic', got {kind!r}")
+        vals = np.asarray(vals, dtype=float)
+        rows = vals.reshape(vals.shape[0], -1) if vals.ndim > 0 else vals.reshape(1, 1)
+        times = None if time_vals is None else [float(t) for t in np.asarray(time_vals).reshape(-1)]
+        self._guess(("var", name, [list(map(float, r)) for r in rows], times, kind))
+
+    def _guess(self, g):
+        if self._problem is None:
+            self._pending.append(g)
+        else:
+            self._problem._apply_guess(self.name, g)
+
+    def _spec(self):
+        return {
+            "name": self.name,
+            "ode": self._ode,
+            "transcription": self.transcription._spec(),
+            "time": dict(self._time),
+            "states": list(self._states),
+            "controls": list(self._controls),
+            "parameters": list(self._parameters),
+            "boundary": list(self._boundary),
+            "path": list(self._path),
+            "objectives": list(self._objectives),
+            "timeseries": list(self._timeseries),
+        }
+
+
+class _Interp:
+    """What :meth:`Phase.interp` returns: samples interpolated onto the nodes by ``set_val``."""
+
+    def __init__(self, phase, name, ys, xs, kind):
+        if ys is None:
+            raise TypeError("interp needs ys")
+        if kind not in ("linear", "cubic"):
+            raise ValueError(f"interp: kind must be 'linear' or 'cubic', got {kind!r}")
+        self.phase, self.name, self.kind = phase, name, kind
+        ys = np.asarray(ys, dtype=float)
+        self.rows = [list(map(float, r)) for r in ys.reshape(ys.shape[0], -1)]
+        self.xs = None if xs is None else [float(x) for x in np.asarray(xs).reshape(-1)]
+
+
+def _as_list(v):
+    return [float(x) for x in np.atleast_1d(np.asarray(v, dtype=float)).reshape(-1)]
+
+
+def _flags(v):
+    a = np.asarray(v)
+    if a.ndim == 0:
+        return bool(a)
+    return [bool(x) for x in a.reshape(-1)]
+
+
+def _bound(name, lower, upper, equals, indices, ref, ref0, scaler, adder, linear):
+    if equals is not None and (lower is not None or upper is not None):
+        raise ValueError(f"constraint '{name}': give equals, or lower/upper, not both")
+    if equals is None and lower is None and upper is None:
+        raise ValueError(f"constraint '{name}': give equals, lower or upper")
+    for k, v in (("equals", equals), ("lower", lower), ("upper", upper)):
+        if v is not None and np.ndim(v) != 0:
+            raise NotImplementedError(f"constraint '{name}': {k} must be a scalar")
+    return _drop_none(dict(
+        lower=None if lower is None else float(lower),
+        upper=None if upper is None else float(upper),
+        equals=None if equals is None else float(equals),
+        indices=None if indices is None else [int(i) for i in np.atleast_1d(indices)],
+        ref=ref, ref0=ref0, scaler=scaler, adder=adder, linear=linear or None))
+
+
+def _parameter_options(name, val, units, opt, lower, upper, ref, ref0, scaler, adder, targets,
+                       static_target, include_timeseries, shape):
+    if shape is not None and int(np.prod(shape)) != np.size(val):
+        val = np.full(shape, val)
+    if isinstance(targets, dict):
+        raise NotImplementedError(
+            f"parameter '{name}': per-phase targets are not supported; name the ODE inputs")
+    return _drop_none(dict(
+        val=_as_list(val), units=None if units is _UNSET else units, opt=bool(opt),
+        lower=None if lower is None else float(lower),
+        upper=None if upper is None else float(upper),
+        ref=ref, ref0=ref0, scaler=scaler, adder=adder,
+        targets=None if targets is None else list(np.atleast_1d(targets)),
+        static_target=static_target or None, include_timeseries=include_timeseries or None))

@@ -1,0 +1,206 @@
+"""The problem (set up by :meth:`Problem.setup`), ``run_problem`` and ``load``."""
+
+import numpy as np
+
+from . import _core
+from .phase import _Interp
+from .trajectory import Trajectory
+
+
+class _Model:
+    """``problem.model``: holds the one trajectory, as ``p.model.add_subsystem('traj', traj)``."""
+
+    def __init__(self, problem):
+        self._problem = problem
+
+    def add_subsystem(self, name, subsys=None, **kwargs):
+        """Add the trajectory under ``name`` (the first part of every path: ``traj.phase0...``)."""
+        if kwargs:
+            raise TypeError(f"add_subsystem got unknown option(s) {sorted(kwargs)}")
+        if not isinstance(subsys, Trajectory):
+            raise NotImplementedError(
+                "dymos_rs models hold one dymos_rs.Trajectory; other OpenMDAO systems are not supported"
+            )
+        if self._problem._traj is not None:
+            raise ValueError("the model already holds a trajectory")
+        self._problem._traj, self._problem._traj_name = subsys, name
+        return subsys
+
+
+class RunResult:
+    """How the last solve ended: ``status`` (``'optimal'``, ``'iteration_limit'``, ...),
+    ``success``, ``objective``, ``iterations``, ``message``, ``solver``."""
+
+    def __init__(self, d):
+        self.__dict__.update(d)
+
+    def __repr__(self):
+        return (f"RunResult(status={self.status!r}, objective={self.objective!r}, "
+                f"iterations={self.iterations})")
+
+
+class Problem:
+    """An optimal-control problem: ``Problem()`` then ``p.model.add_subsystem('traj', traj)``,
+    or ``Problem(traj)``; then :meth:`setup`, guesses, and ``dm.run_problem(p)``."""
+
+    def __init__(self, model=None, **options):
+        if options:
+            raise TypeError(f"Problem() got unknown option(s) {sorted(options)}")
+        self._traj, self._traj_name = None, "traj"
+        self.model = _Model(self)
+        if model is not None:
+            self.model.add_subsystem("traj", model)
+        self._core = None
+        self._file_settings = None
+        self.result = None
+
+    def setup(self, check=False, force_alloc_complex=False, **kwargs):
+        """Transcribe the phases and build the NLP (errors from the core are
+        :class:`DymosError` with its message), then apply the guesses already given."""
+        if kwargs:
+            raise TypeError(f"setup got unknown option(s) {sorted(kwargs)}")
+        if self._core is not None:
+            raise RuntimeError("the problem is already set up")
+        if self._traj is None:
+            raise RuntimeError("the problem has no trajectory: p.model.add_subsystem('traj', traj)")
+        self._core = _core.build(self._traj._spec())
+        for name, phase in self._traj._phases:
+            phase._problem = self
+            pending, phase._pending = phase._pending, []
+            for g in pending:
+                self._apply_guess(name, g)
+        self._traj._problem = self
+        return self
+
+    def final_setup(self):
+        """Accepted for Dymos scripts: set-up is complete after :meth:`setup`."""
+
+    def _need(self, what):
+        if self._core is None:
+            raise RuntimeError(f"{what} needs the problem set up first: call p.setup()")
+        return self._core
+
+    # --- values --------------------------------------------------------------------------
+
+    def _model_path(self, path):
+        """A Dymos path ``traj.phase0.t_initial`` as the core names it (``phase0.t_initial``)."""
+        prefix = self._traj_name + "."
+        if not path.startswith(prefix):
+            raise KeyError(f"'{path}' does not start with the trajectory's name '{self._traj_name}.'")
+        rest = path[len(prefix):]
+        if rest.startswith("parameters:"):
+            return "traj." + rest
+        return rest
+
+    def get_val(self, path, units=None):
+        """A value as a numpy array: ``traj.phase0.timeseries.x`` (shape ``(nodes, size)``),
+        ``traj.phase0.t_initial``, ``traj.phase0.states:x``, ``traj.phase0.parameters:g``, ...
+        ``units`` converts a timeseries value."""
+        core = self._need("get_val")
+        rest = self._model_path(path)
+        parts = rest.split(".")
+        if len(parts) == 3 and parts[1] == "timeseries":
+            phase, _, var = parts
+            vals, size, have = core.timeseries(phase, var)
+            a = np.asarray(vals, dtype=float).reshape(-1, size)
+            if units is not None:
+                factor, offset = _core.unit_conversion(have, units)
+                a = (a + offset) * factor
+            return a
+        if units is not None:
+            raise NotImplementedError("get_val: units= is supported for timeseries values only")
+        return np.asarray(core.get_model_val(rest), dtype=float)
+
+    def set_val(self, path, val, units=None):
+        """Set a value by path; ``phase.interp(...)`` guesses a state or control."""
+        core = self._need("set_val")
+        if units is not None:
+            raise NotImplementedError("set_val: units= is not supported")
+        rest = self._model_path(path)
+        if isinstance(val, _Interp):
+            phase, _, var = rest.partition(".")
+            var = var.split(":", 1)[-1]
+            if val.name is not None and val.name != var:
+                raise ValueError(f"set_val('{path}') was given the interp of '{val.name}'")
+            self._apply_guess(phase, ("var", var, val.rows, val.xs, val.kind))
+            return
+        core.set_model_val(rest, [float(x) for x in np.atleast_1d(np.asarray(val, dtype=float)).reshape(-1)])
+
+    def timeseries(self):
+        """Every phase's timeseries as ``{'phase0.x': array, ...}`` (``phase0.time`` first)."""
+        return {k: np.asarray(v) for k, v in self._need("timeseries").timeseries_table()}
+
+    def simulation(self):
+        """The explicit simulation of the last ``run_problem(..., simulate=True)``, as
+        ``{'phase0.time': array, 'phase0.x': array, ...}``; empty without one."""
+        return {k: np.asarray(v) for k, v in self._need("simulation").simulation_table()}
+
+    def _apply_guess(self, phase, g):
+        core = self._need("a guess")
+        if g[0] == "time":
+            _, t0, dt = g
+            if t0 is None:
+                t0 = core.get_model_val(f"{phase}.t_initial")[0]
+            if dt is None:
+                dt = core.get_model_val(f"{phase}.t_duration")[0]
+            core.set_time(phase, t0, dt)
+        elif g[0] == "parameter":
+            _, name, val = g
+            core.set_parameter(phase, name, val)
+        else:
+            _, name, rows, times, kind = g
+            if times is None and len(rows) == 2 and kind == "linear":
+                core.set_linear_guess(phase, name, rows[0], rows[1])
+                return
+            if times is None:
+                t0 = core.get_model_val(f"{phase}.t_initial")[0]
+                dt = core.get_model_val(f"{phase}.t_duration")[0]
+                times = list(np.linspace(t0, t0 + dt, len(rows)))
+            if len(times) != len(rows):
+                raise ValueError(f"guess of '{name}': {len(rows)} values at {len(times)} times")
+            core.set_guess(phase, name, [float(t) for t in times],
+                           [x for r in rows for x in r], kind)
+
+
+def run_problem(problem, refine_method="hp", refine_iteration_limit=0, run_driver=True,
+                simulate=False, restart=None, make_plots=False, optimizer=None, tol=None,
+                max_iter=None, hessian=None, print_level=None, options=None, recovery=True):
+    """Solve ``problem`` as Dymos' ``run_problem`` does; returns ``failed`` (``True`` when
+    the solve did not converge), with the details in ``problem.result``.
+
+    Solver settings: ``optimizer`` (``'pounce'``, ``'ripopt'``, ``'ipopt'`` when compiled
+    in; default the library's), ``tol``, ``max_iter``, ``hessian`` (``'exact'`` or
+    ``'lbfgs'``), ``print_level`` (0 silent, 5 the iteration table), ``options`` (backend
+    options by name, e.g. ``{'mu_strategy': 'monotone'}``), ``recovery`` (retry a failed
+    solve with other settings). A problem from :func:`load` starts from its file's settings.
+    """
+    core = problem._need("run_problem")
+    if restart is not None:
+        raise NotImplementedError("run_problem: restart= is not supported by dymos_rs yet")
+    if make_plots:
+        raise NotImplementedError(
+            "run_problem: make_plots=True is not supported by dymos_rs yet "
+            "(the `dymos run --plot` command draws them)")
+    if not run_driver:
+        raise NotImplementedError("run_problem: run_driver=False is not supported")
+    if refine_method not in ("hp", "ph", "p", "h"):
+        raise ValueError(f"refine_method must be 'hp', 'ph', 'p' or 'h', got {refine_method!r}")
+    if hessian not in (None, "exact", "lbfgs"):
+        raise ValueError(f"hessian must be 'exact' or 'lbfgs', got {hessian!r}")
+    settings = {
+        "optimizer": optimizer, "tol": tol, "max_iter": max_iter, "hessian": hessian,
+        "print_level": print_level, "simulate": bool(simulate),
+        "refine_iteration_limit": int(refine_iteration_limit), "refine_method": refine_method,
+        "options": dict(options or {}), "recovery": bool(recovery),
+    }
+    problem.result = RunResult(core.run({k: v for k, v in settings.items() if v is not None}))
+    return not problem.result.success
+
+
+def load(path, set=None):
+    """A problem file (``docs/problem-files.md``), set up with the file's guesses and run
+    settings: ``p = dm.load('brachistochrone.toml'); dm.run_problem(p)``. ``set`` holds
+    overrides ``['phases.phase0.segments=20']`` as ``dymos run --set`` takes them."""
+    p = Problem()
+    p._core = _core.load(str(path), list(set or []))
+    return p
