@@ -245,7 +245,6 @@ class _PyOdeEvaluator:
         n = self.n
         blocks = {p: np.zeros((n, self._size(dict(self.outputs)[p[0]]),
                                self._size(dict(self.inputs)[p[1]]))) for p in self.pairs}
-        base_out = None
         for w, wshape in self.inputs:
             methods = {self.methods[(o, w)] for o, _ in self.outputs if (o, w) in self.methods}
             if not methods:
@@ -272,7 +271,6 @@ class _PyOdeEvaluator:
                 for o, _ in self.outputs:
                     if (o, w) in self.methods:
                         blocks[(o, w)][:, :, e] = cols[self.methods[(o, w)]][o]
-        del base_out
         flat = [blocks[p].reshape(-1) for p in self.pairs]
         y = np.concatenate(flat) if flat else np.zeros(0)
         return np.ascontiguousarray(y, dtype="<f8").tobytes()
@@ -281,11 +279,6 @@ class _PyOdeEvaluator:
 def _python_ode_spec(ode, kwargs):
     """The signature of an ODE class (instantiated once with 2 nodes to read it) and the
     factory the Rust side calls for each node count."""
-    if isinstance(ode, ODE):
-        raise TypeError(
-            "give the ODE class itself (ode_class=MyODE), not an instance: dymos_rs builds "
-            "it once per node count with num_nodes set"
-        )
     probe = _PyOdeEvaluator(ode, kwargs, 2)
     sig = lambda vs: [(name, shape, units) for name, shape, units in vs]  # noqa: E731
     inputs = [(name, _PyOdeEvaluator._size(s), u) for name, s, u in sig(probe.ode._inputs)]

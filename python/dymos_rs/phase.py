@@ -52,6 +52,11 @@ class Phase:
         ode = ode if ode is not None else ode_class
         if ode is None:
             raise TypeError("Phase() needs an ODE: ode_class=MyODE or ode=dm.ExprODE(...)")
+        if isinstance(ode, ODE):
+            raise TypeError(
+                "give the ODE class itself (ode_class=MyODE), not an instance: dymos_rs builds "
+                "it once per node count with num_nodes set"
+            )
         if isinstance(ode, ExprODE):
             self._ode = ode._spec()
         elif isinstance(ode, type) and issubclass(ode, ODE):

@@ -72,6 +72,10 @@ class Problem:
         self._traj._problem = self
         return self
 
+    def run_model(self):
+        """Evaluate the model once at the current values (the timeseries then show the guess)."""
+        self._need("run_model").run_model()
+
     def final_setup(self):
         """Accepted for Dymos scripts: set-up is complete after :meth:`setup`."""
 

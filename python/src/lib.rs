@@ -118,6 +118,13 @@ impl CoreProblem {
         Ok((v, size, units))
     }
 
+    /// Evaluate the model once at the current values (Dymos' `run_model`), so that the
+    /// timeseries show the guess.
+    fn run_model(&mut self) -> PyResult<()> {
+        let r = self.oc.problem_mut().run_model();
+        self.check(r)
+    }
+
     /// Every phase's timeseries as `(label, values)` columns.
     fn timeseries_table(&self) -> PyResult<Vec<(String, Vec<f64>)>> {
         self.oc.timeseries_table().map_err(dymos_err)
