@@ -98,10 +98,11 @@ class ODE:
     ``compute(inputs, outputs)`` (``inputs['v']`` is an array of shape ``(nn,)`` or
     ``(nn, 3)``; assign ``outputs['xdot'] = ...``). ``initialize`` may declare more options,
     set by the keyword arguments of the constructor (``ode_init_kwargs`` in Dymos).
-    ``declare_partials(of, wrt, method='cs'|'fd')`` says which outputs depend on which
-    inputs (default: every output on every input, by complex step). ``compute`` must then
-    accept complex arrays (numpy's functions do; ``abs`` and comparisons do not: use
-    ``method='fd'`` for those).
+    ``declare_partials(of, wrt, method=...)`` says which outputs depend on which inputs
+    (default: every output on every input) and how: by your ``compute_partials`` (the
+    default when the class defines one, as in OpenMDAO), by complex step (the default
+    otherwise; ``compute`` must then accept complex arrays: numpy's functions do, ``abs``
+    and comparisons do not) or by central differences (``method='fd'``).
     """
 
     def __init__(self, **kwargs):
@@ -125,6 +126,11 @@ class ODE:
         """Fill ``outputs`` from ``inputs`` at every node."""
         raise NotImplementedError(f"{type(self).__name__} must define compute(inputs, outputs)")
 
+    def compute_partials(self, inputs, partials):
+        """Optional: fill ``partials[of, wrt]`` by hand for the pairs declared with
+        ``method='exact'`` (the values at the declared ``rows``/``cols``, as in OpenMDAO)."""
+        raise NotImplementedError(f"{type(self).__name__} defines no compute_partials")
+
     def add_input(self, name, val=1.0, shape=None, units=None, desc="", tags=None, **_):
         """Declare an input; its per-node shape is ``shape`` (or ``val``'s shape) without
         the leading ``num_nodes``."""
@@ -134,19 +140,28 @@ class ODE:
         """Declare an output (see :meth:`add_input` for the shape)."""
         self._outputs.append((name, self._per_node(name, val, shape), units))
 
-    def declare_partials(self, of, wrt, method="cs", rows=None, cols=None, val=None, **_):
+    def declare_partials(self, of, wrt, method=None, rows=None, cols=None, val=None, **_):
         """Declare that outputs ``of`` depend on inputs ``wrt`` (names, lists or ``'*'``),
-        computed by ``method`` (``'cs'``: complex step, ``'fd'``: central differences).
-        ``rows``/``cols`` of the per-node diagonal pattern are accepted and not needed:
-        the per-node structure is taken as given."""
+        computed by ``method``: ``'exact'`` (your ``compute_partials``; the default when the
+        class defines one, as in OpenMDAO), ``'cs'`` (complex step; the default otherwise)
+        or ``'fd'`` (central differences). ``rows``/``cols`` index the flattened output and
+        input as in OpenMDAO (default: dense); each entry must couple a node to itself."""
+        if method is None:
+            method = "exact" if _has_partials(self) else "cs"
         if method not in ("cs", "fd", "exact"):
-            raise ValueError(f"declare_partials method must be 'cs' or 'fd', got {method!r}")
-        if method == "exact":
-            raise NotImplementedError(
-                "compute_partials is not supported by dymos_rs yet; declare the partials "
-                "with method='cs' or method='fd'"
-            )
-        self._partials.append((of, wrt, method))
+            raise ValueError(
+                f"declare_partials method must be 'exact', 'cs' or 'fd', got {method!r}")
+        if method == "exact" and not _has_partials(self):
+            raise ValueError(
+                f"declare_partials(method='exact') but {type(self).__name__} defines no "
+                "compute_partials; define it or use method='cs'")
+        if val is not None:
+            raise NotImplementedError("declare_partials: constant val= is not supported")
+        if (rows is None) != (cols is None):
+            raise ValueError("declare_partials: give both rows and cols, or neither")
+        pattern = None if rows is None else (np.asarray(rows, dtype=int).reshape(-1),
+                                             np.asarray(cols, dtype=int).reshape(-1))
+        self._partials.append((of, wrt, method, pattern))
 
     def declare_coloring(self, *args, **kwargs):
         """Accepted for Dymos scripts: the partials are always colored per node."""
@@ -198,12 +213,14 @@ class _PyOdeEvaluator:
         self.outputs = [(name, tuple(shape)) for name, shape, _ in self.ode._outputs]
         in_names = [v[0] for v in self.inputs]
         out_names = [v[0] for v in self.outputs]
-        decl = self.ode._partials or [("*", "*", "cs")]
-        self.methods = {}
-        for of, wrt, method in decl:
+        default = "exact" if _has_partials(self.ode) else "cs"
+        decl = self.ode._partials or [("*", "*", default, None)]
+        self.methods, self.patterns = {}, {}
+        for of, wrt, method, pattern in decl:
             for o in _names(of, out_names):
                 for w in _names(wrt, in_names):
                     self.methods[(o, w)] = method
+                    self.patterns[(o, w)] = pattern
         # The partial blocks in output order, then input order (the Rust side declares them
         # in the same order, from `pairs()`).
         self.pairs = [(o, w) for o in out_names for w in in_names if (o, w) in self.methods]
@@ -232,6 +249,41 @@ class _PyOdeEvaluator:
             parts.append(np.broadcast_to(v, (self.n,) + shape).reshape(-1))
         return np.concatenate(parts) if parts else np.zeros(0)
 
+    def _exact(self, base):
+        """The blocks of ``compute_partials``, per node ``(n, out entries, in entries)``."""
+        n, outs, ins = self.n, dict(self.outputs), dict(self.inputs)
+        sizes = {}
+        for (o, w), m in self.methods.items():
+            if m == "exact":
+                pat = self.patterns[(o, w)]
+                so, si = self._size(outs[o]), self._size(ins[w])
+                sizes[(o, w)] = (n * so, n * si) if pat is None else (len(pat[0]),)
+        jac = _Jacobian(sizes)
+        self.ode.compute_partials(base, jac)
+        out = {}
+        for (o, w) in sizes:
+            so, si = self._size(outs[o]), self._size(ins[w])
+            vals = np.asarray(jac.get((o, w), np.zeros(sizes[(o, w)])), dtype=float)
+            pat = self.patterns[(o, w)]
+            if pat is None:  # dense, row-major over the flattened variables
+                vals = np.broadcast_to(vals, (n * so, n * si)).reshape(n * so, n * si)
+                rows, cols = np.nonzero(np.ones((n * so, n * si), dtype=bool))
+                vals = vals.reshape(-1)
+            else:
+                rows, cols = pat
+                vals = np.broadcast_to(vals.reshape(-1), rows.shape)
+            node = rows // so
+            coupled = (cols // si != node) & (vals != 0)
+            if np.any(coupled):
+                raise ValueError(
+                    f"partials of '{o}' wrt '{w}' couple different nodes; an ODE's nodes are "
+                    "independent (each output at a node depends on inputs at that node)")
+            b = np.zeros((n, so, si))
+            keep = cols // si == node
+            np.add.at(b, (node[keep], rows[keep] % so, cols[keep] % si), vals[keep])
+            out[(o, w)] = b
+        return out
+
     def compute(self, data):
         x = np.frombuffer(data, dtype="<f8").copy()
         y = self._flat_outputs(self._eval(self._split(x), float))
@@ -243,10 +295,15 @@ class _PyOdeEvaluator:
         x = np.frombuffer(data, dtype="<f8").copy()
         base = self._split(x)
         n = self.n
+        exact = self._exact(base) if "exact" in self.methods.values() else {}
         blocks = {p: np.zeros((n, self._size(dict(self.outputs)[p[0]]),
                                self._size(dict(self.inputs)[p[1]]))) for p in self.pairs}
         for w, wshape in self.inputs:
             methods = {self.methods[(o, w)] for o, _ in self.outputs if (o, w) in self.methods}
+            for o, _ in self.outputs:
+                if self.methods.get((o, w)) == "exact":
+                    blocks[(o, w)][:] = exact[(o, w)]
+            methods.discard("exact")
             if not methods:
                 continue
             for e in range(self._size(wshape)):
@@ -269,11 +326,36 @@ class _PyOdeEvaluator:
                     cols["fd"] = {o: ((np.asarray(op[o]) - np.asarray(om[o])).reshape(n, -1)
                                       / (2.0 * h[:, None])) for o, _ in self.outputs}
                 for o, _ in self.outputs:
-                    if (o, w) in self.methods:
+                    if self.methods.get((o, w)) in cols:
                         blocks[(o, w)][:, :, e] = cols[self.methods[(o, w)]][o]
         flat = [blocks[p].reshape(-1) for p in self.pairs]
         y = np.concatenate(flat) if flat else np.zeros(0)
         return np.ascontiguousarray(y, dtype="<f8").tobytes()
+
+
+def _has_partials(ode):
+    """Whether the ODE class defines its own ``compute_partials``."""
+    return getattr(type(ode), "compute_partials", None) is not getattr(ODE, "compute_partials")
+
+
+class _Jacobian(dict):
+    """The ``partials`` dict given to ``compute_partials``: ``J['xdot', 'v'] = values``."""
+
+    def __init__(self, allowed):
+        super().__init__()
+        self._allowed = allowed
+
+    def __setitem__(self, key, value):
+        if key not in self._allowed:
+            raise KeyError(
+                f"partials[{key!r}] was not declared with method='exact' in setup "
+                f"(declared: {sorted(self._allowed)})")
+        super().__setitem__(key, np.asarray(value, dtype=float))
+
+    def __getitem__(self, key):
+        if key not in self:
+            self[key] = np.zeros(self._allowed[key])
+        return super().__getitem__(key)
 
 
 def _python_ode_spec(ode, kwargs):

@@ -114,7 +114,7 @@ impl CoreProblem {
         let v = self.oc.timeseries(phase, name).map_err(dymos_err)?;
         let n = self.oc.timeseries(phase, "time").map_err(dymos_err)?.len();
         let units = self.oc.timeseries_units(phase, name).map_err(dymos_err)?;
-        let size = if n == 0 { 1 } else { v.len() / n };
+        let size = v.len().checked_div(n).unwrap_or(1);
         Ok((v, size, units))
     }
 

@@ -43,6 +43,9 @@ pub fn settings(base: RunSettings, kwargs: &Bound<PyAny>, abort: &Abort) -> PyRe
         s = s.simulate(true);
     }
     let method = o.string("refine_method")?;
+    // The project builds options by their builders and not by struct literals;
+    // `RefineOptions` has no builder, so its defaults are changed field by field.
+    #[allow(clippy::field_reassign_with_default)]
     if let Some(limit) = o.usize("refine_iteration_limit")?
         && limit > 0
     {

@@ -88,3 +88,54 @@ def test_finite_difference_partials():
     blocks = dict(zip(ev.pairs, np.split(d, len(ev.pairs))))
     assert np.allclose(blocks[("xdot", "theta")], v * np.cos(th), rtol=1e-8)
     assert np.allclose(blocks[("xdot", "g")], 0.0, atol=1e-12)
+
+
+class HandPartialsODE(BrachistochroneODE):
+    """Dymos' BrachistochroneODE with its hand-written partials (OpenMDAO's rows/cols)."""
+
+    def setup(self):
+        super().setup()
+        self._partials = []
+        nn = self.options["num_nodes"]
+        ar = np.arange(nn)
+        for of, wrt in (("vdot", "g"), ("vdot", "theta"), ("xdot", "v"), ("xdot", "theta"),
+                        ("ydot", "v"), ("ydot", "theta")):
+            self.declare_partials(of=of, wrt=wrt, rows=ar, cols=ar)
+
+    def compute_partials(self, inputs, partials):
+        theta, g, v = inputs["theta"], inputs["g"], inputs["v"]
+        partials["vdot", "g"] = np.cos(theta)
+        partials["vdot", "theta"] = -g * np.sin(theta)
+        partials["xdot", "v"] = np.sin(theta)
+        partials["xdot", "theta"] = v * np.cos(theta)
+        partials["ydot", "v"] = -np.cos(theta)
+        partials["ydot", "theta"] = v * np.sin(theta)
+
+
+def test_hand_written_partials():
+    """compute_partials with rows/cols gives the same blocks as complex step, and solves."""
+    x = np.concatenate([np.array([1.0, 2.0, 5.0]), np.full(3, G), np.array([0.3, 1.0, 2.5])])
+    hand = _PyOdeEvaluator(HandPartialsODE, {}, 3)
+    cs = _PyOdeEvaluator(BrachistochroneODE, {}, 3)
+    assert set(hand.methods.values()) == {"exact"}
+    dh = dict(zip(hand.pairs, np.split(np.frombuffer(hand.partials(x.tobytes())), 6)))
+    dc = dict(zip(cs.pairs, np.split(np.frombuffer(cs.partials(x.tobytes())), 6)))
+    for k in dc:
+        assert np.allclose(dh[k], dc[k], rtol=1e-14, atol=1e-15), k
+    p, _ = problem(ode_class=HandPartialsODE)
+    assert not dm.run_problem(p)
+    assert abs(p.get_val("traj.phase0.timeseries.time")[-1, 0] - T_F) < 1e-4
+
+
+def test_partials_coupling_nodes_are_refused():
+    class Coupled(HandPartialsODE):
+        def setup(self):
+            super().setup()
+            nn = self.options["num_nodes"]
+            self.declare_partials("xdot", "v", rows=np.arange(nn), cols=(np.arange(nn) + 1) % nn)
+
+    ev = _PyOdeEvaluator(Coupled, {}, 3)
+    x = np.concatenate([np.ones(3), np.full(3, G), np.ones(3)])
+    import pytest
+    with pytest.raises(ValueError, match="couple different nodes"):
+        ev.partials(x.tobytes())
