@@ -76,6 +76,7 @@ class Phase:
         self._time = {}
         self._states = []
         self._controls = []
+        self._polynomial_controls = []
         self._parameters = []
         self._boundary = []
         self._path = []
@@ -150,8 +151,19 @@ class Phase:
         if rate2_targets is not None:
             raise NotImplementedError(f"control '{name}': rate2_targets is not supported")
         if control_type == "polynomial":
-            raise NotImplementedError(
-                f"control '{name}': polynomial controls are not in dymos_rs yet")
+            extra = {k: v for k, v in dict(
+                scaler=scaler, adder=adder, continuity_scaler=continuity_scaler,
+                rate_continuity_scaler=rate_continuity_scaler,
+                rate2_continuity_scaler=rate2_continuity_scaler).items() if v is not None}
+            if extra:
+                raise NotImplementedError(
+                    f"polynomial control '{name}': {sorted(extra)} not supported")
+            return self.add_polynomial_control(
+                name, order=order, units=units, shape=shape, opt=opt, fix_initial=fix_initial,
+                fix_final=fix_final, lower=lower, upper=upper, ref=ref, ref0=ref0,
+                targets=targets, rate_targets=rate_targets)
+        if order is not None:
+            raise ValueError(f"control '{name}': order= is for control_type='polynomial'")
         lst = lambda t: None if t is None else list(np.atleast_1d(t))  # noqa: E731
         self._controls.append((name, _drop_none(dict(
             units=None if units is _UNSET else units,
@@ -163,6 +175,24 @@ class Phase:
             rate_continuity=rate_continuity, rate2_continuity=rate2_continuity,
             continuity_scaler=continuity_scaler, rate_continuity_scaler=rate_continuity_scaler,
             rate2_continuity_scaler=rate2_continuity_scaler))))
+
+    def add_polynomial_control(self, name, order, units=_UNSET, shape=None, opt=True,
+                               fix_initial=False, fix_final=False, lower=None, upper=None,
+                               ref=None, ref0=None, targets=None, rate_targets=None,
+                               rate2_targets=None):
+        """A control that is one polynomial of ``order`` over the whole phase (its values
+        at ``order + 1`` LGL nodes are the design variables)."""
+        self._check_open("add_polynomial_control")
+        if order is None or int(order) != order or order < 1:
+            raise ValueError(f"polynomial control '{name}': order must be a positive integer")
+        lst = lambda t: None if t is None else list(np.atleast_1d(t))  # noqa: E731
+        self._polynomial_controls.append((name, _drop_none(dict(
+            order=int(order), units=None if units is _UNSET else units,
+            shape=None if shape is None else [int(s) for s in np.atleast_1d(shape)],
+            opt=opt, fix_initial=fix_initial, fix_final=fix_final,
+            lower=_num("lower", lower), upper=_num("upper", upper), ref=ref, ref0=ref0,
+            targets=lst(targets), rate_targets=lst(rate_targets),
+            rate2_targets=lst(rate2_targets)))))
 
     def add_parameter(self, name, val=0.0, units=_UNSET, opt=True, lower=None, upper=None,
                       ref=None, ref0=None, scaler=None, adder=None, targets=None,
@@ -234,6 +264,12 @@ class Phase:
         """Guess a control, as :meth:`set_state_val`."""
         self._guess_var("set_control_val", name, vals, time_vals, units, interpolation_kind)
 
+    def set_polynomial_control_val(self, name, vals=None, time_vals=None, units=None,
+                                   interpolation_kind="linear"):
+        """Guess a polynomial control, as :meth:`set_state_val`."""
+        self._guess_var("set_polynomial_control_val", name, vals, time_vals, units,
+                        interpolation_kind)
+
     def set_parameter_val(self, name, val=None, units=None):
         """Set a parameter's value."""
         if units is not None:
@@ -275,6 +311,7 @@ class Phase:
             "time": dict(self._time),
             "states": list(self._states),
             "controls": list(self._controls),
+            "polynomial_controls": list(self._polynomial_controls),
             "parameters": list(self._parameters),
             "boundary": list(self._boundary),
             "path": list(self._path),

@@ -10,7 +10,7 @@ use dymos::OdeSystem;
 use dymos::grid::{GridSpec, Transcription};
 use dymos::{
     Bound as Limit, ControlOptions, ExprOde, Loc, ObjectiveOptions, ParameterOptions, Phase,
-    StateOptions, TimeOptions, Trajectory,
+    PolynomialControlOptions, StateOptions, TimeOptions, Trajectory,
 };
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -301,6 +301,49 @@ fn control_options(o: &mut Opts) -> PyResult<ControlOptions> {
     Ok(c)
 }
 
+fn polynomial_options(o: &mut Opts) -> PyResult<PolynomialControlOptions> {
+    let order = o.usize("order")?.unwrap_or(1);
+    let mut c = PolynomialControlOptions::new(order);
+    if let Some(u) = o.string("units")? {
+        c = c.units(&u);
+    }
+    if let Some(shape) = o.usizes("shape")? {
+        c = c.shape(&shape);
+    }
+    if let Some(b) = o.bool("opt")? {
+        c = c.opt(b);
+    }
+    if let Some(b) = o.bool("fix_initial")? {
+        c = c.fix_initial(b);
+    }
+    if let Some(b) = o.bool("fix_final")? {
+        c = c.fix_final(b);
+    }
+    match bounds(o)? {
+        (Some((lo, hi)), _) => c = c.bounds(lo, hi),
+        (_, Some(_)) => {
+            return Err(PyValueError::new_err(format!(
+                "{}: per-element bounds are not supported on polynomial controls",
+                o.what
+            )));
+        }
+        _ => {}
+    }
+    if let Some((r0, r)) = refs(o.f64("ref0")?, o.f64("ref")?) {
+        c = c.refs(r0, r);
+    }
+    if let Some(t) = o.strings("targets")? {
+        c = c.targets(&strs(&t));
+    }
+    if let Some(t) = o.strings("rate_targets")? {
+        c = c.rate_targets(&strs(&t));
+    }
+    if let Some(t) = o.strings("rate2_targets")? {
+        c = c.rate2_targets(&strs(&t));
+    }
+    Ok(c)
+}
+
 /// Parameter options (phase or trajectory).
 pub fn parameter_options(o: &mut Opts) -> PyResult<ParameterOptions> {
     let val = o.floats("val")?.unwrap_or_else(|| vec![0.0]);
@@ -417,6 +460,13 @@ fn fill<O: OdeSystem>(phase: &mut Phase<O>, d: &Bound<PyDict>, name: &str) -> Py
         let (c, opts): (String, Bound<PyAny>) = item.extract()?;
         let mut o = Opts::new(format!("phase '{name}' add_control('{c}')"), &opts)?;
         phase.add_control(&c, control_options(&mut o)?);
+        o.finish()?;
+    }
+    for item in list(d, "polynomial_controls")? {
+        let (c, opts): (String, Bound<PyAny>) = item.extract()?;
+        let what = format!("phase '{name}' add_polynomial_control('{c}')");
+        let mut o = Opts::new(what, &opts)?;
+        phase.add_polynomial_control(&c, polynomial_options(&mut o)?);
         o.finish()?;
     }
     for item in list(d, "parameters")? {

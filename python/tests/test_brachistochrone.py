@@ -67,3 +67,33 @@ def test_solver_keywords():
     assert dm.run_problem(q, max_iter=2, recovery=False)  # failed
     assert q.result.status == "iteration_limit"
     assert q.result.iterations == 2
+
+
+@pytest.mark.parametrize("order", [1, 3])
+def test_polynomial_control(order):
+    """On the cycloid the wire's angle grows linearly in time (theta = omega t, closed
+    form), so one polynomial of order 1 over the phase holds the optimal control: the same
+    t_f, and a theta that is a straight line."""
+    p = dm.Problem()
+    traj = p.model.add_subsystem("traj", dm.Trajectory())
+    phase = traj.add_phase("phase0", dm.Phase(ode=EXPR, transcription=dm.Radau(num_segments=10)))
+    phase.set_time_options(fix_initial=True, duration_bounds=(0.5, 10.0))
+    phase.add_state("x", rate_source="xdot", units="m", fix_initial=True, fix_final=True)
+    phase.add_state("y", rate_source="ydot", units="m", fix_initial=True, fix_final=True)
+    phase.add_state("v", rate_source="vdot", units="m/s", fix_initial=True)
+    phase.add_control("theta", control_type="polynomial", order=order, units="deg",
+                      lower=0.01, upper=179.9)
+    phase.add_parameter("g", units="m/s**2", val=9.80665, opt=False)
+    phase.add_objective("time", loc="final")
+    p.setup()
+    phase.set_time_val(initial=0.0, duration=2.0)
+    phase.set_state_val("x", [0, 10])
+    phase.set_state_val("y", [10, 5])
+    phase.set_state_val("v", [0, 9.9])
+    phase.set_polynomial_control_val("theta", [5, 100.5])
+    assert not dm.run_problem(p)
+    assert abs(final_time(p) - T_F) < 1e-4
+    t = p.get_val("traj.phase0.timeseries.time")[:, 0]
+    theta = p.get_val("traj.phase0.timeseries.theta")[:, 0]
+    fit = np.polyfit(t, theta, 1)
+    assert np.max(np.abs(np.polyval(fit, t) - theta)) < 0.05  # degrees
