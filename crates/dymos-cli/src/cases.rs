@@ -2,7 +2,7 @@
 
 use crate::cli::CasesArgs;
 use crate::run::Outcome;
-use anyhow::{Context, Result, bail};
+use anyhow::{Result, bail};
 use dymos_recorder::{
     AttemptRecord, CaseId, CaseReader, Column, FinalCase, IterationCase, RunInfo,
 };

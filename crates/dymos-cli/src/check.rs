@@ -6,11 +6,10 @@
 use crate::output::Out;
 use crate::problem_file::{FileProblem, overrides};
 use crate::run::Outcome;
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::Args;
 use dymos_problems::{BuiltinProblem, RunOptions};
 use std::collections::{BTreeMap, BTreeSet};
-use std::io::Write;
 use std::path::PathBuf;
 
 /// Arguments of `dymos check`.

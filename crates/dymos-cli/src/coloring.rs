@@ -4,12 +4,11 @@
 use crate::cli::ColoringArgs;
 use crate::output::Out;
 use crate::run::Outcome;
-use anyhow::{Context, Result, bail};
+use anyhow::{Result, bail};
 use dymos_model::{Coloring, ColoringCache, Direction};
 use dymos_plot::{Recovered, SparsityPicture};
 use dymos_problems::{RunOptions, RunSummary};
 use serde_json::{Value, json};
-use std::io::Write;
 use std::path::Path;
 
 /// Point the coloring cache at the problem's output directory (`out`, else

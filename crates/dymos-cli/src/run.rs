@@ -2,7 +2,7 @@
 
 use crate::cli::{Hessian, RunArgs};
 use crate::output::{self, Out};
-use anyhow::{Context, Result, bail};
+use anyhow::{Result, bail};
 use dymos_nlp::{HessianMode, NlpSettings, OptionValue};
 use dymos_problems::{BuiltinProblem, IterationCallback, ProblemError, RunOptions};
 use std::io::Write;
