@@ -31,12 +31,27 @@ pub(crate) struct BlockTriangular {
     off_pos: Vec<usize>,
     /// The value of each off-block entry (taken at [`Self::factor`]).
     off_val: Vec<f64>,
-    /// Per block: `Some(k)` indexes `diag`; `None` is a unit diagonal singleton.
-    kind: Vec<Option<usize>>,
+    /// What each diagonal block is.
+    kind: Vec<BlockKind>,
     starts: Vec<usize>,
     diag: Vec<DiagBlock>,
-    /// Unit-diagonal singletons must really have a 1 on the diagonal: their positions.
-    unit_pos: Vec<Option<usize>>,
+    /// Per block: a singleton's diagonal value at the last factorization.
+    scalar: Vec<f64>,
+    /// Per block: whether the substitutions must solve with it (a coupled block, or a
+    /// singleton whose diagonal at the last factorization is not 1; the unit diagonal of
+    /// explicit outputs is skipped).
+    active: Vec<bool>,
+}
+
+/// A diagonal block: a single row (the usual case: one per explicit output), kept without a
+/// dense factorization of its own, or a coupled block with its dense LU.
+#[derive(Debug, Clone, Copy)]
+enum BlockKind {
+    /// One row; the position of its diagonal entry in the matrix values (`None`: no
+    /// diagonal entry, a singular block).
+    Scalar(Option<usize>),
+    /// A coupled block: index into `diag`.
+    Dense(usize),
 }
 
 /// Blocks larger than this use the global sparse LU instead.
@@ -47,22 +62,30 @@ impl BlockTriangular {
     /// its given order (or a block is too large for a dense factorization).
     pub fn new(p: &Pattern) -> Option<Self> {
         let n = p.ncols();
-        let mut adj: Vec<Vec<usize>> = vec![Vec::new(); n];
-        for j in 0..n {
-            for &i in p.col(j) {
-                if i != j {
-                    adj[j].push(i);
+        // A lower-triangular pattern (a model without coupling, in execution order) has one
+        // singleton component per row; only otherwise are the components searched.
+        let lower = (0..n).all(|j| p.col(j).iter().all(|&i| i >= j));
+        let scc: Vec<usize> = if lower {
+            (0..n).collect()
+        } else {
+            let mut adj: Vec<Vec<usize>> = vec![Vec::new(); n];
+            for j in 0..n {
+                for &i in p.col(j) {
+                    if i != j {
+                        adj[j].push(i);
+                    }
                 }
             }
-        }
-        let scc = tarjan(&adj);
+            tarjan(&adj)
+        };
         // Blocks must be contiguous and appear in increasing order.
         let mut block_of = vec![0usize; n];
         let mut starts = Vec::new();
-        let mut scc_block = std::collections::HashMap::new();
+        // Component ids are below `n`: whether each was seen as a block already.
+        let mut seen = vec![false; n];
         for k in 0..n {
             if k == 0 || scc[k] != scc[k - 1] {
-                if scc_block.insert(scc[k], starts.len()).is_some() {
+                if std::mem::replace(&mut seen[scc[k]], true) {
                     return None;
                 }
                 starts.push(k);
@@ -78,14 +101,17 @@ impl BlockTriangular {
                 }
             }
         }
-        let mut kind = vec![None; starts.len() - 1];
+        let mut kind = Vec::with_capacity(starts.len() - 1);
         let mut diag = Vec::new();
-        let mut unit_pos = vec![None; starts.len() - 1];
         for b in 0..starts.len() - 1 {
             let (s, e) = (starts[b], starts[b + 1]);
             let len = e - s;
             if len > MAX_DENSE_BLOCK {
                 return None;
+            }
+            if len == 1 {
+                kind.push(BlockKind::Scalar(p.position(s, s)));
+                continue;
             }
             let mut entries = Vec::new();
             for j in s..e {
@@ -95,10 +121,7 @@ impl BlockTriangular {
                     }
                 }
             }
-            if len == 1 {
-                unit_pos[b] = entries.first().map(|e| e.2);
-            }
-            kind[b] = Some(diag.len());
+            kind.push(BlockKind::Dense(diag.len()));
             diag.push(DiagBlock {
                 start: s,
                 len,
@@ -124,10 +147,11 @@ impl BlockTriangular {
             off_ptr,
             off_row,
             off_pos,
+            scalar: vec![1.0; kind.len()],
+            active: vec![true; kind.len()],
             kind,
             starts,
             diag,
-            unit_pos,
         })
     }
 
@@ -140,15 +164,23 @@ impl BlockTriangular {
             *v = values[p];
         }
         for b in 0..self.kind.len() {
-            let Some(k) = self.kind[b] else { continue };
-            let blk = &mut self.diag[k];
-            if blk.len == 1 {
-                let d = self.unit_pos[b].map_or(0.0, |p| values[p]);
-                if d == 1.0 {
-                    self.kind[b] = None;
+            let k = match self.kind[b] {
+                BlockKind::Scalar(pos) => {
+                    let d = pos.map_or(0.0, |p| values[p]);
+                    if d == 0.0 {
+                        let s = self.starts[b];
+                        return Err(format!(
+                            "the partial-derivative matrix is singular in the block of outputs {s}..{}",
+                            s + 1
+                        ));
+                    }
+                    self.scalar[b] = d;
+                    self.active[b] = d != 1.0;
                     continue;
                 }
-            }
+                BlockKind::Dense(k) => k,
+            };
+            let blk = &mut self.diag[k];
             let m = blk.len;
             blk.lu.iter_mut().for_each(|v| *v = 0.0);
             for &(r, c, pos) in &blk.entries {
@@ -181,12 +213,24 @@ impl BlockTriangular {
         finite(rhs)
     }
 
+    /// Solve with diagonal block `b` in place (its transpose when `transpose`); only for
+    /// an active block (dividing by a unit diagonal would change nothing).
+    #[inline]
+    fn solve_block(&self, b: usize, x: &mut [f64], transpose: bool) {
+        match self.kind[b] {
+            BlockKind::Scalar(_) => x[0] /= self.scalar[b],
+            BlockKind::Dense(k) => {
+                let blk = &self.diag[k];
+                dense_solve(&blk.lu, &blk.piv, blk.len, x, transpose);
+            }
+        }
+    }
+
     fn solve_one(&self, x: &mut [f64]) {
         for b in 0..self.kind.len() {
             let (s, e) = (self.starts[b], self.starts[b + 1]);
-            if let Some(k) = self.kind[b] {
-                let blk = &self.diag[k];
-                dense_solve(&blk.lu, &blk.piv, blk.len, &mut x[s..e], false);
+            if self.active[b] {
+                self.solve_block(b, &mut x[s..e], false);
             }
             for j in s..e {
                 let xj = x[j];
@@ -210,9 +254,8 @@ impl BlockTriangular {
                 }
                 y[j] = acc;
             }
-            if let Some(k) = self.kind[b] {
-                let blk = &self.diag[k];
-                dense_solve(&blk.lu, &blk.piv, blk.len, &mut y[s..e], true);
+            if self.active[b] {
+                self.solve_block(b, &mut y[s..e], true);
             }
         }
     }
@@ -349,6 +392,34 @@ mod tests {
                 assert!((b[k] - x_true[k]).abs() < 1e-14, "{t}: {b:?}");
             }
         }
+    }
+
+    #[test]
+    fn singleton_diagonal_is_read_at_every_factorization() {
+        // [d0 0; 2 d1], lower triangular (the fast path without the component search).
+        // A singleton whose diagonal is 1 at the first factorization and 4 at the next
+        // must be divided by 4 then: x = A^-1 b by hand for b = (4, 10), d0 = 4, d1 = 1:
+        // x0 = 1, x1 = 10 - 2 = 8; and A^T x = b: x1 = 10, x0 = (4 - 2 * 10) / 4 = -4.
+        let p = Pattern::new(2, 2, [(0, 0), (1, 0), (1, 1)]).unwrap();
+        let at = |d0: f64, d1: f64| {
+            let mut v = vec![0.0; p.nnz()];
+            v[p.position(0, 0).unwrap()] = d0;
+            v[p.position(1, 0).unwrap()] = 2.0;
+            v[p.position(1, 1).unwrap()] = d1;
+            v
+        };
+        let mut bt = BlockTriangular::new(&p).unwrap();
+        bt.factor(&at(1.0, 1.0)).unwrap();
+        bt.factor(&at(4.0, 1.0)).unwrap();
+        let mut b = vec![4.0, 10.0];
+        bt.solve(&mut b, 1).unwrap();
+        assert_eq!(b, [1.0, 8.0]);
+        let mut b = vec![4.0, 10.0];
+        bt.solve_transpose(&mut b, 1).unwrap();
+        assert_eq!(b, [-4.0, 10.0]);
+        // A zero singleton diagonal is a singular matrix, named by its outputs.
+        let e = bt.factor(&at(0.0, 1.0)).unwrap_err();
+        assert!(e.contains("block of outputs 0..1"), "{e}");
     }
 
     #[test]
