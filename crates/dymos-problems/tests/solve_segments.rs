@@ -7,6 +7,7 @@
 //! differences; simulation confirms the solution; options it cannot honour are refused.
 
 use dymos::grid::{GridSpec, SolveSegments, Transcription};
+use dymos::refine::{RefineOptions, RefineStatus, SolveInfo, refine};
 use dymos::{
     Bound, DymosError, Loc, OptimalControlProblem, SimStatus, SimulateOptions, StateOptions,
 };
@@ -364,4 +365,34 @@ fn bounds_at_solved_nodes_are_reported() {
     let v = p.timeseries("phase0", "v").unwrap();
     assert!(v.iter().all(|&x| x <= 9.0 + 1e-6), "{v:?}");
     assert!(final_time(&p) > T_F + 1e-3, "the bound costs time");
+}
+
+/// Grid refinement keeps `solve_segments` on every new grid and warm-starts the solved
+/// states: from Radau 4x3 forward (the p-h method, tolerance 1e-5) it converges in at
+/// least one regrid, every kept grid still solves forward, and t_f reaches the known value.
+#[test]
+fn grid_refinement_keeps_solved_segments() {
+    let g = GridSpec::radau(4, 3).with_solve_segments(SolveSegments::Forward);
+    let mut p = problem(g, DerivMode::Auto).unwrap();
+    let opts = RefineOptions {
+        tol: 1e-5,
+        method: "ph".parse().unwrap(),
+        ..RefineOptions::default()
+    };
+    let rep = refine(
+        &mut p,
+        |p| {
+            let r = p.run_driver(&*default_solver(), &NlpSettings::default())?;
+            Ok(SolveInfo::from(&r))
+        },
+        &opts,
+    )
+    .unwrap();
+    assert_eq!(rep.status, RefineStatus::Converged, "{}", rep.table());
+    assert!(rep.passes.len() >= 2, "{}", rep.table());
+    for (name, spec) in &rep.grids {
+        assert_eq!(spec.solve_segments, SolveSegments::Forward, "{name}");
+    }
+    let tf = final_time(&p);
+    assert!((tf - T_F).abs() < 1e-5, "t_f = {tf}");
 }
