@@ -112,6 +112,21 @@ fn phase(p: &Parsed, i: usize, ode: ExprOde) -> Phase<ExprOde> {
     for t in &spec.timeseries_outputs {
         ph.add_timeseries_output(&t.name, t.units.as_deref());
     }
+    for b in &spec.boundary_balances {
+        let mut bal = dymos::BoundaryBalance::new(&b.param, &b.name)
+            .target(b.target.unwrap_or(0.0))
+            .loc(loc(b.loc.unwrap_or_default()))
+            .index(b.index.unwrap_or(0))
+            .res_ref(b.res_ref.unwrap_or(1.0));
+        // One bound given leaves the other open (the phase's bounds apply when neither is).
+        if b.lower.is_some() || b.upper.is_some() {
+            bal = bal.bounds(
+                b.lower.unwrap_or(f64::NEG_INFINITY),
+                b.upper.unwrap_or(f64::INFINITY),
+            );
+        }
+        ph.add_boundary_balance(bal);
+    }
     if let Some(o) = &p.spec.objective
         && let Some((phn, var)) = o.name.split_once('.')
         && phn == spec.name

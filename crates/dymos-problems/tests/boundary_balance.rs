@@ -228,6 +228,7 @@ fn cannonball_landing_balance_matches_the_boundary_constraint() {
         )
         .unwrap(),
     );
+    eprintln!("cannonball range: balance {by_balance} m, constraint {by_constraint} m");
     assert!(
         (by_balance / by_constraint - 1.0).abs() < 1e-6,
         "balance {by_balance}, constraint {by_constraint}"

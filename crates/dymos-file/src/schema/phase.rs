@@ -78,9 +78,28 @@ pub(crate) struct PhaseSpec {
     pub boundary_constraints: Vec<ConstraintSpec>,
     #[serde(default)]
     pub path_constraints: Vec<ConstraintSpec>,
+    /// `[[phase.boundary_balances]]`: Dymos' `add_boundary_balance`.
+    #[serde(default)]
+    pub boundary_balances: Vec<BalanceSpec>,
     /// `[[phase.timeseries_outputs]]`: derived quantities (`name = "q = 0.5 * v**2"`).
     #[serde(default)]
     pub timeseries_outputs: Vec<TimeseriesSpec>,
+}
+
+/// A boundary balance: `param` (`"t_duration"` or a parameter of the phase) found by Newton
+/// so that `name` equals `target` (default 0) at `loc` (default final), as Dymos'
+/// `add_boundary_balance(param, name, tgt_val, loc, index, lower=, upper=, res_ref=)`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct BalanceSpec {
+    pub param: String,
+    pub name: String,
+    pub target: Option<f64>,
+    pub loc: Option<LocSpec>,
+    pub index: Option<usize>,
+    pub lower: Option<f64>,
+    pub upper: Option<f64>,
+    pub res_ref: Option<f64>,
 }
 
 /// An extra timeseries output: an equation `q = EXPR` of the phase's variables (or the
