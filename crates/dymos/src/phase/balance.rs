@@ -152,7 +152,7 @@ impl<O: OdeSystem> Phase<O> {
                 return Err(err(b, format!("target {}; give a finite value", b.target)));
             }
             if let Some((lo, hi)) = b.bounds
-                && !(lo <= hi)
+                && (lo.is_nan() || hi.is_nan() || lo > hi)
             {
                 return Err(err(b, format!("bounds ({lo}, {hi}); give lower <= upper")));
             }
