@@ -6,6 +6,7 @@
 //! reads back the problem ([`CoreProblem`], [`run`]). Errors of the core are raised as
 //! `dymos_rs.DymosError` with the core's message.
 
+mod opts;
 mod pyode;
 mod run;
 mod spec;

@@ -1,7 +1,7 @@
 //! `run_problem`'s keyword arguments as [`RunSettings`], and the result as a dict.
 
+use crate::opts::Opts;
 use crate::pyode::Abort;
-use crate::spec::Opts;
 use dymos::RunSettings;
 use dymos::refine::{RefineMethod, RefineOptions};
 use dymos::run::{IterationCallback, Recovery};

@@ -5,6 +5,7 @@
 //! is consumed, and one left over is an error naming it (a mismatch between the two layers
 //! is never ignored).
 
+use crate::opts::Opts;
 use crate::pyode::{self, Abort, PyOdeSpec, Var};
 use dymos::OdeSystem;
 use dymos::grid::{GridSpec, Transcription};
@@ -12,99 +13,10 @@ use dymos::{
     Bound as Limit, ControlOptions, ExprOde, Loc, ObjectiveOptions, ParameterOptions, Phase,
     PolynomialControlOptions, StateOptions, TimeOptions, Trajectory,
 };
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use std::sync::Arc;
-
-/// An option dict whose keys are taken one by one; [`Opts::finish`] refuses what is left.
-pub struct Opts<'py> {
-    what: String,
-    items: Vec<(String, Bound<'py, PyAny>)>,
-}
-
-macro_rules! take_as {
-    ($($name:ident: $ty:ty;)*) => {$(
-        /// Take the key as this type (`None` when absent).
-        pub fn $name(&mut self, key: &str) -> PyResult<Option<$ty>> {
-            match self.items.iter().position(|(k, _)| k == key) {
-                None => Ok(None),
-                Some(i) => {
-                    let (_, v) = self.items.remove(i);
-                    v.extract::<$ty>().map(Some).map_err(|e| {
-                        PyTypeError::new_err(format!("{}: option '{key}': {e}", self.what))
-                    })
-                }
-            }
-        }
-    )*};
-}
-
-impl<'py> Opts<'py> {
-    /// The dict `obj`, described as `what` in errors.
-    pub fn new(what: impl Into<String>, obj: &Bound<'py, PyAny>) -> PyResult<Self> {
-        let what = what.into();
-        let d = obj
-            .cast::<PyDict>()
-            .map_err(|_| PyTypeError::new_err(format!("{what}: options must be a dict")))?;
-        let mut items = Vec::new();
-        for (k, v) in d.iter() {
-            items.push((k.extract::<String>()?, v));
-        }
-        Ok(Opts { what, items })
-    }
-    take_as! {
-        f64: f64;
-        bool: bool;
-        string: String;
-        strings: Vec<String>;
-        floats: Vec<f64>;
-        bools: Vec<bool>;
-        usizes: Vec<usize>;
-        usize: usize;
-        pair: (f64, f64);
-    }
-    /// Take a key that is a number or a list of numbers.
-    pub fn num_or_list(&mut self, key: &str) -> PyResult<Option<Vec<f64>>> {
-        if let Some(i) = self.items.iter().position(|(k, _)| k == key)
-            && self.items[i].1.extract::<f64>().is_ok()
-        {
-            return Ok(self.f64(key)?.map(|v| vec![v]));
-        }
-        self.floats(key)
-    }
-    /// Take a key that is a flag or a list of flags.
-    pub fn flag_or_list(&mut self, key: &str) -> PyResult<Option<Result<bool, Vec<bool>>>> {
-        if let Some(i) = self.items.iter().position(|(k, _)| k == key)
-            && self.items[i].1.extract::<bool>().is_ok()
-        {
-            return Ok(self.bool(key)?.map(Ok));
-        }
-        Ok(self.bools(key)?.map(Err))
-    }
-    /// Take a key that is a dict.
-    pub fn take_dict(&mut self, key: &str) -> PyResult<Option<Bound<'py, PyDict>>> {
-        match self.items.iter().position(|(k, _)| k == key) {
-            None => Ok(None),
-            Some(i) => {
-                let (_, v) = self.items.remove(i);
-                v.cast_into::<PyDict>().map(Some).map_err(|_| {
-                    PyTypeError::new_err(format!("{}: option '{key}' must be a dict", self.what))
-                })
-            }
-        }
-    }
-    /// Refuse the keys left.
-    pub fn finish(self) -> PyResult<()> {
-        match self.items.first() {
-            None => Ok(()),
-            Some((k, _)) => Err(PyTypeError::new_err(format!(
-                "{}: unknown option '{k}'",
-                self.what
-            ))),
-        }
-    }
-}
 
 fn refs(ref0: Option<f64>, ref_: Option<f64>) -> Option<(f64, f64)> {
     (ref0.is_some() || ref_.is_some()).then(|| (ref0.unwrap_or(0.0), ref_.unwrap_or(1.0)))
