@@ -4,9 +4,11 @@
 
 mod run_args;
 mod split;
+mod sweep_args;
 
 pub use run_args::{RunArgs, given_flags};
 pub use split::{run_flags, split_problem_options};
+pub use sweep_args::SweepArgs;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::collections::BTreeMap;
@@ -52,7 +54,21 @@ pub enum Command {
     /// Check a problem file without solving it: parse, validate, pose and set up the
     /// problem, and print the NLP's size (variables, constraints, nonzeros).
     Check(crate::check::CheckArgs),
+    /// Solve a problem once per case of a table (`--grid` or `--cases`), on several threads,
+    /// recording each case's status, objective, iterations and time in an SQLite file as it
+    /// finishes (and a CSV summary); a failed case is recorded and the batch goes on.
+    #[command(after_help = SWEEP_AFTER_HELP)]
+    Sweep(SweepArgs),
 }
+
+/// Text shown after `dymos sweep --help`.
+const SWEEP_AFTER_HELP: &str = "\
+Problem options (`--KEY VALUE`) not swept are shared by every case, for example:
+  dymos sweep brachistochrone --grid x_f=5:15:21 --segments 20 --out s.db
+
+A killed batch continues with the same command and --resume: the cases already in the file
+are skipped. Exit codes: 0 every case converged, 2 some case did not (it is recorded),
+1 misuse (bad --grid, unknown option, ...).";
 
 /// Text shown after `dymos coloring --help`.
 const COLORING_AFTER_HELP: &str = "\

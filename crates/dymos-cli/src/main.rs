@@ -18,6 +18,7 @@ mod redirect;
 mod report;
 mod run;
 mod scaling;
+mod sweep;
 
 use clap::Parser;
 use std::process::ExitCode;
@@ -57,6 +58,11 @@ fn real_main() -> anyhow::Result<run::Outcome> {
         cli::Command::Check(mut args) => {
             args.extra = extra;
             check::check(args)
+        }
+        cli::Command::Sweep(mut args) => {
+            args.extra = extra;
+            args.given = given;
+            sweep::sweep(args)
         }
         cli::Command::Coloring(mut args) => {
             args.extra = extra;

@@ -55,6 +55,16 @@ pub fn phase(grid: GridSpec) -> Phase<BrachistochroneOde> {
 /// are final boundary constraints instead of `fix_final` (as Dymos' shooting example poses
 /// them).
 pub fn phase_with<O: OdeSystem>(ode: O, grid: GridSpec) -> Phase<O> {
+    phase_ending_at(ode, grid, X_F)
+}
+
+/// Dymos' final `x` of the bead, m.
+pub const X_F: f64 = 10.0;
+
+/// [`phase_with`] with the final `x` at `x_f` instead of 10 m. Under collocation the fixed
+/// final value is the guess's ([`problem_ending_at`] sets it); under explicit shooting it is
+/// the boundary constraint set here.
+pub fn phase_ending_at<O: OdeSystem>(ode: O, grid: GridSpec, x_f: f64) -> Phase<O> {
     let shooting = matches!(grid.transcription, Transcription::ExplicitShooting(_));
     let mut p = Phase::new("phase0", ode, grid);
     p.set_time_options(
@@ -78,7 +88,7 @@ pub fn phase_with<O: OdeSystem>(ode: O, grid: GridSpec) -> Phase<O> {
             .fix_final(!shooting),
     );
     if shooting {
-        p.add_boundary_constraint("x", Loc::Final, Bound::equals(10.0), None);
+        p.add_boundary_constraint("x", Loc::Final, Bound::equals(x_f), None);
         p.add_boundary_constraint("y", Loc::Final, Bound::equals(5.0), None);
     }
     p.add_state(
@@ -108,11 +118,21 @@ pub fn problem_of<O: OdeSystem>(
     ph: Phase<O>,
     mode: DerivMode,
 ) -> Result<OptimalControlProblem, DymosError> {
+    problem_ending_at(ph, mode, X_F)
+}
+
+/// [`problem_of`] for a phase whose final `x` is `x_f` (from [`phase_ending_at`]): the guess
+/// of `x` runs from 0 to `x_f`, and is what a collocation phase's `fix_final` holds.
+pub fn problem_ending_at<O: OdeSystem>(
+    ph: Phase<O>,
+    mode: DerivMode,
+    x_f: f64,
+) -> Result<OptimalControlProblem, DymosError> {
     let mut traj = Trajectory::new();
     traj.add_phase(ph);
     let mut p = OptimalControlProblem::new(traj, mode)?;
     p.set_time("phase0", 0.0, 2.0)?;
-    p.set_linear_guess("phase0", "x", &[0.0], &[10.0])?;
+    p.set_linear_guess("phase0", "x", &[0.0], &[x_f])?;
     p.set_linear_guess("phase0", "y", &[10.0], &[5.0])?;
     p.set_linear_guess("phase0", "v", &[0.0], &[9.9])?;
     p.set_linear_guess("phase0", "theta", &[5.0], &[100.5])?;
@@ -226,6 +246,33 @@ pub const GRID_OPTIONS: &[(&str, &str)] = &[
     ("compressed", "true|false (default true)"),
 ];
 
+/// The options of the built-in `brachistochrone`: `x_f`, then the grid options.
+const OPTIONS: [(&str, &str); GRID_OPTIONS.len() + 1] = {
+    let mut all = [(
+        "x_f",
+        "the fixed final x of the bead, m, a positive number (default 10; y_f stays 5)",
+    ); GRID_OPTIONS.len() + 1];
+    let mut i = 0;
+    while i < GRID_OPTIONS.len() {
+        all[i + 1] = GRID_OPTIONS[i];
+        i += 1;
+    }
+    all
+};
+
+/// The option `x_f` (default [`X_F`]): a positive finite number, since the bead only moves
+/// to larger x (theta is bounded to (0, 180) deg), so any other end would be infeasible.
+fn final_x(opts: &RunOptions) -> Result<f64, ProblemError> {
+    let x_f: f64 = opts.get("x_f", X_F)?;
+    if !(x_f.is_finite() && x_f > 0.0) {
+        return Err(ProblemError::BadOption {
+            option: "x_f".into(),
+            value: opts.extra.get("x_f").cloned().unwrap_or_default(),
+        });
+    }
+    Ok(x_f)
+}
+
 /// The built-in `brachistochrone`.
 pub struct BrachistochroneProblem;
 
@@ -237,11 +284,13 @@ impl BuiltinProblem for BrachistochroneProblem {
         "minimum-time bead on a wire (Dymos' first example); t_f = 1.8016 s"
     }
     fn options(&self) -> &'static [(&'static str, &'static str)] {
-        GRID_OPTIONS
+        &OPTIONS
     }
     fn run(&self, opts: &RunOptions) -> Result<RunSummary, ProblemError> {
         let t0 = std::time::Instant::now();
-        let oc = problem(grid_from(opts)?, opts.deriv_mode)
+        let x_f = final_x(opts)?;
+        let ph = phase_ending_at(BrachistochroneOde::default(), grid_from(opts)?, x_f);
+        let oc = problem_ending_at(ph, opts.deriv_mode, x_f)
             .map_err(|e| ProblemError::Dymos(e.to_string()))?;
         crate::run::solve_oc(self.name(), oc, opts, t0, |p| {
             let f = |n: &str| p.final_value("phase0", n);
@@ -260,8 +309,10 @@ impl BuiltinProblem for BrachistochroneProblem {
 /// [`compare_derivatives`](crate::compare::compare_derivatives)).
 pub fn compare(opts: &RunOptions) -> Result<Vec<crate::compare::ModeRow>, ProblemError> {
     let grid = grid_from(opts)?;
+    let x_f = final_x(opts)?;
     let build = move |mode: DerivMode| {
-        problem(grid.clone(), mode)
+        let ph = phase_ending_at(BrachistochroneOde::default(), grid.clone(), x_f);
+        problem_ending_at(ph, mode, x_f)
             .map(OptimalControlProblem::into_problem)
             .map_err(|e| ProblemError::Dymos(e.to_string()))
     };

@@ -217,6 +217,6 @@ fn count(
 }
 
 /// `--recovery`: the library's own parser, so the command line and `Recovery` agree.
-fn parse_recovery(s: &str) -> Result<dymos::run::Recovery, String> {
+pub(super) fn parse_recovery(s: &str) -> Result<dymos::run::Recovery, String> {
     s.parse()
 }

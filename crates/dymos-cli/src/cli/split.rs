@@ -38,13 +38,13 @@ pub fn split_problem_options(
         return Ok((args, extra));
     };
     let sub = args[run_at].to_string_lossy().into_owned();
-    if sub != "run" && sub != "coloring" && sub != "check" {
+    if sub != "run" && sub != "coloring" && sub != "check" && sub != "sweep" {
         return Ok((args, extra));
     }
     let cmd = Cli::command();
     let run = cmd
         .find_subcommand(&sub)
-        .expect("the run, coloring and check subcommands exist");
+        .expect("the run, coloring, check and sweep subcommands exist");
     let known = |name: &str| -> Option<bool> {
         if name == "help" || name == "version" {
             return Some(false);

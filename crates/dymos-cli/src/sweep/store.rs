@@ -1,0 +1,260 @@
+//! The results file of a sweep: one SQLite file, written by one thread, one transaction per
+//! finished case (a killed batch leaves whole cases only), and the CSV summary beside it.
+//!
+//! Tables: `sweep` (key/value: the problem, the settings every case shares, the format),
+//! `cases` (the case table: `case_index` and one column per swept option), `results`
+//! (`case_index`, `status`, `success`, `objective`, `iterations`, `seconds`, `message`) and
+//! `outputs` (`case_index`, `name`, `value`: the problem's named results such as `t_f`).
+
+use super::CaseResult;
+use super::cases::CaseTable;
+use anyhow::{Context, Result, bail};
+use rusqlite::{Connection, params, types::Value};
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+
+/// The format written to the `sweep` table (a file of another format is not resumed).
+const FORMAT: &str = "dymos-sweep 1";
+
+/// An open results file.
+pub struct Store {
+    conn: Connection,
+    path: PathBuf,
+}
+
+/// What identifies a batch, so that `--resume` continues the same one: the problem, the
+/// settings shared by every case, and the case table.
+pub struct BatchKey<'a> {
+    /// The problem's name (or the problem file's path).
+    pub problem: &'a str,
+    /// Everything else that changes a case's answer (fixed options, solver settings), as text.
+    pub settings: &'a str,
+    /// The cases.
+    pub table: &'a CaseTable,
+}
+
+/// An SQL identifier for a column name (quoted, a quote doubled).
+fn ident(name: &str) -> String {
+    format!("\"{}\"", name.replace('"', "\"\""))
+}
+
+/// A case value as SQLite stores it: a number when it reads as one, else text.
+fn sql_value(v: &str) -> Value {
+    match v.parse::<f64>() {
+        Ok(x) if x.is_finite() => Value::Real(x),
+        _ => Value::Text(v.to_string()),
+    }
+}
+
+impl Store {
+    /// Create a new results file at `path` for `key` (an existing file is refused: it may
+    /// hold a batch's results; `--resume` continues it).
+    pub fn create(path: &Path, key: &BatchKey) -> Result<Self> {
+        if path.exists() {
+            bail!(
+                "--out {}: the file exists; add --resume to continue the batch it holds, or remove it",
+                path.display()
+            );
+        }
+        if key.table.names.iter().any(|n| n == "case_index") {
+            bail!("'case_index' is the results file's own column; it cannot be swept");
+        }
+        let mut conn =
+            Connection::open(path).with_context(|| format!("--out {}", path.display()))?;
+        let columns: String = key
+            .table
+            .names
+            .iter()
+            .map(|n| format!(", {}", ident(n)))
+            .collect();
+        let tx = conn.transaction()?;
+        tx.execute_batch(&format!(
+            "CREATE TABLE sweep (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+             CREATE TABLE cases (case_index INTEGER PRIMARY KEY{columns});
+             CREATE TABLE results (case_index INTEGER PRIMARY KEY REFERENCES cases,
+                 status TEXT NOT NULL, success INTEGER NOT NULL, objective REAL,
+                 iterations INTEGER, seconds REAL NOT NULL, message TEXT NOT NULL);
+             CREATE TABLE outputs (case_index INTEGER NOT NULL REFERENCES cases,
+                 name TEXT NOT NULL, value REAL, PRIMARY KEY (case_index, name));"
+        ))?;
+        for (k, v) in [
+            ("format", FORMAT),
+            ("problem", key.problem),
+            ("settings", key.settings),
+        ] {
+            tx.execute("INSERT INTO sweep VALUES (?1, ?2)", params![k, v])?;
+        }
+        {
+            let marks: String = key.table.names.iter().map(|_| ", ?").collect();
+            let mut ins = tx.prepare(&format!("INSERT INTO cases VALUES (?{marks})"))?;
+            for (i, row) in key.table.rows.iter().enumerate() {
+                let mut vals = vec![Value::Integer(i as i64)];
+                vals.extend(row.iter().map(|v| sql_value(v)));
+                ins.execute(rusqlite::params_from_iter(vals))?;
+            }
+        }
+        tx.commit()?;
+        Ok(Store {
+            conn,
+            path: path.to_path_buf(),
+        })
+    }
+
+    /// Open the results file of an earlier run of the same batch, and the cases it has
+    /// finished; a file of another problem, other settings or another case table is refused.
+    pub fn resume(path: &Path, key: &BatchKey) -> Result<(Self, BTreeSet<usize>)> {
+        if !path.is_file() {
+            return Ok((Self::create(path, key)?, BTreeSet::new()));
+        }
+        let at = || format!("--resume: {}", path.display());
+        let conn = Connection::open(path).with_context(at)?;
+        let meta = |k: &str| -> Result<String> {
+            conn.query_row("SELECT value FROM sweep WHERE key = ?1", [k], |r| r.get(0))
+                .with_context(|| format!("{}: not a dymos sweep results file", at()))
+        };
+        if meta("format")? != FORMAT {
+            bail!("{}: written in another format", at());
+        }
+        for (k, want) in [("problem", key.problem), ("settings", key.settings)] {
+            let got = meta(k)?;
+            if got != want {
+                bail!(
+                    "{}: the file holds a batch of {k} '{got}', this one is '{want}'; resume with the same problem and options, or write to another --out",
+                    at()
+                );
+            }
+        }
+        let names: Vec<String> = {
+            let st = conn.prepare("SELECT * FROM cases LIMIT 0")?;
+            st.column_names().skip(1).map(|s| s.to_string()).collect()
+        };
+        let mut st = conn.prepare("SELECT * FROM cases ORDER BY case_index")?;
+        let rows: Vec<Vec<Value>> = st
+            .query_map([], |r| {
+                (1..=names.len()).map(|j| r.get::<_, Value>(j)).collect()
+            })?
+            .collect::<Result<_, _>>()?;
+        drop(st);
+        let same = names == key.table.names
+            && rows.len() == key.table.rows.len()
+            && rows
+                .iter()
+                .zip(&key.table.rows)
+                .all(|(got, want)| got.iter().zip(want).all(|(g, w)| *g == sql_value(w)));
+        if !same {
+            bail!(
+                "{}: the file holds another case table ({} cases of {}); resume with the same --grid or --cases, or write to another --out",
+                at(),
+                rows.len(),
+                names.join(", ")
+            );
+        }
+        let done = {
+            let mut st = conn.prepare("SELECT case_index FROM results")?;
+            st.query_map([], |r| r.get::<_, i64>(0))?
+                .map(|r| r.map(|i| i as usize))
+                .collect::<Result<BTreeSet<_>, _>>()?
+        };
+        let store = Store {
+            conn,
+            path: path.to_path_buf(),
+        };
+        Ok((store, done))
+    }
+
+    /// Record one finished case, its result row and named outputs in one transaction.
+    pub fn write(&mut self, r: &CaseResult) -> Result<()> {
+        let tx = self.conn.transaction()?;
+        tx.execute(
+            "INSERT INTO results VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
+            params![
+                r.index as i64,
+                r.status,
+                r.success,
+                r.objective,
+                r.iterations.map(|n| n as i64),
+                r.seconds,
+                r.message
+            ],
+        )?;
+        for (name, value) in &r.outputs {
+            tx.execute(
+                "INSERT INTO outputs VALUES (?1, ?2, ?3)",
+                params![r.index as i64, name, value],
+            )?;
+        }
+        tx.commit()
+            .with_context(|| format!("writing {}", self.path.display()))
+    }
+
+    /// Write the CSV summary of every finished case to `csv`: `case`, the swept options, then
+    /// `status`, `objective`, `iterations`, `seconds`, then the named outputs (the union of
+    /// their names in order of first appearance; `result.NAME` for one named as a swept
+    /// option), one row per case in case order.
+    pub fn write_csv(&self, table: &CaseTable, csv: &Path) -> Result<usize> {
+        let mut outputs: Vec<String> = Vec::new();
+        {
+            let mut st = self
+                .conn
+                .prepare("SELECT name FROM outputs ORDER BY case_index, rowid")?;
+            for n in st.query_map([], |r| r.get::<_, String>(0))? {
+                let n = n?;
+                if !outputs.contains(&n) {
+                    outputs.push(n);
+                }
+            }
+        }
+        let mut text = String::from("case");
+        for n in table.names.iter().chain(
+            ["status", "objective", "iterations", "seconds"]
+                .iter()
+                .map(|s| s.to_string())
+                .collect::<Vec<_>>()
+                .iter(),
+        ) {
+            text += &format!(",{n}");
+        }
+        for n in &outputs {
+            // A named result of a swept option's name (the brachistochrone's `x_f`) gets its
+            // own column name, so that no two columns share one.
+            match table.names.contains(n) {
+                true => text += &format!(",result.{n}"),
+                false => text += &format!(",{n}"),
+            }
+        }
+        text.push('\n');
+        let mut st = self.conn.prepare(
+            "SELECT case_index, status, objective, iterations, seconds FROM results ORDER BY case_index",
+        )?;
+        let mut out_of = self
+            .conn
+            .prepare("SELECT name, value FROM outputs WHERE case_index = ?1")?;
+        let rows: Vec<(i64, String, Option<f64>, Option<i64>, f64)> = st
+            .query_map([], |r| {
+                Ok((r.get(0)?, r.get(1)?, r.get(2)?, r.get(3)?, r.get(4)?))
+            })?
+            .collect::<Result<_, _>>()?;
+        let num = |x: Option<f64>| x.map_or(String::new(), |x| format!("{x}"));
+        for (i, status, obj, iters, secs) in &rows {
+            let vals: Vec<(String, Option<f64>)> = out_of
+                .query_map([i], |r| Ok((r.get(0)?, r.get(1)?)))?
+                .collect::<Result<_, _>>()?;
+            text += &i.to_string();
+            for v in &table.rows[*i as usize] {
+                text += &format!(",{v}");
+            }
+            text += &format!(
+                ",{status},{},{},{secs:.3}",
+                num(*obj),
+                iters.map_or(String::new(), |n| n.to_string())
+            );
+            for n in &outputs {
+                let v = vals.iter().find(|(m, _)| m == n).and_then(|(_, v)| *v);
+                text += &format!(",{}", num(v));
+            }
+            text.push('\n');
+        }
+        std::fs::write(csv, text).with_context(|| format!("writing {}", csv.display()))?;
+        Ok(rows.len())
+    }
+}
