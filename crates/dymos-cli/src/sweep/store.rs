@@ -16,6 +16,10 @@ use std::path::{Path, PathBuf};
 /// The format written to the `sweep` table (a file of another format is not resumed).
 const FORMAT: &str = "dymos-sweep 1";
 
+/// A row of `results` as the CSV summary reads it: case, status, objective, iterations,
+/// seconds.
+type ResultRow = (i64, String, Option<f64>, Option<i64>, f64);
+
 /// An open results file.
 pub struct Store {
     conn: Connection,
@@ -229,7 +233,7 @@ impl Store {
         let mut out_of = self
             .conn
             .prepare("SELECT name, value FROM outputs WHERE case_index = ?1")?;
-        let rows: Vec<(i64, String, Option<f64>, Option<i64>, f64)> = st
+        let rows: Vec<ResultRow> = st
             .query_map([], |r| {
                 Ok((r.get(0)?, r.get(1)?, r.get(2)?, r.get(3)?, r.get(4)?))
             })?
