@@ -322,8 +322,9 @@ fn a_killed_batch_resumes_to_the_same_rows() {
         .spawn()
         .unwrap();
     let db = dir.join("killed.db");
+    // Read-only: opening the file read-write before the child creates it would create it.
     let recorded = || -> i64 {
-        Connection::open(&db)
+        Connection::open_with_flags(&db, rusqlite::OpenFlags::SQLITE_OPEN_READ_ONLY)
             .and_then(|c| c.query_row("SELECT count(*) FROM results", [], |r| r.get(0)))
             .unwrap_or(0)
     };
