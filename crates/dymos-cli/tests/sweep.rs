@@ -313,6 +313,9 @@ fn a_killed_batch_resumes_to_the_same_rows() {
             out,
             "--jobs",
             "1",
+            // 80 segments: each case long enough for the kill to land mid-batch.
+            "--segments",
+            "80",
         ]
     };
     let mut child = Command::new(env!("CARGO_BIN_EXE_dymos"))
@@ -330,7 +333,7 @@ fn a_killed_batch_resumes_to_the_same_rows() {
     };
     let start = std::time::Instant::now();
     while recorded() < 3 && start.elapsed().as_secs() < 120 {
-        std::thread::sleep(std::time::Duration::from_millis(20));
+        std::thread::sleep(std::time::Duration::from_millis(2));
     }
     child.kill().unwrap(); // SIGKILL on Unix
     child.wait().unwrap();
