@@ -4,7 +4,7 @@
 //! `theta_f = 100.12 deg` (known-answers.md).
 
 use crate::run::{BuiltinProblem, ProblemError, RunOptions, RunSummary};
-use dymos::grid::{GridSpec, RungeKutta, ShootingOptions, Transcription};
+use dymos::grid::{GridSpec, PicardDirection, RungeKutta, ShootingOptions, Transcription};
 use dymos::{
     Bound, ControlOptions, DymosError, Loc, Ode, OdeSystem, OptimalControlProblem,
     ParameterOptions, Phase, StateOptions, TimeOptions, Trajectory,
@@ -51,11 +51,22 @@ pub fn phase(grid: GridSpec) -> Phase<BrachistochroneOde> {
 /// The brachistochrone phase with any ODE of the same variables (`v`, `theta`, `g` in;
 /// `xdot`, `ydot`, `vdot` out), e.g. an [`OdeModel`](dymos::OdeModel) group.
 ///
-/// Under explicit shooting the final `x` and `y` are integrated, not design values, so they
-/// are final boundary constraints instead of `fix_final` (as Dymos' shooting example poses
-/// them).
+/// Under explicit shooting and forward Picard shooting the final `x` and `y` are integrated,
+/// not design values, so they are final boundary constraints instead of `fix_final` (as
+/// Dymos' shooting example poses them); under backward Picard shooting the final `x` and `y`
+/// are fixed and the initial point is a set of initial boundary constraints.
 pub fn phase_with<O: OdeSystem>(ode: O, grid: GridSpec) -> Phase<O> {
-    let shooting = matches!(grid.transcription, Transcription::ExplicitShooting(_));
+    // Picard shooting backward integrates from the final state: the initial values are
+    // initial boundary constraints and the final x and y are fixed instead.
+    let backward = matches!(
+        grid.transcription,
+        Transcription::PicardShooting(o) if o.direction == PicardDirection::Backward
+    );
+    let shooting = !backward
+        && matches!(
+            grid.transcription,
+            Transcription::ExplicitShooting(_) | Transcription::PicardShooting(_)
+        );
     let mut p = Phase::new("phase0", ode, grid);
     p.set_time_options(
         TimeOptions::new()
@@ -67,14 +78,14 @@ pub fn phase_with<O: OdeSystem>(ode: O, grid: GridSpec) -> Phase<O> {
         "x",
         StateOptions::new("xdot")
             .units("m")
-            .fix_initial(true)
+            .fix_initial(!backward)
             .fix_final(!shooting),
     );
     p.add_state(
         "y",
         StateOptions::new("ydot")
             .units("m")
-            .fix_initial(true)
+            .fix_initial(!backward)
             .fix_final(!shooting),
     );
     if shooting {
@@ -83,8 +94,15 @@ pub fn phase_with<O: OdeSystem>(ode: O, grid: GridSpec) -> Phase<O> {
     }
     p.add_state(
         "v",
-        StateOptions::new("vdot").units("m/s").fix_initial(true),
+        StateOptions::new("vdot")
+            .units("m/s")
+            .fix_initial(!backward),
     );
+    if backward {
+        for (s, v) in [("x", 0.0), ("y", 10.0), ("v", 0.0)] {
+            p.add_boundary_constraint(s, Loc::Initial, Bound::equals(v), None);
+        }
+    }
     p.add_control(
         "theta",
         ControlOptions::new()
@@ -137,6 +155,7 @@ pub fn grid_with_defaults(
         "gauss-lobatto" => Transcription::GaussLobatto,
         "birkhoff" => return birkhoff_grid(opts, 25),
         "explicit-shooting" => shooting_transcription(opts)?,
+        "picard-shooting" => return picard_grid(opts, default_segments, 5),
         other => {
             return Err(ProblemError::BadOption {
                 option: "transcription".into(),
@@ -150,16 +169,27 @@ pub fn grid_with_defaults(
     Ok(GridSpec::new(t, segments, order).with_compressed(compressed))
 }
 
-/// Refuse the options of one transcription given with another (`nodes`/`grid-type` belong
-/// to Birkhoff, `steps`/`method` to explicit shooting), which would otherwise be ignored.
+/// Refuse the options of one transcription given with another (`nodes` belongs to Birkhoff,
+/// `grid-type` to Birkhoff and Picard shooting, `nodes-per-seg` and `solve-segments` to Picard
+/// shooting, `steps`/`method` to explicit shooting, `order` and `segments` to the
+/// transcriptions that have them), which would otherwise be ignored.
 pub fn check_transcription_options(opts: &RunOptions, chosen: &str) -> Result<(), ProblemError> {
     for (option, applies_to) in [
         ("nodes", "birkhoff"),
-        ("grid-type", "birkhoff"),
+        ("grid-type", "birkhoff or picard-shooting"),
+        ("nodes-per-seg", "picard-shooting"),
+        ("solve-segments", "picard-shooting"),
+        // Birkhoff's order is its nodes and Picard's is nodes-per-seg: --order would be ignored.
+        ("order", "radau or gauss-lobatto or explicit-shooting"),
+        (
+            "segments",
+            "radau or gauss-lobatto or explicit-shooting or picard-shooting",
+        ),
         ("steps", "explicit-shooting"),
         ("method", "explicit-shooting"),
     ] {
-        if chosen != applies_to && opts.extra.contains_key(option) {
+        let applies = applies_to.split(" or ").any(|t| t == chosen);
+        if !applies && opts.extra.contains_key(option) {
             return Err(ProblemError::OptionNotApplicable {
                 option: option.into(),
                 transcription: chosen.into(),
@@ -168,6 +198,42 @@ pub fn check_transcription_options(opts: &RunOptions, chosen: &str) -> Result<()
         }
     }
     Ok(())
+}
+
+/// The node family of the option `grid-type` (`lgl` or `cgl`, default `default`).
+fn grid_type(opts: &RunOptions, default: &str) -> Result<dymos::grid::BirkhoffNodes, ProblemError> {
+    match opts.get("grid-type", default.to_string())?.as_str() {
+        "lgl" => Ok(dymos::grid::BirkhoffNodes::Lgl),
+        "cgl" => Ok(dymos::grid::BirkhoffNodes::Cgl),
+        other => Err(ProblemError::BadOption {
+            option: "grid-type".into(),
+            value: other.into(),
+        }),
+    }
+}
+
+/// A Picard-shooting grid from the options `segments` (default `default_segments`),
+/// `nodes-per-seg` (default `default_nodes`), `grid-type` (`cgl`, Dymos' default, or
+/// `lgl`) and `solve-segments` (`forward`, the default, or `backward`).
+pub fn picard_grid(
+    opts: &RunOptions,
+    default_segments: usize,
+    default_nodes: usize,
+) -> Result<GridSpec, ProblemError> {
+    let direction: String = opts.get("solve-segments", "forward".to_string())?;
+    let direction =
+        dymos::grid::PicardDirection::from_key(&direction).ok_or(ProblemError::BadOption {
+            option: "solve-segments".into(),
+            value: direction,
+        })?;
+    let segments: usize = opts.get("segments", default_segments)?;
+    let nodes: usize = opts.get("nodes-per-seg", default_nodes)?;
+    let compressed: bool = opts.get("compressed", true)?;
+    Ok(GridSpec::picard_shooting(segments, nodes)
+        .with_grid_type(grid_type(opts, "cgl")?)
+        .with_direction(direction)
+        .with_compressed(compressed)
+        .into())
 }
 
 /// Explicit shooting from the options `steps` (default 10 per segment) and `method`

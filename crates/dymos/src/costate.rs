@@ -39,12 +39,12 @@ fn no_birkhoff_costates(phase: &str) -> DymosError {
     }
 }
 
-/// Explicit shooting has no defects whose multipliers estimate the costates.
-fn no_shooting_costates(phase: &str) -> DymosError {
+/// Shooting (explicit or Picard) has no defects whose multipliers estimate the costates.
+fn no_shooting_costates(phase: &str, transcription: &'static str) -> DymosError {
     DymosError::UnsupportedByTranscription {
         phase: phase.into(),
         option: "costate estimation".into(),
-        transcription: "explicit shooting",
+        transcription,
         fix: "explicit shooting has no collocation defects whose multipliers estimate the costates; solve on a Radau or Gauss-Lobatto grid for them".into(),
     }
 }
@@ -59,8 +59,10 @@ impl OptimalControlProblem {
     /// solved (no multipliers yet).
     pub fn costates(&self, phase: &str) -> Result<Vec<(String, Vec<f64>)>, DymosError> {
         let (l, spec) = self.phase_grid(phase)?;
-        if let Transcription::ExplicitShooting(_) = spec.transcription {
-            return Err(no_shooting_costates(phase));
+        if let Transcription::ExplicitShooting(_) | Transcription::PicardShooting(_) =
+            spec.transcription
+        {
+            return Err(no_shooting_costates(phase, spec.transcription.name()));
         }
         let grid = GridData::new(spec).map_err(|source| DymosError::Grid {
             phase: phase.into(),
@@ -82,7 +84,9 @@ impl OptimalControlProblem {
                     Transcription::Radau => radau_costate(&grid, &mu_e),
                     Transcription::GaussLobatto => gl_costate(&grid, &mu_e),
                     Transcription::Birkhoff(_) => return Err(no_birkhoff_costates(phase)),
-                    Transcription::ExplicitShooting(_) => return Err(no_shooting_costates(phase)),
+                    t @ (Transcription::ExplicitShooting(_) | Transcription::PicardShooting(_)) => {
+                        return Err(no_shooting_costates(phase, t.name()));
+                    }
                 }
                 .map_err(|source| DymosError::Grid {
                     phase: phase.into(),

@@ -348,17 +348,16 @@ impl OptimalControlProblem {
         name: &str,
     ) -> Result<(String, Vec<f64>, usize), String> {
         if let Some((_, sz, _)) = l.states.iter().find(|s| s.0 == name) {
-            let mut nodes = vec![0usize; l.n_state_inputs];
-            for (node, &k) in l.state_input_of_node.iter().enumerate().rev() {
-                nodes[k] = node;
-            }
             let var = if l.input_initial.iter().any(|s| s == name) {
                 "free_states"
             } else {
                 "states"
             };
-            let taus = nodes.iter().map(|&k| l.ptau[k]).collect();
-            Ok((l.path(&format!("{var}:{name}")), taus, *sz))
+            Ok((
+                l.path(&format!("{var}:{name}")),
+                l.state_input_ptau.clone(),
+                *sz,
+            ))
         } else if let Some((_, sz, _)) = l.controls.iter().find(|c| c.0 == name) {
             let taus = l.control_input_ptau.clone();
             Ok((l.path(&format!("controls:{name}")), taus, *sz))

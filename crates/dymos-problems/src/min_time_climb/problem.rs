@@ -103,6 +103,7 @@ pub fn grid_with(
         Transcription::GaussLobatto => "gauss-lobatto",
         Transcription::Birkhoff(_) => "birkhoff",
         Transcription::ExplicitShooting(_) => "explicit-shooting",
+        Transcription::PicardShooting(_) => "picard-shooting",
     };
     let chosen: String = opts.get("transcription", default.to_string())?;
     crate::brachistochrone::check_transcription_options(opts, &chosen)?;
@@ -111,6 +112,7 @@ pub fn grid_with(
         "gauss-lobatto" => Transcription::GaussLobatto,
         "birkhoff" => return crate::brachistochrone::birkhoff_grid(opts, 100),
         "explicit-shooting" => crate::brachistochrone::shooting_transcription(opts)?,
+        "picard-shooting" => return crate::brachistochrone::picard_grid(opts, segments, 5),
         other => {
             return Err(ProblemError::BadOption {
                 option: "transcription".into(),

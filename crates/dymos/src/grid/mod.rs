@@ -12,6 +12,7 @@
 //! | `spec` | the options that define a grid, and their validation |
 //! | `segments` | the segment layout of a phase and its input maps |
 //! | `shooting` | explicit shooting's Runge-Kutta tableaus, steps and constructor |
+//! | `picard` | Picard shooting's node family, direction, solver and constructor |
 
 mod barycentric;
 mod birkhoff;
@@ -23,6 +24,7 @@ mod lgl;
 mod lgr;
 mod matrix;
 mod newton;
+mod picard;
 mod quadrature;
 mod segments;
 mod shooting;
@@ -37,6 +39,7 @@ pub use legendre::{LegendreEval, legendre, legendre_eval};
 pub use lgl::lgl;
 pub use lgr::lgr;
 pub use matrix::Matrix;
+pub use picard::{PicardDirection, PicardGrid, PicardOptions, PicardSolver};
 pub use quadrature::Quadrature;
 pub use segments::GridData;
 pub use shooting::{RungeKutta, ShootingGrid, ShootingOptions, Tableau};

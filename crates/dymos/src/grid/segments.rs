@@ -6,6 +6,7 @@ use super::birkhoff::BirkhoffNodes;
 use super::cgl::cgl;
 use super::lgl::lgl;
 use super::lgr::lgr;
+use super::picard::PicardDirection;
 use super::spec::{GridSpec, Transcription, segment_ends, segment_orders};
 use crate::error::GridError;
 
@@ -22,6 +23,7 @@ use crate::error::GridError;
 /// | Gauss-Lobatto ($k$ odd, $\ge 3$) | the $k$ LGL nodes | even indices $0, 2, \dots, k-1$ | odd indices | all $k$ nodes |
 /// | Radau ($k \ge 1$) | the $k$ LGR nodes and $\sigma = 1$ | all $k + 1$ nodes | the $k$ LGR nodes | the $k$ LGR nodes |
 /// | Birkhoff ($k \ge 3$, one segment) | the $k$ LGL or CGL nodes | all nodes | all nodes | all nodes |
+/// | Picard shooting ($k \ge 2$) | the $k$ LGL or CGL nodes | the phase's first (forward) or last (backward) node | none | all nodes |
 ///
 /// Nodes on a segment boundary appear once per segment in the node list. With
 /// `compressed = true` the state values at a boundary are one design value shared by both
@@ -108,6 +110,10 @@ impl GridData {
                     .map(|j| -1.0 + 2.0 * j as f64 / o.steps as f64)
                     .collect()
             }
+            Transcription::PicardShooting(o) => match o.nodes {
+                BirkhoffNodes::Lgl => lgl(k)?.nodes,
+                BirkhoffNodes::Cgl => cgl(k)?.nodes,
+            },
         };
         let (e0, e1) = (self.segment_ends[s], self.segment_ends[s + 1]);
         let start = self.node_ptau.len();
@@ -148,6 +154,18 @@ impl GridData {
                     if local == 0 {
                         self.state_disc.push(idx);
                     }
+                }
+                // One state design value per phase: its first node (forward) or its last
+                // (backward); the states are solved at every node, with no defects.
+                Transcription::PicardShooting(o) => {
+                    let design = match o.direction {
+                        PicardDirection::Forward => s == 0 && local == 0,
+                        PicardDirection::Backward => s + 1 == self.orders.len() && local == last,
+                    };
+                    if design {
+                        self.state_disc.push(idx);
+                    }
+                    self.control_disc.push(idx);
                 }
             }
         }

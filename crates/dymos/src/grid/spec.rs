@@ -2,6 +2,7 @@
 //! their validation.
 
 use super::birkhoff::BirkhoffNodes;
+use super::picard::PicardOptions;
 use super::segments::GridData;
 use super::shooting::ShootingOptions;
 use crate::error::GridError;
@@ -21,6 +22,11 @@ pub enum Transcription {
     /// fixed-step Runge-Kutta method, with state continuity between segments (Dymos'
     /// `ExplicitShooting`); see [`GridSpec::explicit_shooting`].
     ExplicitShooting(ShootingOptions),
+    /// Picard shooting: each segment's states at its LGL or CGL nodes solved from the
+    /// integral (Birkhoff) form inside the model, from the phase's initial (forward) or
+    /// final (backward) state, segment after segment (Dymos' `PicardShooting`); see
+    /// [`GridSpec::picard_shooting`].
+    PicardShooting(PicardOptions),
 }
 
 impl Transcription {
@@ -31,6 +37,7 @@ impl Transcription {
             Self::Radau => "Radau",
             Self::Birkhoff(_) => "Birkhoff",
             Self::ExplicitShooting(_) => "explicit shooting",
+            Self::PicardShooting(_) => "Picard shooting",
         }
     }
 
@@ -42,6 +49,7 @@ impl Transcription {
             Self::Radau => 1,
             Self::Birkhoff(_) => 3,
             Self::ExplicitShooting(_) => 2,
+            Self::PicardShooting(_) => 2,
         }
     }
 
@@ -50,6 +58,7 @@ impl Transcription {
     pub fn max_order(self) -> usize {
         match self {
             Self::Birkhoff(_) => MAX_BIRKHOFF_NODES,
+            Self::PicardShooting(_) => MAX_BIRKHOFF_NODES,
             _ => MAX_ORDER,
         }
     }

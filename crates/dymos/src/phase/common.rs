@@ -369,8 +369,19 @@ impl<'a, O: OdeSystem> Build<'a, O> {
             .iter()
             .map(|&k| self.grid.node_ptau()[k])
             .collect();
+        let mut state_input_node = vec![0usize; self.grid.num_state_inputs()];
+        for (node, &k) in self.input_of_node.iter().enumerate().rev() {
+            if let Some(slot) = state_input_node.get_mut(k) {
+                *slot = node;
+            }
+        }
+        let state_input_ptau = state_input_node
+            .iter()
+            .map(|&k| self.grid.node_ptau()[k])
+            .collect();
         let layout = PhaseLayout {
             control_input_ptau,
+            state_input_ptau,
             integrated_states: self.integrated_states,
             name: ph.name.clone(),
             ptau: self.grid.node_ptau().to_vec(),

@@ -11,6 +11,10 @@ pub struct PhaseLayout {
     pub state_input_of_node: Vec<usize>,
     /// Number of state design values per state.
     pub n_state_inputs: usize,
+    /// The phase tau of every state design value (where a guess is sampled): the first node
+    /// mapped to it, except where the transcription places it (Picard shooting backward:
+    /// the last node).
+    pub(crate) state_input_ptau: Vec<f64>,
     /// For every control design value, a node where it sits.
     pub control_input_node: Vec<usize>,
     /// For every control design value, its phase tau (where a guess is sampled; explicit

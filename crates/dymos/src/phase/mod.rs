@@ -16,6 +16,7 @@ mod expressions;
 mod gauss_lobatto;
 mod layout;
 mod parameter;
+mod picard;
 mod polynomial;
 mod radau;
 mod setters;
@@ -361,6 +362,7 @@ impl<O: OdeSystem> Phase<O> {
             Transcription::ExplicitShooting(o) => {
                 explicit_shooting::transcribe(self, &sig, grid, o)
             }
+            Transcription::PicardShooting(o) => picard::transcribe(self, &sig, grid, o),
         }
     }
 }

@@ -251,18 +251,20 @@ pub fn refine_with(
             fix: "give the Birkhoff grid more nodes (GridSpec::birkhoff(n)), or refine under Radau or Gauss-Lobatto".into(),
         });
     }
-    // Explicit shooting has no collocation error estimate to refine on: refused, not run.
+    // Shooting (explicit or Picard) has no collocation error estimate to refine on:
+    // refused, not run.
     if let Some((phase, g)) = oc.grids().into_iter().find(|(_, g)| {
         matches!(
             g.transcription,
             crate::grid::Transcription::ExplicitShooting(_)
+                | crate::grid::Transcription::PicardShooting(_)
         )
     }) {
         return Err(DymosError::UnsupportedByTranscription {
             phase,
             option: "grid refinement".into(),
             transcription: g.transcription.name(),
-            fix: "refine the shooting grid yourself (more steps per segment with with_steps, or more segments), or refine on a Radau or Gauss-Lobatto grid".into(),
+            fix: "refine the shooting grid yourself (more segments, more nodes per Picard segment, or more steps per explicit-shooting segment with with_steps), or refine on a Radau or Gauss-Lobatto grid".into(),
         });
     }
     let mut passes = Vec::new();

@@ -1,0 +1,314 @@
+//! The Picard shooting transcription of a phase (Dymos' `PicardShooting`).
+//!
+//! Each segment has `nodes_per_seg` LGL or CGL nodes. The states at every node are not
+//! design values: they are the outputs of a group solved inside the model (`picard`, with a
+//! Newton or Gauss-Seidel solver) that holds
+//! * `rhs`, the ODE at every node, fed by the states `state_all.<s>`;
+//! * `state_all` ([`PicardUpdate`]): every node's state from the integral form of its
+//!   segment, $X = x_0 + A\,(dt/d\sigma)\,f$ (forward from the segment's start, backward
+//!   from its end);
+//! * `seg_x0` ([`SegmentStarts`]): each segment's $x_0$, the phase's design value for the
+//!   first segment (forward) or the last (backward), else the neighbouring segment's end,
+//!   so the segments join by construction (no continuity constraints).
+//!
+//! The design variables are the phase's initial states (forward; `fix_initial` fixes them)
+//! or final states (backward; `fix_final`), the controls at every node, time and the
+//! parameters. The optimizer's totals (and Hessian) are the model's exact ones through the
+//! solved group. A state's bounds bound its design value and, as path constraints, the
+//! solved states at the other nodes. Options the transcription cannot honour are refused.
+
+use super::common::{Build, rate_units};
+use super::{Phase, Transcribed};
+use crate::error::DymosError;
+use crate::grid::{BirkhoffGrid, GridData, Matrix, PicardDirection, PicardOptions, PicardSolver};
+use crate::ode_system::{OdeSignature, OdeSystem};
+use crate::transcription::{PicardUpdate, PicardVar, SegmentStarts};
+use dymos_model::{Constraint, DesignVar, Group, NewtonOptions, NlbgsOptions, NonlinearSolver};
+
+/// The transcription's name in messages.
+const NAME: &str = "Picard shooting";
+
+/// The options of a phase Picard shooting cannot honour: refused, never ignored.
+fn refuse_unsupported<O: OdeSystem>(
+    ph: &Phase<O>,
+    sig: &OdeSignature,
+    opts: PicardOptions,
+) -> Result<(), DymosError> {
+    let refuse = |option: String, fix: &str| DymosError::UnsupportedByTranscription {
+        phase: ph.name.clone(),
+        option,
+        transcription: NAME,
+        fix: fix.into(),
+    };
+    if let Some((c, _)) = ph.polynomial_controls.first() {
+        return Err(refuse(
+            format!("the polynomial control '{c}'"),
+            "declare it as a control (add_control), or use a Radau or Gauss-Lobatto grid",
+        ));
+    }
+    for (c, o) in &ph.controls {
+        let rate2 = format!("{c}_rate2");
+        if o.rate2_continuity || sig.inputs.iter().any(|v| v.name == rate2) || ph.refers_to(&rate2)
+        {
+            return Err(refuse(
+                format!("the second rate of control '{c}' ({rate2}, or rate2_continuity)"),
+                "use a Radau or Gauss-Lobatto grid, or make the second rate a state",
+            ));
+        }
+    }
+    let forward = opts.direction == PicardDirection::Forward;
+    let (solved, fix) = if forward {
+        (
+            "final",
+            "solving forward, the final state is integrated, not a design value: constrain it with add_boundary_constraint(name, Loc::Final, Bound::equals(..)), or solve backward (with_direction(PicardDirection::Backward))",
+        )
+    } else {
+        (
+            "initial",
+            "solving backward, the initial state is integrated, not a design value: constrain it with add_boundary_constraint(name, Loc::Initial, Bound::equals(..)), or solve forward (PicardDirection::Forward)",
+        )
+    };
+    for (s, o) in &ph.states {
+        let fixed = (0..o.size).any(|e| {
+            if forward {
+                o.final_fixed(e)
+            } else {
+                o.initial_fixed(e)
+            }
+        });
+        let bounded = if forward {
+            o.final_bounds.is_some()
+        } else {
+            o.initial_bounds.is_some()
+        };
+        if fixed {
+            return Err(refuse(format!("fix_{solved} on state '{s}'"), fix));
+        }
+        if bounded {
+            return Err(refuse(format!("{solved}_bounds on state '{s}'"), fix));
+        }
+        if !forward && o.input_initial {
+            return Err(refuse(format!("input_initial on state '{s}'"), fix));
+        }
+    }
+    Ok(())
+}
+
+/// The integration matrix of a segment of `m` nodes: `B` forward, `B - 1 w^T` backward.
+fn segment_matrix(opts: PicardOptions, m: usize) -> Result<Matrix, crate::GridError> {
+    let bg = BirkhoffGrid::new(opts.nodes, m)?;
+    let mut a = bg.b;
+    if opts.direction == PicardDirection::Backward {
+        for i in 0..m {
+            for (v, w) in a.row_mut(i).iter_mut().zip(&bg.weights) {
+                *v -= w;
+            }
+        }
+    }
+    Ok(a)
+}
+
+pub(super) fn transcribe<O: OdeSystem>(
+    ph: &Phase<O>,
+    sig: &OdeSignature,
+    grid: GridData,
+    opts: PicardOptions,
+) -> Result<Transcribed, DymosError> {
+    refuse_unsupported(ph, sig, opts)?;
+    let forward = opts.direction == PicardDirection::Forward;
+    let (n, nseg) = (grid.num_nodes(), grid.num_segments());
+    let all: Vec<usize> = (0..n).collect();
+    let segments: Vec<_> = (0..nseg).map(|s| grid.segment_nodes(s)).collect();
+    let mats = segments
+        .iter()
+        .map(|r| segment_matrix(opts, r.len()))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| DymosError::Grid {
+            phase: ph.name.clone(),
+            source: e,
+        })?;
+    let design_node = if forward { 0 } else { n - 1 };
+    let value_continuity = !grid.compressed() && nseg > 1;
+    let tu = ph.time.units.clone();
+    let mut b = Build::new(ph, sig, grid, vec![0; n], true);
+    b.integrated_states = true;
+    b.indep_and_time();
+    b.controls(value_continuity)?;
+
+    // The solved group: segment starts, the ODE at every node, the integral form.
+    let mut sub = Group::new();
+    let vars3: Vec<(String, usize, Option<String>)> = ph
+        .states
+        .iter()
+        .map(|(s, o)| (s.clone(), o.size, o.units.clone()))
+        .collect();
+    if !ph.states.is_empty() {
+        sub.add_explicit(
+            "seg_x0",
+            SegmentStarts {
+                segments: segments.clone(),
+                forward,
+                vars: vars3,
+            },
+            &[],
+        );
+    }
+    ph.ode.add_instance(&mut sub, "rhs", n);
+    if !ph.states.is_empty() {
+        let vars = ph
+            .states
+            .iter()
+            .map(|(s, o)| PicardVar {
+                name: s.clone(),
+                size: o.size,
+                units: o.units.clone(),
+                rate_units: rate_units(&o.units, &tu),
+            })
+            .collect();
+        sub.add_explicit(
+            "state_all",
+            PicardUpdate {
+                segments: segments.clone(),
+                mats,
+                vars,
+            },
+            &[],
+        );
+        sub.nonlinear_solver(match opts.solver {
+            PicardSolver::Newton => NonlinearSolver::Newton(NewtonOptions {
+                max_iter: 50,
+                ..NewtonOptions::default()
+            }),
+            // Tighter than the solver's default: the change of one sweep understates the
+            // error of a slowly contracting iteration.
+            PicardSolver::GaussSeidel => NonlinearSolver::Nlbgs(NlbgsOptions {
+                max_iter: 500,
+                atol: 1e-13,
+                rtol: 1e-13,
+                ..NlbgsOptions::default()
+            }),
+        });
+    }
+    b.g.add_group("picard", sub, &["*"]);
+    b.connect_ode_inputs("rhs", &all, |s, o| {
+        (format!("state_all.{s}"), (0..n * o.size).collect())
+    });
+    if !ph.states.is_empty() {
+        b.g.connect("dt_dstau", "state_all.dt_dstau");
+    }
+    for (s, o) in &ph.states {
+        b.g.connect(
+            &format!("states:{s}"),
+            &format!("seg_x0.{}", SegmentStarts::design_input(s)),
+        );
+        if nseg > 1 {
+            b.g.connect(
+                &format!("state_all.{s}"),
+                &format!("seg_x0.{}", SegmentStarts::nodes_input(s)),
+            );
+        }
+        b.g.connect(
+            &format!("seg_x0.{s}"),
+            &format!("state_all.{}", PicardUpdate::start_input(s)),
+        );
+        let f = format!("state_all.{}", PicardUpdate::rate_input(s));
+        let rs = &o.rate_source;
+        if sig.output(rs).is_some() {
+            b.g.connect(&format!("rhs.{rs}"), &f);
+        } else if ph.states.iter().any(|(m, _)| m == rs) {
+            b.g.connect(&format!("state_all.{rs}"), &f);
+        } else if ph.controls.iter().any(|(m, _)| m == rs) {
+            b.g.connect(&format!("ci_{rs}.u"), &f);
+        } else if ph.params.iter().any(|(m, _)| m == rs) {
+            let idx = all.iter().flat_map(|_| 0..o.size).collect();
+            b.g.connect_indices(&format!("parameters:{rs}"), &f, idx);
+        } else {
+            b.g.connect("t", &f);
+        }
+    }
+    // Path constraints (and state bounds) at every node once: a segment's first node equals
+    // the previous segment's last.
+    let seg = b.grid.node_segment().to_vec();
+    let path_nodes: Vec<usize> = (0..n)
+        .filter(|&k| !(k > 0 && seg[k] != seg[k - 1]))
+        .collect();
+    for (s, o) in &ph.states {
+        design_var(&mut b, s, o, forward);
+        bound_solved_states(&mut b, s, o, &path_nodes, design_node);
+    }
+    b.expressions()?;
+    b.time_and_parameter_dvs();
+    b.boundary_constraints()?;
+    b.path_constraints(&path_nodes, &path_nodes)?;
+    let mut t = b.finish()?;
+    t.layout.ode_nodes = vec![("rhs", all)];
+    t.layout.state_input_ptau = vec![t.layout.ptau[design_node]];
+    Ok(t)
+}
+
+/// A state's design variable: its one design value (the initial state forward, the final
+/// backward), unless fixed or connected, with the state's bounds (the end's bounds first).
+fn design_var<O: OdeSystem>(b: &mut Build<'_, O>, s: &str, o: &super::StateOptions, forward: bool) {
+    let free = |e: usize| {
+        if forward {
+            !(o.input_initial || o.initial_fixed(e))
+        } else {
+            !o.final_fixed(e)
+        }
+    };
+    let entries: Vec<usize> = (0..o.size).filter(|&e| free(e)).collect();
+    if entries.is_empty() {
+        return;
+    }
+    let end = if forward {
+        &o.initial_bounds
+    } else {
+        &o.final_bounds
+    };
+    let sc = o.scaling();
+    let dv = DesignVar::new()
+        .bounds(o.lower, o.upper)
+        .scaler(sc.scaler, sc.adder)
+        .bounds_per_index(
+            entries
+                .iter()
+                .map(|&e| end.as_ref().map_or_else(|| o.bounds_of(e), |b| b.at(e)))
+                .collect(),
+        );
+    b.dvs
+        .push((super::common::state_design_name(s, o), dv.indices(entries)));
+}
+
+/// A state's bounds at the solved nodes (all but the design node): one path constraint per
+/// bounded element, scaled like the state.
+fn bound_solved_states<O: OdeSystem>(
+    b: &mut Build<'_, O>,
+    s: &str,
+    o: &super::StateOptions,
+    nodes: &[usize],
+    design_node: usize,
+) {
+    let sc = o.scaling();
+    for e in 0..o.size {
+        let (lo, hi) = o.bounds_of(e);
+        if lo == f64::NEG_INFINITY && hi == f64::INFINITY {
+            continue;
+        }
+        let idx: Vec<usize> = nodes
+            .iter()
+            .filter(|&&k| k != design_node)
+            .map(|&k| k * o.size + e)
+            .collect();
+        if idx.is_empty() {
+            continue;
+        }
+        b.cons.push((
+            format!("state_all.{s}"),
+            Constraint::new()
+                .lower(lo)
+                .upper(hi)
+                .scaler(sc.scaler, sc.adder)
+                .indices(idx),
+        ));
+    }
+}
