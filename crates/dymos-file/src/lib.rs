@@ -116,6 +116,8 @@ impl ProblemFile {
                     schema::Method::Radau => "radau",
                     schema::Method::GaussLobatto => "gauss-lobatto",
                     schema::Method::ExplicitShooting => "explicit-shooting",
+                    schema::Method::Birkhoff => "birkhoff",
+                    schema::Method::PicardShooting => "picard-shooting",
                 };
                 let order = match &p.order {
                     Some(flex::OneOrMany::One(k)) => k.to_string(),

@@ -11,7 +11,9 @@ use crate::parse::Parsed;
 use crate::path;
 use crate::schema::{GuessSpec, InterpSpec, LinkageSpec, LocSpec, PhaseSpec, Sense};
 use crate::validate::split_end;
-use dymos::grid::{GridSpec, RungeKutta, ShootingOptions, Transcription};
+use dymos::grid::{
+    BirkhoffNodes, GridSpec, PicardDirection, RungeKutta, ShootingOptions, Transcription,
+};
 use dymos::{
     DymosError, Interp, LinkageConstraint, LinkageExpression, Loc, OptimalControlProblem, Phase,
 };
@@ -43,6 +45,30 @@ fn grid(ph: &PhaseSpec) -> GridSpec {
             let o = ShootingOptions::new().method(method);
             Transcription::ExplicitShooting(ph.steps.map_or(o, |n| o.steps(n)))
         }
+        crate::schema::Method::Birkhoff => {
+            let g = GridSpec::birkhoff(ph.nodes.unwrap_or(25));
+            return match ph.grid_type {
+                Some(t) => g.with_birkhoff_nodes(nodes(t)),
+                None => g,
+            };
+        }
+        crate::schema::Method::PicardShooting => {
+            let mut g =
+                GridSpec::picard_shooting(ph.segments.unwrap_or(10), ph.nodes_per_seg.unwrap_or(5));
+            if let Some(t) = ph.grid_type {
+                g = g.with_grid_type(nodes(t));
+            }
+            if ph.solve_segments == Some(crate::schema::DirectionSpec::Backward) {
+                g = g.with_direction(PicardDirection::Backward);
+            }
+            if let Some(e) = &ph.segment_ends {
+                g = g.with_segment_ends(e.clone());
+            }
+            if let Some(c) = ph.compressed {
+                g = g.with_compressed(c);
+            }
+            return g.into();
+        }
     };
     let mut g = GridSpec::new(t, ph.segments.unwrap_or(10), 3);
     match &ph.order {
@@ -57,6 +83,14 @@ fn grid(ph: &PhaseSpec) -> GridSpec {
         g = g.with_compressed(c);
     }
     g
+}
+
+/// The node family of `grid_type`.
+fn nodes(t: crate::schema::GridTypeSpec) -> BirkhoffNodes {
+    match t {
+        crate::schema::GridTypeSpec::Lgl => BirkhoffNodes::Lgl,
+        crate::schema::GridTypeSpec::Cgl => BirkhoffNodes::Cgl,
+    }
 }
 
 /// Set a variable's guess on the phase (applied when the problem is set up).

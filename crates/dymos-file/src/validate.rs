@@ -166,6 +166,72 @@ fn check_phase(i: usize, ph: &PhaseSpec) -> Result<(), Fail> {
             ));
         }
     }
+    // Birkhoff's and Picard shooting's keys likewise.
+    use crate::schema::Method;
+    let method = ph.transcription.unwrap_or_default();
+    let (birkhoff, picard) = (method == Method::Birkhoff, method == Method::PicardShooting);
+    for (key, given, applies, to) in [
+        (
+            "nodes",
+            ph.nodes.is_some(),
+            birkhoff,
+            "transcription = \"birkhoff\" (the number of nodes of its one segment)",
+        ),
+        (
+            "grid_type",
+            ph.grid_type.is_some(),
+            birkhoff || picard,
+            "transcription = \"birkhoff\" or \"picard-shooting\" (their node family, \"lgl\" or \"cgl\")",
+        ),
+        (
+            "nodes_per_seg",
+            ph.nodes_per_seg.is_some(),
+            picard,
+            "transcription = \"picard-shooting\" (the nodes of each segment)",
+        ),
+        (
+            "solve_segments",
+            ph.solve_segments.is_some(),
+            picard,
+            "transcription = \"picard-shooting\" (its solve direction)",
+        ),
+    ] {
+        if given && !applies {
+            return Err((
+                path!["phase", i, key],
+                format!("applies only to {to}; remove it or set that transcription"),
+            ));
+        }
+    }
+    for (key, given, instead) in [
+        (
+            "segments",
+            birkhoff && ph.segments.is_some(),
+            "a Birkhoff grid is one segment: give its nodes with nodes = N",
+        ),
+        (
+            "order",
+            birkhoff && ph.order.is_some(),
+            "a Birkhoff grid's order is its number of nodes: give nodes = N",
+        ),
+        (
+            "segment_ends",
+            birkhoff && ph.segment_ends.is_some(),
+            "a Birkhoff grid is one segment",
+        ),
+        (
+            "order",
+            picard && ph.order.is_some(),
+            "give the nodes of each Picard segment with nodes_per_seg = N",
+        ),
+    ] {
+        if given {
+            return Err((
+                path!["phase", i, key],
+                format!("does not apply here: {instead}"),
+            ));
+        }
+    }
     if ph.steps == Some(0) {
         return Err((
             path!["phase", i, "steps"],

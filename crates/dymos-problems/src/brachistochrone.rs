@@ -272,12 +272,20 @@ pub fn birkhoff_grid(opts: &RunOptions, default_nodes: usize) -> Result<GridSpec
 pub const GRID_OPTIONS: &[(&str, &str)] = &[
     (
         "transcription",
-        "radau|gauss-lobatto|birkhoff|explicit-shooting (default radau)",
+        "radau|gauss-lobatto|birkhoff|explicit-shooting|picard-shooting (default radau)",
     ),
     ("nodes", "number of nodes of a Birkhoff grid (default 25)"),
     (
         "grid-type",
-        "lgl|cgl: the nodes of a Birkhoff grid (default lgl)",
+        "lgl|cgl: the nodes of a Birkhoff grid (default lgl) or of Picard segments (default cgl)",
+    ),
+    (
+        "nodes-per-seg",
+        "nodes of each segment under Picard shooting (default 5)",
+    ),
+    (
+        "solve-segments",
+        "forward|backward under Picard shooting (default forward)",
     ),
     (
         "steps",

@@ -18,6 +18,31 @@ pub(crate) enum Method {
     GaussLobatto,
     /// Multiple explicit shooting with a fixed-step Runge-Kutta method (`steps`, `method`).
     ExplicitShooting,
+    /// Dymos' `Birkhoff` transcription: one segment of `nodes` LGL or CGL nodes (`grid_type`).
+    Birkhoff,
+    /// Dymos' `PicardShooting`: `segments` segments of `nodes_per_seg` nodes (`grid_type`),
+    /// solved `solve_segments = "forward"` or `"backward"`.
+    PicardShooting,
+}
+
+/// The node family of a Birkhoff or Picard grid (`grid_type = "lgl"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub(crate) enum GridTypeSpec {
+    /// Legendre-Gauss-Lobatto nodes.
+    Lgl,
+    /// Chebyshev-Gauss-Lobatto nodes.
+    Cgl,
+}
+
+/// The solve direction of a Picard grid (`solve_segments = "forward"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub(crate) enum DirectionSpec {
+    /// From the initial state.
+    Forward,
+    /// From the final state.
+    Backward,
 }
 
 /// The Runge-Kutta method of explicit shooting (`method = "rk4"`).
@@ -63,6 +88,14 @@ pub(crate) struct PhaseSpec {
     pub steps: Option<usize>,
     /// Explicit shooting: the Runge-Kutta method.
     pub method: Option<RkSpec>,
+    /// Birkhoff: the number of nodes of its one segment.
+    pub nodes: Option<usize>,
+    /// Birkhoff and Picard shooting: the node family.
+    pub grid_type: Option<GridTypeSpec>,
+    /// Picard shooting: the nodes of every segment.
+    pub nodes_per_seg: Option<usize>,
+    /// Picard shooting: the solve direction.
+    pub solve_segments: Option<DirectionSpec>,
     #[serde(default)]
     pub time: TimeSpec,
     pub ode: Option<OdeSpec>,

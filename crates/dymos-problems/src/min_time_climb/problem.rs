@@ -140,12 +140,20 @@ impl BuiltinProblem for MinTimeClimbProblem {
         &[
             (
                 "transcription",
-                "gauss-lobatto|radau|birkhoff|explicit-shooting (default gauss-lobatto)",
+                "gauss-lobatto|radau|birkhoff|explicit-shooting|picard-shooting (default gauss-lobatto)",
             ),
             ("nodes", "number of nodes of a Birkhoff grid (default 100)"),
             (
                 "grid-type",
-                "lgl|cgl: the nodes of a Birkhoff grid (default lgl)",
+                "lgl|cgl: the nodes of a Birkhoff grid (default lgl) or of Picard segments (default cgl)",
+            ),
+            (
+                "nodes-per-seg",
+                "nodes of each segment under Picard shooting (default 5)",
+            ),
+            (
+                "solve-segments",
+                "forward|backward under Picard shooting (default forward)",
             ),
             (
                 "steps",

@@ -241,7 +241,8 @@ pub(super) fn transcribe<O: OdeSystem>(
     b.boundary_constraints()?;
     b.path_constraints(&path_nodes, &path_nodes)?;
     let mut t = b.finish()?;
-    t.layout.ode_nodes = vec![("rhs", all)];
+    // The ODE's components sit at `<phase>.picard.rhs...`: a fault there names its node.
+    t.layout.ode_nodes = vec![("picard", all)];
     t.layout.state_input_ptau = vec![t.layout.ptau[design_node]];
     Ok(t)
 }
