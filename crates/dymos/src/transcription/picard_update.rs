@@ -261,7 +261,7 @@ impl ExplicitComponent for SegmentStarts {
             let mut out = vec![0.0; nseg * sz];
             for (k, node) in src.iter().enumerate() {
                 let v = match node {
-                    None => &xd[..],
+                    None => xd,
                     Some(node) => &i[Self::nodes_input(name).as_str()][node * sz..(node + 1) * sz],
                 };
                 out[k * sz..(k + 1) * sz].copy_from_slice(v);
