@@ -4,7 +4,9 @@
 //! `theta_f = 100.12 deg` (known-answers.md).
 
 use crate::run::{BuiltinProblem, ProblemError, RunOptions, RunSummary};
-use dymos::grid::{GridSpec, RungeKutta, ShootingOptions, SolveSegments, Transcription};
+use dymos::grid::{
+    GridSpec, PicardDirection, RungeKutta, ShootingOptions, SolveSegments, Transcription,
+};
 use dymos::{
     Bound, ControlOptions, DymosError, Loc, Ode, OdeSystem, OptimalControlProblem,
     ParameterOptions, Phase, StateOptions, TimeOptions, Trajectory,
@@ -51,11 +53,11 @@ pub fn phase(grid: GridSpec) -> Phase<BrachistochroneOde> {
 /// The brachistochrone phase with any ODE of the same variables (`v`, `theta`, `g` in;
 /// `xdot`, `ydot`, `vdot` out), e.g. an [`OdeModel`](dymos::OdeModel) group.
 ///
-/// Under explicit shooting and `solve_segments` forward the final `x` and `y` are
-/// integrated or solved, not design values, so they are final boundary constraints instead
-/// of `fix_final` (as Dymos' shooting and solve-segments examples pose them); under
-/// `solve_segments` backward the initial values are solved, so they are initial boundary
-/// constraints instead of `fix_initial`.
+/// Under explicit shooting, forward Picard shooting and `solve_segments` forward the final
+/// `x` and `y` are integrated or solved, not design values, so they are final boundary
+/// constraints instead of `fix_final` (as Dymos' shooting and solve-segments examples pose
+/// them); under backward Picard shooting and `solve_segments` backward the initial values
+/// are solved, so they are initial boundary constraints instead of `fix_initial`.
 pub fn phase_with<O: OdeSystem>(ode: O, grid: GridSpec) -> Phase<O> {
     phase_ending_at(ode, grid, X_F)
 }
@@ -67,9 +69,17 @@ pub const X_F: f64 = 10.0;
 /// final value is the guess's ([`problem_ending_at`] sets it); where the final state is
 /// integrated or solved it is the boundary constraint set here.
 pub fn phase_ending_at<O: OdeSystem>(ode: O, grid: GridSpec, x_f: f64) -> Phase<O> {
-    let backward = grid.solve_segments == SolveSegments::Backward;
-    let shooting = matches!(grid.transcription, Transcription::ExplicitShooting(_))
-        || grid.solve_segments == SolveSegments::Forward;
+    let backward = grid.solve_segments == SolveSegments::Backward
+        || matches!(
+            grid.transcription,
+            Transcription::PicardShooting(o) if o.direction == PicardDirection::Backward
+        );
+    let shooting = !backward
+        && (grid.solve_segments == SolveSegments::Forward
+            || matches!(
+                grid.transcription,
+                Transcription::ExplicitShooting(_) | Transcription::PicardShooting(_)
+            ));
     let mut p = Phase::new("phase0", ode, grid);
     p.set_time_options(
         TimeOptions::new()
@@ -102,9 +112,9 @@ pub fn phase_ending_at<O: OdeSystem>(ode: O, grid: GridSpec, x_f: f64) -> Phase<
             .fix_initial(!backward),
     );
     if backward {
-        p.add_boundary_constraint("x", Loc::Initial, Bound::equals(0.0), None);
-        p.add_boundary_constraint("y", Loc::Initial, Bound::equals(10.0), None);
-        p.add_boundary_constraint("v", Loc::Initial, Bound::equals(0.0), None);
+        for (s, v) in [("x", 0.0), ("y", 10.0), ("v", 0.0)] {
+            p.add_boundary_constraint(s, Loc::Initial, Bound::equals(v), None);
+        }
     }
     p.add_control(
         "theta",
@@ -168,6 +178,7 @@ pub fn grid_with_defaults(
         "gauss-lobatto" => Transcription::GaussLobatto,
         "birkhoff" => return birkhoff_grid(opts, 25),
         "explicit-shooting" => shooting_transcription(opts)?,
+        "picard-shooting" => return picard_grid(opts, default_segments, 5),
         other => {
             return Err(ProblemError::BadOption {
                 option: "transcription".into(),
@@ -192,17 +203,31 @@ pub fn solve_segments_from(opts: &RunOptions) -> Result<SolveSegments, ProblemEr
     })
 }
 
-/// Refuse the options of one transcription given with another (`nodes`/`grid-type` belong
-/// to Birkhoff, `steps`/`method` to explicit shooting, `solve-segments` to Radau and
-/// Gauss-Lobatto), which would otherwise be ignored.
+/// Refuse the options of one transcription given with another (`nodes` belongs to Birkhoff,
+/// `grid-type` to Birkhoff and Picard shooting, `nodes-per-seg` to Picard shooting,
+/// `solve-segments` to Radau, Gauss-Lobatto and Picard shooting, `steps`/`method` to
+/// explicit shooting, `order` and `segments` to the transcriptions that have them), which
+/// would otherwise be ignored.
 pub fn check_transcription_options(opts: &RunOptions, chosen: &str) -> Result<(), ProblemError> {
     for (option, applies_to) in [
         ("nodes", "birkhoff"),
-        ("grid-type", "birkhoff"),
+        ("grid-type", "birkhoff or picard-shooting"),
+        ("nodes-per-seg", "picard-shooting"),
+        (
+            "solve-segments",
+            "radau or gauss-lobatto or picard-shooting",
+        ),
+        // Birkhoff's order is its nodes and Picard's is nodes-per-seg: --order would be ignored.
+        ("order", "radau or gauss-lobatto or explicit-shooting"),
+        (
+            "segments",
+            "radau or gauss-lobatto or explicit-shooting or picard-shooting",
+        ),
         ("steps", "explicit-shooting"),
         ("method", "explicit-shooting"),
     ] {
-        if chosen != applies_to && opts.extra.contains_key(option) {
+        let applies = applies_to.split(" or ").any(|t| t == chosen);
+        if !applies && opts.extra.contains_key(option) {
             return Err(ProblemError::OptionNotApplicable {
                 option: option.into(),
                 transcription: chosen.into(),
@@ -210,15 +235,43 @@ pub fn check_transcription_options(opts: &RunOptions, chosen: &str) -> Result<()
             });
         }
     }
-    // `solve-segments` belongs to the two collocation transcriptions.
-    if !matches!(chosen, "radau" | "gauss-lobatto") && opts.extra.contains_key("solve-segments") {
-        return Err(ProblemError::OptionNotApplicable {
-            option: "solve-segments".into(),
-            transcription: chosen.into(),
-            applies_to: "radau|gauss-lobatto",
-        });
-    }
     Ok(())
+}
+
+/// The node family of the option `grid-type` (`lgl` or `cgl`, default `default`).
+fn grid_type(opts: &RunOptions, default: &str) -> Result<dymos::grid::BirkhoffNodes, ProblemError> {
+    match opts.get("grid-type", default.to_string())?.as_str() {
+        "lgl" => Ok(dymos::grid::BirkhoffNodes::Lgl),
+        "cgl" => Ok(dymos::grid::BirkhoffNodes::Cgl),
+        other => Err(ProblemError::BadOption {
+            option: "grid-type".into(),
+            value: other.into(),
+        }),
+    }
+}
+
+/// A Picard-shooting grid from the options `segments` (default `default_segments`),
+/// `nodes-per-seg` (default `default_nodes`), `grid-type` (`cgl`, Dymos' default, or
+/// `lgl`) and `solve-segments` (`forward`, the default, or `backward`).
+pub fn picard_grid(
+    opts: &RunOptions,
+    default_segments: usize,
+    default_nodes: usize,
+) -> Result<GridSpec, ProblemError> {
+    let direction: String = opts.get("solve-segments", "forward".to_string())?;
+    let direction =
+        dymos::grid::PicardDirection::from_key(&direction).ok_or(ProblemError::BadOption {
+            option: "solve-segments".into(),
+            value: direction,
+        })?;
+    let segments: usize = opts.get("segments", default_segments)?;
+    let nodes: usize = opts.get("nodes-per-seg", default_nodes)?;
+    let compressed: bool = opts.get("compressed", true)?;
+    Ok(GridSpec::picard_shooting(segments, nodes)
+        .with_grid_type(grid_type(opts, "cgl")?)
+        .with_direction(direction)
+        .with_compressed(compressed)
+        .into())
 }
 
 /// Explicit shooting from the options `steps` (default 10 per segment) and `method`
@@ -257,12 +310,20 @@ pub fn birkhoff_grid(opts: &RunOptions, default_nodes: usize) -> Result<GridSpec
 pub const GRID_OPTIONS: &[(&str, &str)] = &[
     (
         "transcription",
-        "radau|gauss-lobatto|birkhoff|explicit-shooting (default radau)",
+        "radau|gauss-lobatto|birkhoff|explicit-shooting|picard-shooting (default radau)",
     ),
     ("nodes", "number of nodes of a Birkhoff grid (default 25)"),
     (
         "grid-type",
-        "lgl|cgl: the nodes of a Birkhoff grid (default lgl)",
+        "lgl|cgl: the nodes of a Birkhoff grid (default lgl) or of Picard segments (default cgl)",
+    ),
+    (
+        "nodes-per-seg",
+        "nodes of each segment under Picard shooting (default 5)",
+    ),
+    (
+        "solve-segments",
+        "forward|backward under Picard shooting (default forward)",
     ),
     (
         "steps",

@@ -105,6 +105,7 @@ pub fn grid_with(
         Transcription::ExplicitShooting(_) => "explicit-shooting",
         // No built-in problem is posed as a closed form: the CLI never asks for it.
         Transcription::Analytic => "analytic",
+        Transcription::PicardShooting(_) => "picard-shooting",
     };
     let chosen: String = opts.get("transcription", default.to_string())?;
     crate::brachistochrone::check_transcription_options(opts, &chosen)?;
@@ -113,6 +114,7 @@ pub fn grid_with(
         "gauss-lobatto" => Transcription::GaussLobatto,
         "birkhoff" => return crate::brachistochrone::birkhoff_grid(opts, 100),
         "explicit-shooting" => crate::brachistochrone::shooting_transcription(opts)?,
+        "picard-shooting" => return crate::brachistochrone::picard_grid(opts, segments, 5),
         other => {
             return Err(ProblemError::BadOption {
                 option: "transcription".into(),
@@ -142,12 +144,20 @@ impl BuiltinProblem for MinTimeClimbProblem {
         &[
             (
                 "transcription",
-                "gauss-lobatto|radau|birkhoff|explicit-shooting (default gauss-lobatto)",
+                "gauss-lobatto|radau|birkhoff|explicit-shooting|picard-shooting (default gauss-lobatto)",
             ),
             ("nodes", "number of nodes of a Birkhoff grid (default 100)"),
             (
                 "grid-type",
-                "lgl|cgl: the nodes of a Birkhoff grid (default lgl)",
+                "lgl|cgl: the nodes of a Birkhoff grid (default lgl) or of Picard segments (default cgl)",
+            ),
+            (
+                "nodes-per-seg",
+                "nodes of each segment under Picard shooting (default 5)",
+            ),
+            (
+                "solve-segments",
+                "forward|backward under Picard shooting (default forward)",
             ),
             (
                 "steps",

@@ -2,6 +2,7 @@
 //! their validation.
 
 use super::birkhoff::BirkhoffNodes;
+use super::picard::PicardOptions;
 use super::segments::GridData;
 use super::shooting::ShootingOptions;
 use super::solve_segments::SolveSegments;
@@ -26,6 +27,11 @@ pub enum Transcription {
     /// evaluated at `order` LGL nodes per segment (Dymos' `AnalyticPhase(num_nodes)`); see
     /// [`GridSpec::analytic`].
     Analytic,
+    /// Picard shooting: each segment's states at its LGL or CGL nodes solved from the
+    /// integral (Birkhoff) form inside the model, from the phase's initial (forward) or
+    /// final (backward) state, segment after segment (Dymos' `PicardShooting`); see
+    /// [`GridSpec::picard_shooting`].
+    PicardShooting(PicardOptions),
 }
 
 impl Transcription {
@@ -37,6 +43,7 @@ impl Transcription {
             Self::Birkhoff(_) => "Birkhoff",
             Self::ExplicitShooting(_) => "explicit shooting",
             Self::Analytic => "analytic",
+            Self::PicardShooting(_) => "Picard shooting",
         }
     }
 
@@ -49,6 +56,7 @@ impl Transcription {
             Self::Birkhoff(_) => 3,
             Self::ExplicitShooting(_) => 2,
             Self::Analytic => 2,
+            Self::PicardShooting(_) => 2,
         }
     }
 
@@ -57,6 +65,7 @@ impl Transcription {
     pub fn max_order(self) -> usize {
         match self {
             Self::Birkhoff(_) => MAX_BIRKHOFF_NODES,
+            Self::PicardShooting(_) => MAX_BIRKHOFF_NODES,
             _ => MAX_ORDER,
         }
     }

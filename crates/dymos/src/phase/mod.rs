@@ -18,6 +18,7 @@ mod expressions;
 mod gauss_lobatto;
 mod layout;
 mod parameter;
+mod picard;
 mod polynomial;
 mod radau;
 mod setters;
@@ -371,6 +372,7 @@ impl<O: OdeSystem> Phase<O> {
                 explicit_shooting::transcribe(self, &sig, grid, o)
             }
             Transcription::Analytic => analytic::transcribe(self, &sig, grid),
+            Transcription::PicardShooting(o) => picard::transcribe(self, &sig, grid, o),
         }
     }
 }
