@@ -301,6 +301,25 @@ pub fn to_json(s: &RunSummary) -> Value {
     j
 }
 
+/// Write the `--json` value: to stdout when the target is `-`, else to the file (nothing when
+/// no target was given). One writer for every command that takes `--json`.
+pub fn write_json(target: Option<&std::path::Path>, value: &Value) -> anyhow::Result<()> {
+    use anyhow::Context as _;
+    match target {
+        None => {}
+        Some(p) if p.as_os_str() == "-" => {
+            let mut stdout = std::io::stdout().lock();
+            serde_json::to_writer_pretty(&mut stdout, value)?;
+            writeln!(stdout)?;
+        }
+        Some(p) => {
+            let body = serde_json::to_string_pretty(value)? + "\n";
+            std::fs::write(p, body).with_context(|| format!("writing {}", p.display()))?;
+        }
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -347,23 +366,4 @@ mod tests {
         assert_eq!(num(2.5e-9), "2.5000000000e-09");
         assert_eq!(history_header().split_whitespace().count(), 7);
     }
-}
-
-/// Write the `--json` value: to stdout when the target is `-`, else to the file (nothing when
-/// no target was given). One writer for every command that takes `--json`.
-pub fn write_json(target: Option<&std::path::Path>, value: &Value) -> anyhow::Result<()> {
-    use anyhow::Context as _;
-    match target {
-        None => {}
-        Some(p) if p.as_os_str() == "-" => {
-            let mut stdout = std::io::stdout().lock();
-            serde_json::to_writer_pretty(&mut stdout, value)?;
-            writeln!(stdout)?;
-        }
-        Some(p) => {
-            let body = serde_json::to_string_pretty(value)? + "\n";
-            std::fs::write(p, body).with_context(|| format!("writing {}", p.display()))?;
-        }
-    }
-    Ok(())
 }

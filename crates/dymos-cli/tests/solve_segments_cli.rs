@@ -55,7 +55,11 @@ fn solve_segments_is_refused_where_it_does_not_apply() {
                 "--solve-segments",
                 "forward",
             ][..],
-            &["'--solve-segments'", "radau|gauss-lobatto", "'birkhoff'"][..],
+            &[
+                "'--solve-segments'",
+                "radau or gauss-lobatto or picard-shooting",
+                "'birkhoff'",
+            ][..],
         ),
         (
             &[

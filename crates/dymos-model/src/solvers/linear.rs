@@ -88,7 +88,7 @@ impl SparseLu {
 /// block lower triangular in execution order (the usual case), else a global sparse LU.
 pub(crate) enum LinearSolver {
     /// Block forward and back substitution.
-    Block(super::block::BlockTriangular),
+    Block(Box<super::block::BlockTriangular>),
     /// Global sparse LU.
     Lu(Box<SparseLu>),
 }
@@ -97,7 +97,7 @@ impl LinearSolver {
     /// Choose the solver for this pattern.
     pub fn new(p: &dymos_sparse::Pattern) -> Self {
         match super::block::BlockTriangular::new(p) {
-            Some(b) => LinearSolver::Block(b),
+            Some(b) => LinearSolver::Block(Box::new(b)),
             None => LinearSolver::Lu(Box::new(SparseLu::new(
                 p.ncols(),
                 p.col_ptr().to_vec(),
