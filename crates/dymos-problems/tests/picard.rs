@@ -4,6 +4,8 @@
 //! simulation lands on the solution; options the transcription cannot honour are refused
 //! with a typed error.
 
+mod common;
+use common::move_to_random_point;
 use dymos::grid::{BirkhoffNodes, GridSpec, PicardDirection, PicardSolver};
 use dymos::refine::{RefineOptions, SolveInfo, refine};
 use dymos::{
@@ -259,29 +261,6 @@ fn free_final_time_double_integrator_reaches_the_closed_form() {
         // (The control is not checked node by node: at the segment ends it departs from
         // the linear optimum by 1%, the known end-point inaccuracy of controls under
         // Lobatto-node pseudospectral discretizations.)
-    }
-}
-
-/// Every design variable moved to a deterministic pseudo-random point near the guess.
-fn move_to_random_point(p: &mut OptimalControlProblem) {
-    let (names, _) = p.problem().nlp_names().unwrap();
-    let names: Vec<(String, usize)> = names.to_vec();
-    let mut seed = 12345u64;
-    let mut next = || {
-        seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((seed >> 33) as f64 / (1u64 << 31) as f64) - 0.5
-    };
-    let mut vars: Vec<String> = names.iter().map(|n| n.0.clone()).collect();
-    vars.dedup();
-    for var in vars {
-        let mut v = p.problem().get_val(&var).unwrap();
-        for (_, k) in names.iter().filter(|n| n.0 == var) {
-            v[*k] *= 1.0 + 0.1 * next();
-            v[*k] += 0.05 * next();
-        }
-        p.problem_mut().set_val(&var, &v).unwrap();
     }
 }
 

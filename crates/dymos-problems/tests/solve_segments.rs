@@ -6,6 +6,8 @@
 //! the segment ends; the totals and Hessian through the Newton solve match finite
 //! differences; simulation confirms the solution; options it cannot honour are refused.
 
+mod common;
+use common::move_to_random_point;
 use dymos::grid::{GridSpec, SolveSegments, Transcription};
 use dymos::refine::{RefineOptions, RefineStatus, SolveInfo, refine};
 use dymos::{
@@ -168,29 +170,6 @@ fn a_states_option_overrides_the_grids() {
     assert_eq!(p.problem().nlp_size().unwrap().0, 31 + 30);
     solve(&mut p);
     assert!((final_time(&p) - T_F).abs() < 1e-5);
-}
-
-/// Every design variable moved to a deterministic pseudo-random point near the guess.
-fn move_to_random_point(p: &mut OptimalControlProblem) {
-    let (names, _) = p.problem().nlp_names().unwrap();
-    let names: Vec<(String, usize)> = names.to_vec();
-    let mut seed = 12345u64;
-    let mut next = || {
-        seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((seed >> 33) as f64 / (1u64 << 31) as f64) - 0.5
-    };
-    let mut vars: Vec<String> = names.iter().map(|n| n.0.clone()).collect();
-    vars.dedup();
-    for var in vars {
-        let mut v = p.problem().get_val(&var).unwrap();
-        for (_, k) in names.iter().filter(|n| n.0 == var) {
-            v[*k] *= 1.0 + 0.1 * next();
-            v[*k] += 0.05 * next();
-        }
-        p.problem_mut().set_val(&var, &v).unwrap();
-    }
 }
 
 /// The totals and the Hessian of the Lagrangian through the Newton solve match finite
