@@ -213,35 +213,38 @@ pub(crate) fn bidirectional_split(p: &Pattern) -> BiSplit {
     let mut candidates = distinct_candidates(&peeling, &bounds);
     // Most promising first, so that the bound prunes the rest early.
     candidates.sort_by_key(|&(lb, k, rest_fwd)| (lb, k, !rest_fwd));
-    let mut best: Option<BiSplit> = None;
+    let mut best: Option<(BiSplit, SideGraph, SideGraph)> = None;
     let mut best_total = usize::MAX;
     for (lb, k, rest_fwd) in candidates {
         if lb >= best_total {
             break;
         }
         let fwd = split_flags(&peeling, k, rest_fwd);
-        let gc = SideGraph::new(p, &rows, &fwd, Side::Columns);
-        let gr = SideGraph::new(p, &rows, &fwd, Side::Rows);
-        let lb_rows = gr.lower_bound();
-        if gc.lower_bound() + lb_rows >= best_total {
+        // The bounds first (from the pattern); a graph is built only to be colored.
+        let lb_rows = SideGraph::lower_bound_of(p, &rows, &fwd, Side::Rows);
+        if SideGraph::lower_bound_of(p, &rows, &fwd, Side::Columns) + lb_rows >= best_total {
             continue;
         }
+        let gc = SideGraph::new(p, &rows, &fwd, Side::Columns);
         let Some(cols) = color_side(&gc, best_total.saturating_sub(lb_rows)) else {
             continue;
         };
+        let gr = SideGraph::new(p, &rows, &fwd, Side::Rows);
         let Some(row_col) = color_side(&gr, best_total.saturating_sub(cols.n_colors)) else {
             continue;
         };
         best_total = cols.n_colors + row_col.n_colors;
-        best = Some(BiSplit {
-            fwd,
-            cols,
-            rows: row_col,
-        });
+        best = Some((
+            BiSplit {
+                fwd,
+                cols,
+                rows: row_col,
+            },
+            gc,
+            gr,
+        ));
     }
-    let best = best.expect("the first candidate is colored without a limit");
-    let gc = SideGraph::new(p, &rows, &best.fwd, Side::Columns);
-    let gr = SideGraph::new(p, &rows, &best.fwd, Side::Rows);
+    let (best, gc, gr) = best.expect("the first candidate is colored without a limit");
     BiSplit {
         cols: polish(&gc, best.cols),
         rows: polish(&gr, best.rows),

@@ -156,6 +156,20 @@ impl SideGraph {
             .sum()
     }
 
+    /// [`SideGraph::lower_bound`] of the graph [`SideGraph::new`] would build, computed from
+    /// the pattern with two counters per other instead of the graph's eight arrays: the
+    /// bidirectional search bounds every candidate split and colors only those the bound
+    /// does not rule out (on a 10-segment brachistochrone 24 of 48 graphs were built only for
+    /// their bound).
+    pub(crate) fn lower_bound_of(p: &Pattern, rows: &RowIndex, fwd: &[bool], side: Side) -> usize {
+        match side {
+            Side::Columns => clique_bound(p.col_ptr(), p.row_idx(), p.nrows(), |q| fwd[q]),
+            Side::Rows => {
+                clique_bound(&rows.row_ptr, &rows.col, p.ncols(), |q| !fwd[rows.entry[q]])
+            }
+        }
+    }
+
     /// A lower bound on the number of colors: the largest clique formed at one other `o`
     /// (all mine vertices there, plus one non-mine active vertex if there is a mine one).
     pub(crate) fn lower_bound(&self) -> usize {
@@ -169,5 +183,73 @@ impl SideGraph {
             }
         }
         lb
+    }
+}
+
+/// The clique bound of [`SideGraph::lower_bound`] for vertices `v` touching
+/// `vert_other[vert_ptr[v]..vert_ptr[v + 1]]`, entry `q` being mine when `mine(q)`.
+fn clique_bound(
+    vert_ptr: &[usize],
+    vert_other: &[usize],
+    n_other: usize,
+    mine: impl Fn(usize) -> bool,
+) -> usize {
+    let (mut all, mut mine_at) = (vec![0usize; n_other], vec![0usize; n_other]);
+    let mut any_active = false;
+    for v in 0..vert_ptr.len() - 1 {
+        let range = vert_ptr[v]..vert_ptr[v + 1];
+        if !range.clone().any(&mine) {
+            continue;
+        }
+        any_active = true;
+        for q in range {
+            let o = vert_other[q];
+            all[o] += 1;
+            mine_at[o] += usize::from(mine(q));
+        }
+    }
+    let mut lb = usize::from(any_active);
+    for (&a, &m) in all.iter().zip(&mine_at) {
+        if m > 0 {
+            lb = lb.max(m + usize::from(a > m));
+        }
+    }
+    lb
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Side, SideGraph};
+    use crate::Pattern;
+    use crate::coloring::iterated::SplitMix;
+    use crate::row_index::RowIndex;
+
+    /// The bound from the pattern equals the built graph's on random patterns and random
+    /// forward/reverse splits (both sides, empty sides included).
+    #[test]
+    fn lower_bound_of_matches_the_graph() {
+        let mut rng = SplitMix(17);
+        for case in 0..200 {
+            let (m, n) = (1 + rng.below(12), 1 + rng.below(12));
+            let density = 1 + rng.below(6);
+            let entries: Vec<(usize, usize)> = (0..m)
+                .flat_map(|i| (0..n).map(move |j| (i, j)))
+                .filter(|_| rng.below(8) < density)
+                .collect();
+            let p = Pattern::new(m, n, entries).unwrap();
+            let rows = RowIndex::new(&p);
+            let fwd: Vec<bool> = (0..p.nnz())
+                .map(|_| match case % 4 {
+                    0 => true,
+                    1 => false,
+                    _ => rng.below(2) == 0,
+                })
+                .collect();
+            for side in [Side::Columns, Side::Rows] {
+                let graph = SideGraph::new(&p, &rows, &fwd, side).lower_bound();
+                let direct = SideGraph::lower_bound_of(&p, &rows, &fwd, side);
+                assert_eq!(direct, graph, "case {case}, {side:?}");
+            }
+        }
     }
 }
