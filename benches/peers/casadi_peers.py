@@ -156,7 +156,6 @@ def build(tx, segments, compressed, states, ctrl, dur, ode):
                 d = ca.mtimes(dx, seg_states[st.name])
                 for i in range(3):
                     nlp.con(d[i] - dt_dstau * outs[i][st.name + "_dot"], 0.0, 0.0, st.defect_ref)
-            nodes.setdefault("_defect_order", None)
         # Constraint order as ours: control value, control rate, then per state its
         # defects and its continuity (the order does not change IPOPT's iterates beyond
         # round-off; kept for a like-for-like structure).
