@@ -9,13 +9,15 @@ problem file read by :func:`load`. Errors of the core are :class:`DymosError`.
 """
 
 from ._core import DymosError
-from .ode import ODE, ExprODE
+from .ode import ODE, ExprODE, Table
 from .phase import Phase
 from .problem import Problem, RunResult, load, run_problem
 from .trajectory import Trajectory
-from .transcriptions import GaussLobatto, Radau
+from .transcriptions import (Birkhoff, ExplicitShooting, GaussLobatto, PicardShooting,
+                             Radau)
 
 __all__ = [
     "DymosError", "ODE", "ExprODE", "Phase", "Problem", "RunResult", "load", "run_problem",
-    "Trajectory", "GaussLobatto", "Radau",
+    "Trajectory", "Table", "GaussLobatto", "Radau", "Birkhoff", "ExplicitShooting",
+    "PicardShooting",
 ]

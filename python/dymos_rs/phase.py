@@ -68,7 +68,8 @@ class Phase:
         transcription = transcription if transcription is not None else Radau()
         if not isinstance(transcription, _Transcription):
             raise TypeError(
-                f"transcription must be dm.Radau(...) or dm.GaussLobatto(...), got {transcription!r}"
+                "transcription must be dm.Radau, dm.GaussLobatto, dm.Birkhoff, "
+                f"dm.ExplicitShooting or dm.PicardShooting, got {transcription!r}"
             )
         self.transcription = transcription
         self.name = None
@@ -248,15 +249,13 @@ class Phase:
 
     def set_time_val(self, initial=None, duration=None, units=None):
         """Guess (or fix, with ``fix_initial``/``fix_duration``) the initial time and duration."""
-        if units is not None:
-            raise NotImplementedError("set_time_val: units= is not supported; give the time units")
         self._guess(("time", None if initial is None else float(initial),
-                     None if duration is None else float(duration)))
+                     None if duration is None else float(duration), units))
 
     def set_state_val(self, name, vals=None, time_vals=None, units=None,
                       interpolation_kind="linear"):
         """Guess a state: ``vals`` from the phase's start to its end (two values: a line), or
-        at ``time_vals``."""
+        at ``time_vals``; in ``units`` when not in the state's own."""
         self._guess_var("set_state_val", name, vals, time_vals, units, interpolation_kind)
 
     def set_control_val(self, name, vals=None, time_vals=None, units=None,
@@ -271,10 +270,8 @@ class Phase:
                         interpolation_kind)
 
     def set_parameter_val(self, name, val=None, units=None):
-        """Set a parameter's value."""
-        if units is not None:
-            raise NotImplementedError("set_parameter_val: units= is not supported")
-        self._guess(("parameter", name, _as_list(val)))
+        """Set a parameter's value (given in ``units`` when not in the parameter's own)."""
+        self._guess(("parameter", name, _as_list(val), units))
 
     def interp(self, name=None, ys=None, xs=None, nodes=None, kind="linear", axis=0):
         """A guess for ``problem.set_val('traj.<phase>.states:<name>', ...)``: ``ys`` at
@@ -285,9 +282,6 @@ class Phase:
         return _Interp(self, name, ys, xs, kind)
 
     def _guess_var(self, call, name, vals, time_vals, units, kind):
-        if units is not None:
-            raise NotImplementedError(
-                f"{call}('{name}'): units= is not supported; give the values in the variable's units")
         if vals is None:
             raise TypeError(f"{call}('{name}') needs vals")
         if kind not in ("linear", "cubic"):
@@ -295,7 +289,7 @@ class Phase:
         vals = np.asarray(vals, dtype=float)
         rows = vals.reshape(vals.shape[0], -1) if vals.ndim > 0 else vals.reshape(1, 1)
         times = None if time_vals is None else [float(t) for t in np.asarray(time_vals).reshape(-1)]
-        self._guess(("var", name, [list(map(float, r)) for r in rows], times, kind))
+        self._guess(("var", name, [list(map(float, r)) for r in rows], times, kind, units))
 
     def _guess(self, g):
         if self._problem is None:
@@ -366,8 +360,9 @@ def _parameter_options(name, val, units, opt, lower, upper, ref, ref0, scaler, a
     if shape is not None and int(np.prod(shape)) != np.size(val):
         val = np.full(shape, val)
     if isinstance(targets, dict):
-        raise NotImplementedError(
-            f"parameter '{name}': per-phase targets are not supported; name the ODE inputs")
+        raise TypeError(
+            f"parameter '{name}': per-phase targets (a dict) are for traj.add_parameter; "
+            "a phase parameter's targets are the ODE inputs it feeds")
     return _drop_none(dict(
         val=_as_list(val), units=None if units is _UNSET else units, opt=bool(opt),
         lower=None if lower is None else float(lower),

@@ -29,9 +29,11 @@ class _Model:
 
 class RunResult:
     """How the last solve ended: ``status`` (``'optimal'``, ``'iteration_limit'``, ...),
-    ``success``, ``objective``, ``iterations``, ``message``, ``solver``."""
+    ``success``, ``objective``, ``iterations``, ``message``, ``solver``, and the files of
+    ``make_plots`` (``plots``)."""
 
     def __init__(self, d):
+        self.plots = []
         self.__dict__.update(d)
 
     def __repr__(self):
@@ -99,7 +101,7 @@ class Problem:
     def get_val(self, path, units=None):
         """A value as a numpy array: ``traj.phase0.timeseries.x`` (shape ``(nodes, size)``),
         ``traj.phase0.t_initial``, ``traj.phase0.states:x``, ``traj.phase0.parameters:g``, ...
-        ``units`` converts a timeseries value."""
+        in ``units`` when given (converted as OpenMDAO does, offsets included)."""
         core = self._need("get_val")
         rest = self._model_path(path)
         parts = rest.split(".")
@@ -111,24 +113,29 @@ class Problem:
                 factor, offset = _core.unit_conversion(have, units)
                 a = (a + offset) * factor
             return a
+        a = np.asarray(core.get_model_val(rest), dtype=float)
         if units is not None:
-            raise NotImplementedError("get_val: units= is supported for timeseries values only")
-        return np.asarray(core.get_model_val(rest), dtype=float)
+            factor, offset = _core.unit_conversion(core.model_units(rest), units)
+            a = (a + offset) * factor
+        return a
 
     def set_val(self, path, val, units=None):
-        """Set a value by path; ``phase.interp(...)`` guesses a state or control."""
+        """Set a value by path, given in ``units`` when not in the variable's own (converted
+        as OpenMDAO does); ``phase.interp(...)`` guesses a state or control."""
         core = self._need("set_val")
-        if units is not None:
-            raise NotImplementedError("set_val: units= is not supported")
         rest = self._model_path(path)
         if isinstance(val, _Interp):
             phase, _, var = rest.partition(".")
             var = var.split(":", 1)[-1]
             if val.name is not None and val.name != var:
                 raise ValueError(f"set_val('{path}') was given the interp of '{val.name}'")
-            self._apply_guess(phase, ("var", var, val.rows, val.xs, val.kind))
+            self._apply_guess(phase, ("var", var, val.rows, val.xs, val.kind, units))
             return
-        core.set_model_val(rest, [float(x) for x in np.atleast_1d(np.asarray(val, dtype=float)).reshape(-1)])
+        v = np.atleast_1d(np.asarray(val, dtype=float)).reshape(-1)
+        if units is not None:
+            factor, offset = _core.unit_conversion(units, core.model_units(rest))
+            v = (v + offset) * factor
+        core.set_model_val(rest, [float(x) for x in v])
 
     def timeseries(self):
         """Every phase's timeseries as ``{'phase0.x': array, ...}`` (``phase0.time`` first)."""
@@ -139,20 +146,48 @@ class Problem:
         ``{'phase0.time': array, 'phase0.x': array, ...}``; empty without one."""
         return {k: np.asarray(v) for k, v in self._need("simulation").simulation_table()}
 
+    def _convert(self, path, vals, units):
+        """``vals`` (numbers) given in ``units`` as the units of the model variable ``path``."""
+        if units is None:
+            return vals
+        factor, offset = _core.unit_conversion(units, self._core.model_units(path))
+        return [(float(v) + offset) * factor for v in vals]
+
+    def _var_path(self, phase, name):
+        """The model path of a phase's state or control ``name`` (for its units)."""
+        core = self._core
+        for kind in ("states", "controls", "polynomial_controls", "parameters"):
+            path = f"{phase}.{kind}:{name}"
+            try:
+                core.model_units(path)
+                return path
+            except _core.DymosError:
+                continue
+        raise KeyError(f"phase '{phase}' has no state, control or parameter '{name}'")
+
     def _apply_guess(self, phase, g):
         core = self._need("a guess")
         if g[0] == "time":
-            _, t0, dt = g
+            _, t0, dt, units = g
+            if t0 is not None:
+                t0 = self._convert(f"{phase}.t_initial", [t0], units)[0]
+            if dt is not None:
+                dt = self._convert(f"{phase}.t_duration", [dt], units)[0]
             if t0 is None:
                 t0 = core.get_model_val(f"{phase}.t_initial")[0]
             if dt is None:
                 dt = core.get_model_val(f"{phase}.t_duration")[0]
             core.set_time(phase, t0, dt)
         elif g[0] == "parameter":
-            _, name, val = g
+            _, name, val, units = g
+            if units is not None:
+                val = self._convert(self._var_path(phase, name), val, units)
             core.set_parameter(phase, name, val)
         else:
-            _, name, rows, times, kind = g
+            _, name, rows, times, kind, units = g
+            if units is not None:
+                path = self._var_path(phase, name)
+                rows = [self._convert(path, r, units) for r in rows]
             if times is None and len(rows) == 2 and kind == "linear":
                 core.set_linear_guess(phase, name, rows[0], rows[1])
                 return
@@ -167,10 +202,20 @@ class Problem:
 
 
 def run_problem(problem, refine_method="hp", refine_iteration_limit=0, run_driver=True,
-                simulate=False, restart=None, make_plots=False, optimizer=None, tol=None,
-                max_iter=None, hessian=None, print_level=None, options=None, recovery=True):
+                simulate=False, restart=None, solution_record_file="dymos_solution.db",
+                simulation_record_file="dymos_simulation.db", make_plots=False,
+                plot_dir="plots", optimizer=None, tol=None, max_iter=None, hessian=None,
+                print_level=None, options=None, recovery=True):
     """Solve ``problem`` as Dymos' ``run_problem`` does; returns ``failed`` (``True`` when
     the solve did not converge), with the details in ``problem.result``.
+
+    As in Dymos: the solution (the final case, and the simulation after ``simulate=True``)
+    is recorded to ``solution_record_file`` (``None``: not recorded), ``restart`` names
+    such a recording to start from (its timeseries interpolated onto this problem's grid,
+    which may differ), and ``make_plots=True`` writes a PNG and an SVG of every timeseries
+    variable into ``plot_dir`` (the plots of ``dymos run --plot``; their paths are in
+    ``problem.result.plots``). Unlike Dymos the simulation goes into the solution's file,
+    not into ``simulation_record_file``.
 
     Solver settings: ``optimizer`` (``'pounce'``, ``'ripopt'``, ``'ipopt'`` when compiled
     in; default the library's), ``tol``, ``max_iter``, ``hessian`` (``'exact'`` or
@@ -178,13 +223,17 @@ def run_problem(problem, refine_method="hp", refine_iteration_limit=0, run_drive
     options by name, e.g. ``{'mu_strategy': 'monotone'}``), ``recovery`` (retry a failed
     solve with other settings). A problem from :func:`load` starts from its file's settings.
     """
+    import os
+
     core = problem._need("run_problem")
-    if restart is not None:
-        raise NotImplementedError("run_problem: restart= is not supported by dymos_rs yet")
-    if make_plots:
+    if restart is not None and not isinstance(restart, (str, os.PathLike)):
+        raise TypeError(
+            "run_problem: restart must be the path of a recording written by run_problem "
+            f"(solution_record_file) or `dymos run --record`, got {restart!r}")
+    if simulation_record_file != "dymos_simulation.db":
         raise NotImplementedError(
-            "run_problem: make_plots=True is not supported by dymos_rs yet "
-            "(the `dymos run --plot` command draws them)")
+            "run_problem: the simulation is recorded in solution_record_file; "
+            "simulation_record_file cannot name another file")
     if not run_driver:
         raise NotImplementedError("run_problem: run_driver=False is not supported")
     if refine_method not in ("hp", "ph", "p", "h"):
@@ -196,6 +245,10 @@ def run_problem(problem, refine_method="hp", refine_iteration_limit=0, run_drive
         "print_level": print_level, "simulate": bool(simulate),
         "refine_iteration_limit": int(refine_iteration_limit), "refine_method": refine_method,
         "options": dict(options or {}), "recovery": bool(recovery),
+        "restart": None if restart is None else os.fspath(restart),
+        "solution_record_file": None if solution_record_file is None
+        else os.fspath(solution_record_file),
+        "make_plots": bool(make_plots), "plot_dir": os.fspath(plot_dir),
     }
     problem.result = RunResult(core.run({k: v for k, v in settings.items() if v is not None}))
     return not problem.result.success

@@ -45,15 +45,58 @@ class Trajectory:
     def add_parameter(self, name, val=0.0, units=_UNSET, opt=True, lower=None, upper=None,
                       ref=None, ref0=None, scaler=None, adder=None, targets=None,
                       static_target=False, include_timeseries=False, shape=None):
-        """A parameter shared by the phases (each phase whose ODE has an input of that name,
-        or its ``targets``)."""
+        """A parameter shared by the phases: each phase whose ODE has an input of that name
+        takes it, or as ``targets`` says per phase, as in Dymos: ``{'climb': ['m_fuel'],
+        'cruise': None}`` feeds the ODE inputs listed in that phase (``None``: not that
+        phase); a phase left out of the dict takes it by name. A list (not a dict) names
+        the ODE inputs in every phase."""
+        per_phase = None
+        if isinstance(targets, dict):
+            per_phase = {str(k): v for k, v in targets.items()}
+            targets = None
         self._parameters.append((name, _parameter_options(
             name, val, units, opt, lower, upper, ref, ref0, scaler, adder, targets,
-            static_target, include_timeseries, shape)))
+            static_target, include_timeseries, shape), per_phase))
 
     def _spec(self):
+        phases = {n: p._spec() for n, p in self._phases}
+        for name, opts, per_phase in self._parameters:
+            for phase, tgts in (per_phase or {}).items():
+                if phase not in phases:
+                    raise ValueError(
+                        f"trajectory parameter '{name}': targets name phase '{phase}', which "
+                        f"is not in the trajectory (phases: {list(phases)})")
+                spec = phases[phase]
+                if tgts is None:
+                    if name in _ode_inputs(spec["ode"]):
+                        raise NotImplementedError(
+                            f"trajectory parameter '{name}': targets[{phase!r}] = None, but "
+                            f"that phase's ODE has an input '{name}', which dymos_rs connects "
+                            "by name; rename the input or give the targets")
+                    continue
+                if isinstance(tgts, str):
+                    if tgts != name:
+                        raise NotImplementedError(
+                            f"trajectory parameter '{name}': targets[{phase!r}] = {tgts!r} "
+                            "names a phase parameter of another name; give the ODE inputs "
+                            f"as a list, e.g. [{tgts!r}]")
+                    continue
+                # Dymos adds a phase parameter, never optimized, feeding these inputs; the
+                # trajectory's value and design variable govern it.
+                local = dict(opts, targets=[str(t) for t in tgts], opt=False)
+                for k in ("lower", "upper", "ref", "ref0", "scaler", "adder"):
+                    local.pop(k, None)
+                params = [(n, o) for n, o in spec["parameters"] if n != name]
+                spec["parameters"] = params + [(name, local)]
         return {
-            "phases": [p._spec() for _, p in self._phases],
+            "phases": [phases[n] for n, _ in self._phases],
             "links": list(self._links),
-            "parameters": list(self._parameters),
+            "parameters": [(n, o) for n, o, _ in self._parameters],
         }
+
+
+def _ode_inputs(ode_spec):
+    """The input names of a phase's ODE spec (an ExprODE's or a Python class's)."""
+    if ode_spec[0] == "expr":
+        return [name for name, _, _ in ode_spec[1]]
+    return [name for name, _, _ in ode_spec[2]]

@@ -8,6 +8,7 @@
 
 mod opts;
 mod pyode;
+mod record;
 mod run;
 mod spec;
 
@@ -104,6 +105,14 @@ impl CoreProblem {
         })
     }
 
+    /// The units of a model variable (`None`: unitless), for `get_val`/`set_val(units=)`.
+    fn model_units(&self, path: &str) -> PyResult<Option<String>> {
+        self.oc
+            .problem()
+            .units_of(path)
+            .map_err(|e| dymos_err(format!("'{path}': {e}")))
+    }
+
     /// Set a model variable by its path.
     fn set_model_val(&mut self, path: &str, val: Vec<f64>) -> PyResult<()> {
         let r = self.oc.problem_mut().set_val(path, &val);
@@ -146,10 +155,16 @@ impl CoreProblem {
         settings: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
         let base = self.file_settings.clone().unwrap_or_default();
-        let s = run::settings(base, settings, &self.abort)?;
+        let (s, outputs) = run::settings(base, settings, &self.abort)?;
         let r = dymos::run_problem(&mut self.oc, &s);
         let r = self.check(r)?;
         let d = run::summary(py, &r)?;
+        if let Some(path) = &outputs.record {
+            record::write_solution(path, &r)?;
+        }
+        if let Some(dir) = &outputs.plots {
+            d.set_item("plots", record::write_plots(dir, &r)?)?;
+        }
         self.last = Some(r);
         Ok(d)
     }

@@ -2,6 +2,7 @@
 //! code that understands it, and [`Opts::finish`] refuses one left over, so a mismatch
 //! between the Python and Rust layers is an error naming the option, never ignored.
 
+use pyo3::conversion::FromPyObjectOwned;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -10,23 +11,6 @@ use pyo3::types::PyDict;
 pub struct Opts<'py> {
     pub(crate) what: String,
     items: Vec<(String, Bound<'py, PyAny>)>,
-}
-
-macro_rules! take_as {
-    ($($name:ident: $ty:ty;)*) => {$(
-        /// Take the key as this type (`None` when absent).
-        pub fn $name(&mut self, key: &str) -> PyResult<Option<$ty>> {
-            match self.items.iter().position(|(k, _)| k == key) {
-                None => Ok(None),
-                Some(i) => {
-                    let (_, v) = self.items.remove(i);
-                    v.extract::<$ty>().map(Some).map_err(|e| {
-                        PyTypeError::new_err(format!("{}: option '{key}': {e}", self.what))
-                    })
-                }
-            }
-        }
-    )*};
 }
 
 impl<'py> Opts<'py> {
@@ -42,16 +26,48 @@ impl<'py> Opts<'py> {
         }
         Ok(Opts { what, items })
     }
-    take_as! {
-        f64: f64;
-        bool: bool;
-        string: String;
-        strings: Vec<String>;
-        floats: Vec<f64>;
-        bools: Vec<bool>;
-        usizes: Vec<usize>;
-        usize: usize;
-        pair: (f64, f64);
+    /// Take the key as `T` (`None` when absent); a value of another type is a `TypeError`
+    /// naming the call and the option.
+    pub fn take<T: FromPyObjectOwned<'py>>(&mut self, key: &str) -> PyResult<Option<T>> {
+        match self.items.iter().position(|(k, _)| k == key) {
+            None => Ok(None),
+            Some(i) => {
+                let (_, v) = self.items.remove(i);
+                v.extract::<T>().map(Some).map_err(|e| {
+                    let e: PyErr = e.into();
+                    PyTypeError::new_err(format!("{}: option '{key}': {e}", self.what))
+                })
+            }
+        }
+    }
+    /// The builder `b` with the key applied by `f` when present (`b` as it was when absent):
+    /// one line per option, `s = o.apply(s, "scaler", StateOptions::scaler)?`.
+    pub fn apply<T: FromPyObjectOwned<'py>, B>(
+        &mut self,
+        b: B,
+        key: &str,
+        f: impl FnOnce(B, T) -> B,
+    ) -> PyResult<B> {
+        Ok(match self.take::<T>(key)? {
+            Some(v) => f(b, v),
+            None => b,
+        })
+    }
+    /// Take the key as a number.
+    pub fn f64(&mut self, key: &str) -> PyResult<Option<f64>> {
+        self.take(key)
+    }
+    /// Take the key as a flag.
+    pub fn bool(&mut self, key: &str) -> PyResult<Option<bool>> {
+        self.take(key)
+    }
+    /// Take the key as a string.
+    pub fn string(&mut self, key: &str) -> PyResult<Option<String>> {
+        self.take(key)
+    }
+    /// Take the key as a count.
+    pub fn usize(&mut self, key: &str) -> PyResult<Option<usize>> {
+        self.take(key)
     }
     /// Take a key that is a number or a list of numbers.
     pub fn num_or_list(&mut self, key: &str) -> PyResult<Option<Vec<f64>>> {
@@ -60,7 +76,7 @@ impl<'py> Opts<'py> {
         {
             return Ok(self.f64(key)?.map(|v| vec![v]));
         }
-        self.floats(key)
+        self.take(key)
     }
     /// Take a key that is a flag or a list of flags.
     pub fn flag_or_list(&mut self, key: &str) -> PyResult<Option<Result<bool, Vec<bool>>>> {
@@ -69,7 +85,7 @@ impl<'py> Opts<'py> {
         {
             return Ok(self.bool(key)?.map(Ok));
         }
-        Ok(self.bools(key)?.map(Err))
+        Ok(self.take::<Vec<bool>>(key)?.map(Err))
     }
     /// Take a key that is a dict.
     pub fn take_dict(&mut self, key: &str) -> PyResult<Option<Bound<'py, PyDict>>> {

@@ -9,13 +9,38 @@ use dymos_nlp::{HessianMode, OptionValue};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyFloat, PyInt, PyString};
+use std::path::{Path, PathBuf};
+
+/// What a run writes after the solve: the recording and the plots' directory.
+#[derive(Debug, Default)]
+pub struct Outputs {
+    /// `solution_record_file` (`None`: no recording).
+    pub record: Option<PathBuf>,
+    /// `plot_dir` when `make_plots=True`.
+    pub plots: Option<PathBuf>,
+}
 
 /// `base` (the library's defaults, or a problem file's settings) with the keyword
-/// arguments of `run_problem` put in. The iteration callback prints the log when asked
-/// and stops the solve once a Python exception (or Ctrl-C) is kept in `abort`.
-pub fn settings(base: RunSettings, kwargs: &Bound<PyAny>, abort: &Abort) -> PyResult<RunSettings> {
+/// arguments of `run_problem` put in, and what to write after the solve. The iteration
+/// callback prints the log when asked and stops the solve once a Python exception (or
+/// Ctrl-C) is kept in `abort`.
+pub fn settings(
+    base: RunSettings,
+    kwargs: &Bound<PyAny>,
+    abort: &Abort,
+) -> PyResult<(RunSettings, Outputs)> {
     let mut o = Opts::new("run_problem", kwargs)?;
     let mut s = base;
+    if let Some(path) = o.string("restart")? {
+        s = s.restart(crate::record::restart_guess(Path::new(&path))?);
+    }
+    let record = o.string("solution_record_file")?.map(PathBuf::from);
+    let make_plots = o.bool("make_plots")?.unwrap_or(false);
+    let plot_dir = o.string("plot_dir")?.unwrap_or_else(|| "plots".into());
+    let outputs = Outputs {
+        record,
+        plots: make_plots.then(|| PathBuf::from(plot_dir)),
+    };
     if let Some(name) = o.string("optimizer")? {
         s = s.solver(&name);
     }
@@ -107,7 +132,7 @@ pub fn settings(base: RunSettings, kwargs: &Bound<PyAny>, abort: &Abort) -> PyRe
         });
         !abort.is_set()
     }));
-    Ok(s)
+    Ok((s, outputs))
 }
 
 /// The result's summary: status, success, objective, iterations, message, solver, and the

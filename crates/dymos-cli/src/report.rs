@@ -29,23 +29,7 @@ fn table(rows: &[(String, String)]) -> String {
 pub fn plot_limits(s: &RunSummary) -> Vec<(String, Vec<(String, f64)>)> {
     s.timeseries_limits
         .iter()
-        .map(|c| {
-            let mut lines = Vec::new();
-            for l in &c.limits {
-                let kind = l.kind.as_str();
-                if l.lower == l.upper {
-                    lines.push((format!("{kind} (equals)"), l.lower));
-                    continue;
-                }
-                if l.lower.is_finite() {
-                    lines.push((format!("lower {kind}"), l.lower));
-                }
-                if l.upper.is_finite() {
-                    lines.push((format!("upper {kind}"), l.upper));
-                }
-            }
-            (c.column.clone(), lines)
-        })
+        .map(|c| (c.column.clone(), c.plot_lines()))
         .collect()
 }
 

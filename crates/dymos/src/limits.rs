@@ -46,6 +46,29 @@ pub struct ColumnLimits {
     pub limits: Vec<Limit>,
 }
 
+impl ColumnLimits {
+    /// The limits as the labelled horizontal lines of a plot (`"lower bound"`, `"upper path
+    /// constraint"`, `"bound (equals)"`, ...; infinite sides left out): what `dymos run
+    /// --plot` and the Python package's `make_plots` draw.
+    pub fn plot_lines(&self) -> Vec<(String, f64)> {
+        let mut lines = Vec::new();
+        for l in &self.limits {
+            let kind = l.kind.as_str();
+            if l.lower == l.upper {
+                lines.push((format!("{kind} (equals)"), l.lower));
+                continue;
+            }
+            if l.lower.is_finite() {
+                lines.push((format!("lower {kind}"), l.lower));
+            }
+            if l.upper.is_finite() {
+                lines.push((format!("upper {kind}"), l.upper));
+            }
+        }
+        lines
+    }
+}
+
 /// A phase's transcription and grid, for summaries.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PhaseSummary {
