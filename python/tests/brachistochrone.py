@@ -44,16 +44,26 @@ class BrachistochroneODE(dm.ODE):
         outputs["ydot"] = -v * np.cos(theta)
 
 
-def problem(ode=None, transcription=None, ode_class=None):
-    """Set up and guess the brachistochrone with the given ODE (not solved)."""
+def problem(ode=None, transcription=None, ode_class=None, ends="fixed"):
+    """Set up and guess the brachistochrone with the given ODE (not solved). ``ends``:
+    ``'fixed'`` (fix_initial/fix_final), ``'final-constrained'`` (the end point by final
+    boundary constraints, for shooting forward) or ``'initial-constrained'`` (the start by
+    initial boundary constraints and v fixed at the end free, for solving backward)."""
     p = dm.Problem()
     traj = p.model.add_subsystem("traj", dm.Trajectory())
     tx = transcription or dm.Radau(num_segments=10, order=3)
     phase = traj.add_phase("phase0", dm.Phase(ode=ode, ode_class=ode_class, transcription=tx))
     phase.set_time_options(fix_initial=True, duration_bounds=(0.5, 10.0), units="s")
-    phase.add_state("x", rate_source="xdot", units="m", fix_initial=True, fix_final=True)
-    phase.add_state("y", rate_source="ydot", units="m", fix_initial=True, fix_final=True)
-    phase.add_state("v", rate_source="vdot", units="m/s", fix_initial=True)
+    first = ends != "initial-constrained"
+    phase.add_state("x", rate_source="xdot", units="m", fix_initial=first, fix_final=ends != "final-constrained")
+    phase.add_state("y", rate_source="ydot", units="m", fix_initial=first, fix_final=ends != "final-constrained")
+    phase.add_state("v", rate_source="vdot", units="m/s", fix_initial=first)
+    if ends == "final-constrained":
+        phase.add_boundary_constraint("x", loc="final", equals=10.0)
+        phase.add_boundary_constraint("y", loc="final", equals=5.0)
+    elif ends == "initial-constrained":
+        for name, val in (("x", 0.0), ("y", 10.0), ("v", 0.0)):
+            phase.add_boundary_constraint(name, loc="initial", equals=val)
     phase.add_control("theta", units="deg", lower=0.01, upper=179.9)
     phase.add_parameter("g", units="m/s**2", val=9.80665, opt=False)
     phase.add_objective("time", loc="final")
