@@ -212,20 +212,16 @@ class Phase:
         self._check_open("add_boundary_constraint")
         if loc not in ("initial", "final"):
             raise ValueError(f"boundary constraint '{name}': loc must be 'initial' or 'final', got {loc!r}")
-        if units is not None:
-            raise NotImplementedError(f"boundary constraint '{name}': units= is not supported")
         self._boundary.append((name, loc, _bound(name, lower, upper, equals, indices, ref,
-                                                 ref0, scaler, adder, linear)))
+                                                 ref0, scaler, adder, linear), units))
 
     def add_path_constraint(self, name, lower=None, upper=None, equals=None, indices=None,
                             ref=None, ref0=None, scaler=None, adder=None, units=None,
                             shape=None):
         """Constrain a variable (or ``"name = expr"``) at every node."""
         self._check_open("add_path_constraint")
-        if units is not None:
-            raise NotImplementedError(f"path constraint '{name}': units= is not supported")
         self._path.append((name, _bound(name, lower, upper, equals, indices, ref, ref0,
-                                        scaler, adder, False)))
+                                        scaler, adder, False), units))
 
     def add_objective(self, name, loc="final", index=None, ref=None, ref0=None, scaler=None,
                       adder=None, shape=None):
@@ -297,6 +293,60 @@ class Phase:
         else:
             self._problem._apply_guess(self.name, g)
 
+    def _units_of(self, name):
+        """The units of a phase variable or ODE output by name (``KeyError`` when unknown)."""
+        if name in ("time", "t"):
+            return self._time.get("units", "s")
+        if name == "time_phase":
+            return self._time.get("units", "s")
+        for group in (self._states, self._controls, self._polynomial_controls,
+                      self._parameters):
+            for n, opts in group:
+                if n == name:
+                    return opts.get("units")
+        for n, units in _ode_output_units(self._ode):
+            if n == name:
+                return units
+        raise KeyError(name)
+
+    def _in_own_units(self, name, bound, units):
+        """A constraint given in ``units`` as bounds in its variable's own units (Dymos'
+        ``units=`` of a constraint: its values and ``ref``/``ref0`` are in those units)."""
+        if units is None:
+            return bound
+        try:
+            have = self._units_of(name)
+        except KeyError:
+            raise NotImplementedError(
+                f"phase '{self.name}' constraint '{name}': units= needs a state, control, "
+                "parameter, time or ODE output with declared units") from None
+        from ._core import unit_conversion
+        factor, offset = unit_conversion(units, have)
+        if factor == 1.0 and offset == 0.0:
+            return bound
+        out = dict(bound)
+        for k in ("lower", "upper", "equals", "ref", "ref0"):
+            if k in out:
+                out[k] = (out[k] + offset) * factor
+        if "scaler" in out or "adder" in out:
+            raise NotImplementedError(
+                f"phase '{self.name}' constraint '{name}': scaler/adder with units= in units "
+                f"other than the variable's ({have}); give ref/ref0")
+        return out
+
+    def _parameter_spec(self, name, opts):
+        """A parameter's options as the core takes them: in the timeseries when
+        add_timeseries_output names it (Dymos' parameter timeseries); without
+        ``static_target`` when the ODE is an ExprODE, whose inputs all take a value per node
+        (the static value, broadcast, is the same input; Dymos' flag says how the ODE
+        declared the input, and an ExprODE declares none static)."""
+        opts = dict(opts)
+        if name in self._timeseries:
+            opts["include_timeseries"] = True
+        if self._ode[0] == "expr":
+            opts.pop("static_target", None)
+        return opts
+
     def _spec(self):
         return {
             "name": self.name,
@@ -306,11 +356,14 @@ class Phase:
             "states": list(self._states),
             "controls": list(self._controls),
             "polynomial_controls": list(self._polynomial_controls),
-            "parameters": list(self._parameters),
-            "boundary": list(self._boundary),
-            "path": list(self._path),
+            # A parameter named by add_timeseries_output is in the timeseries by its
+            # include_timeseries option (Dymos' parameter timeseries).
+            "parameters": [(n, self._parameter_spec(n, o)) for n, o in self._parameters],
+            "boundary": [(n, loc, self._in_own_units(n, b, u)) for n, loc, b, u in self._boundary],
+            "path": [(n, self._in_own_units(n, b, u)) for n, b, u in self._path],
             "objectives": list(self._objectives),
-            "timeseries": list(self._timeseries),
+            "timeseries": [n for n in self._timeseries
+                           if n not in {p for p, _ in self._parameters}],
         }
 
 
@@ -326,6 +379,13 @@ class _Interp:
         ys = np.asarray(ys, dtype=float)
         self.rows = [list(map(float, r)) for r in ys.reshape(ys.shape[0], -1)]
         self.xs = None if xs is None else [float(x) for x in np.asarray(xs).reshape(-1)]
+
+
+def _ode_output_units(ode_spec):
+    """``(name, units)`` of an ODE spec's outputs (an ExprODE's or a Python class's)."""
+    if ode_spec[0] == "expr":
+        return [(name, units) for name, _, units, local in ode_spec[2] if not local]
+    return [(name, units) for name, _, units in ode_spec[3]]
 
 
 def _as_list(v):

@@ -204,7 +204,8 @@ class Problem:
 def run_problem(problem, refine_method="hp", refine_iteration_limit=0, run_driver=True,
                 simulate=False, restart=None, solution_record_file="dymos_solution.db",
                 simulation_record_file="dymos_simulation.db", make_plots=False,
-                plot_dir="plots", optimizer=None, tol=None, max_iter=None, hessian=None,
+                plot_dir="plots", case_prefix=None, reset_iter_counts=True,
+                simulate_kwargs=None, plot_kwargs=None, optimizer=None, tol=None, max_iter=None, hessian=None,
                 print_level=None, options=None, recovery=True):
     """Solve ``problem`` as Dymos' ``run_problem`` does; returns ``failed`` (``True`` when
     the solve did not converge), with the details in ``problem.result``.
@@ -215,7 +216,8 @@ def run_problem(problem, refine_method="hp", refine_iteration_limit=0, run_drive
     which may differ), and ``make_plots=True`` writes a PNG and an SVG of every timeseries
     variable into ``plot_dir`` (the plots of ``dymos run --plot``; their paths are in
     ``problem.result.plots``). Unlike Dymos the simulation goes into the solution's file,
-    not into ``simulation_record_file``.
+    not into ``simulation_record_file``. ``reset_iter_counts`` is accepted (every run counts
+    from 0); ``simulate_kwargs`` are ignored without ``simulate=True``, as in Dymos.
 
     Solver settings: ``optimizer`` (``'pounce'``, ``'ripopt'``, ``'ipopt'`` when compiled
     in; default the library's), ``tol``, ``max_iter``, ``hessian`` (``'exact'`` or
@@ -236,6 +238,15 @@ def run_problem(problem, refine_method="hp", refine_iteration_limit=0, run_drive
             "simulation_record_file cannot name another file")
     if not run_driver:
         raise NotImplementedError("run_problem: run_driver=False is not supported")
+    # Dymos ignores simulate_kwargs without simulate=True; with it they would change the
+    # simulation, which dymos_rs does not take from Python yet.
+    if simulate and simulate_kwargs:
+        raise NotImplementedError(
+            f"run_problem: simulate_kwargs {sorted(simulate_kwargs)} are not supported")
+    if make_plots and plot_kwargs:
+        raise NotImplementedError(f"run_problem: plot_kwargs {sorted(plot_kwargs)} are not supported")
+    if case_prefix is not None:
+        raise NotImplementedError("run_problem: case_prefix is not supported")
     if refine_method not in ("hp", "ph", "p", "h"):
         raise ValueError(f"refine_method must be 'hp', 'ph', 'p' or 'h', got {refine_method!r}")
     if hessian not in (None, "exact", "lbfgs"):

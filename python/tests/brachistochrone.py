@@ -44,11 +44,12 @@ class BrachistochroneODE(dm.ODE):
         outputs["ydot"] = -v * np.cos(theta)
 
 
-def problem(ode=None, transcription=None, ode_class=None, ends="fixed"):
+def problem(ode=None, transcription=None, ode_class=None, ends="fixed", build=True):
     """Set up and guess the brachistochrone with the given ODE (not solved). ``ends``:
     ``'fixed'`` (fix_initial/fix_final), ``'final-constrained'`` (the end point by final
     boundary constraints, for shooting forward) or ``'initial-constrained'`` (the start by
-    initial boundary constraints and v fixed at the end free, for solving backward)."""
+    initial boundary constraints, for solving backward). ``build=False``: the problem before
+    ``setup()``, without guesses."""
     p = dm.Problem()
     traj = p.model.add_subsystem("traj", dm.Trajectory())
     tx = transcription or dm.Radau(num_segments=10, order=3)
@@ -67,6 +68,8 @@ def problem(ode=None, transcription=None, ode_class=None, ends="fixed"):
     phase.add_control("theta", units="deg", lower=0.01, upper=179.9)
     phase.add_parameter("g", units="m/s**2", val=9.80665, opt=False)
     phase.add_objective("time", loc="final")
+    if not build:
+        return p, phase
     p.setup()
     phase.set_time_val(initial=0.0, duration=2.0)
     phase.set_state_val("x", [0, 10])

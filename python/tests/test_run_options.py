@@ -125,3 +125,19 @@ def test_per_phase_targets_errors():
     traj.add_parameter("g", val=1.0, targets={"nope": ["g"]})
     with pytest.raises(ValueError, match="nope"):
         traj._spec()
+
+
+def test_constraint_units():
+    """A boundary constraint in feet (Dymos' units= of a constraint): the end point
+    x = 10 m given as 10 / 0.3048 ft reaches the same t_f = 1.8016 s."""
+    p, phase = problem(ode=EXPR, ends="final-constrained", build=False)
+    phase._boundary = [b for b in phase._boundary if b[0] != "x"]
+    phase.add_boundary_constraint("x", loc="final", equals=10 / 0.3048, units="ft")
+    p.setup()
+    phase.set_time_val(initial=0.0, duration=2.0)
+    for name, vals in (("x", [0, 10]), ("y", [10, 5]), ("v", [0, 9.9])):
+        phase.set_state_val(name, vals)
+    phase.set_control_val("theta", [5, 100.5])
+    assert not dm.run_problem(p, solution_record_file=None)
+    assert abs(p.get_val("traj.phase0.timeseries.time")[-1, 0] - T_F) < 1e-4
+    assert p.get_val("traj.phase0.timeseries.x")[-1, 0] == pytest.approx(10.0, abs=1e-8)
