@@ -9,7 +9,8 @@ problem file read by :func:`load`. Errors of the core are :class:`DymosError`.
 """
 
 from ._core import DymosError
-from .ode import ODE, ExprODE, Table
+from .expr import ExprODE, Table
+from .ode import ODE
 from .phase import Phase
 from .problem import Problem, RunResult, load, run_problem
 from .trajectory import Trajectory

@@ -1,6 +1,7 @@
 """A trajectory: phases in order, their linkages and the trajectory's parameters."""
 
-from .phase import Phase, _UNSET, _parameter_options
+from ._options import _UNSET, _parameter_options
+from .phase import Phase
 
 
 class Trajectory:
