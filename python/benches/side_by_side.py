@@ -86,8 +86,10 @@ def dymos_brach():
     ph.set_state_val("y", [10, 5])
     ph.set_state_val("v", [0, 9.9])
     ph.set_control_val("theta", [5, 100.5])
-    failed = dymos.run_problem(p)
+    dymos.run_problem(p)
     dt = time.perf_counter() - t0
+    # Dymos 1.15.1's run_problem returns the problem, not `failed`: the driver's flag.
+    failed = bool(getattr(p.driver, "fail", False))
     return dt, p.get_val("traj.phase0.timeseries.time")[-1, 0], failed, p.driver.iter_count
 
 
@@ -129,8 +131,10 @@ def dymos_climb():
     ph.set_state_val("gam", [0.0, 0.0])
     ph.set_state_val("m", [19030.468, 16841.431])
     ph.set_control_val("alpha", [0.0, 0.0])
-    failed = dymos.run_problem(p)
+    dymos.run_problem(p)
     dt = time.perf_counter() - t0
+    # Dymos 1.15.1's run_problem returns the problem, not `failed`: the driver's flag.
+    failed = bool(getattr(p.driver, "fail", False))
     return dt, p.get_val("traj.phase0.timeseries.time")[-1, 0], failed, p.driver.iter_count
 
 
@@ -170,6 +174,7 @@ def main():
                 info[k] = res
     finally:
         os.chdir(cwd)
+    print(json.dumps({k: times[k] for k in cases}))
     print(f"load average at the end: {os.getloadavg()}")
     base = {}
     for k in cases:

@@ -216,3 +216,39 @@ impl OptimalControlProblem {
             .collect()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn plot_lines_label_each_finite_side_and_equalities() {
+        let c = ColumnLimits {
+            column: "phase0.h".into(),
+            limits: vec![
+                Limit {
+                    kind: LimitKind::Bound,
+                    lower: 0.0,
+                    upper: f64::INFINITY,
+                },
+                Limit {
+                    kind: LimitKind::PathConstraint,
+                    lower: 100.0,
+                    upper: 20_000.0,
+                },
+                Limit {
+                    kind: LimitKind::PathConstraint,
+                    lower: 5.0,
+                    upper: 5.0,
+                },
+            ],
+        };
+        let want: Vec<(String, f64)> = vec![
+            ("lower bound".into(), 0.0),
+            ("lower path constraint".into(), 100.0),
+            ("upper path constraint".into(), 20_000.0),
+            ("path constraint (equals)".into(), 5.0),
+        ];
+        assert_eq!(c.plot_lines(), want);
+    }
+}
