@@ -1,7 +1,6 @@
-"""The ODE of a phase, two of the three ways (the third is a problem file, ``dm.load``).
+"""The ODE of a phase as a Python class (the other ways: :class:`~dymos_rs.ExprODE` in
+``expr.py``, and a problem file, ``dm.load``).
 
-* :class:`ExprODE`: the right-hand side as expressions in the language of problem files,
-  compiled by the Rust core (exact first and second derivatives, Rust speed).
 * :class:`ODE`: a Python class in the manner of an OpenMDAO ``ExplicitComponent``: ``setup``
   declares per-node inputs and outputs with ``add_input``/``add_output``, and a vectorized
   ``compute(inputs, outputs)`` fills numpy arrays over all nodes at once. Partials come from
@@ -11,55 +10,6 @@
 """
 
 import numpy as np
-
-
-class ExprODE:
-    """An ODE given as expressions.
-
-    ``inputs`` maps each input to the units the expressions want it in (``None`` for none),
-    or to ``(units, size)`` for a vector input read as ``name[0]``, ... . ``outputs`` lists
-    the outputs in order, each ``(name, expr, units)``, a dict with keys ``name``, ``expr``,
-    ``units`` (as in a problem file), or an equation string ``"name = expr"`` (unitless);
-    an output may read the outputs before it. ``constants`` maps names to numbers.
-
-    >>> ode = ExprODE(inputs={'v': 'm/s', 'theta': 'rad', 'g': 'm/s**2'},
-    ...               outputs=[('xdot', 'v * sin(theta)', 'm/s'),
-    ...                        ('ydot', '-v * cos(theta)', 'm/s'),
-    ...                        ('vdot', 'g * cos(theta)', 'm/s**2')])
-    """
-
-    def __init__(self, inputs, outputs, constants=None):
-        self.inputs = []
-        for name, u in dict(inputs).items():
-            if isinstance(u, (tuple, list)):
-                units, size = u
-            else:
-                units, size = u, 1
-            self.inputs.append((str(name), None if units is None else str(units), int(size)))
-        self.outputs = []
-        for k, o in enumerate(outputs):
-            if isinstance(o, str):
-                if "=" not in o:
-                    raise ValueError(
-                        f"ExprODE output {k} {o!r} is not an equation 'name = expr'; "
-                        "give 'name = expr', (name, expr, units) or a dict"
-                    )
-                name, expr = o.split("=", 1)
-                self.outputs.append((name.strip(), expr.strip(), None))
-            elif isinstance(o, dict):
-                unknown = set(o) - {"name", "expr", "units"}
-                if unknown or "name" not in o or "expr" not in o:
-                    raise ValueError(
-                        f"ExprODE output {k} {o!r}: give the keys name, expr and optionally units"
-                    )
-                self.outputs.append((str(o["name"]), str(o["expr"]), o.get("units")))
-            else:
-                name, expr, units = o
-                self.outputs.append((str(name), str(expr), units))
-        self.constants = [(str(n), float(v)) for n, v in dict(constants or {}).items()]
-
-    def _spec(self):
-        return ("expr", self.inputs, self.outputs, self.constants)
 
 
 class _Options(dict):

@@ -5,35 +5,13 @@ The calls are recorded and handed to the Rust core when the problem is set up
 ``TypeError`` at the call, never ignored.
 """
 
-import math
-
 import numpy as np
 
-from .ode import ExprODE, ODE, _python_ode_spec
+from .expr import ExprODE
+from .ode import ODE, _python_ode_spec
 from .transcriptions import Radau, _Transcription
-
-_UNSET = object()
-
-
-def _num(name, v):
-    if v is None:
-        return None
-    a = np.asarray(v, dtype=float)
-    if a.ndim == 0:
-        return float(a)
-    return [float(x) for x in a.reshape(-1)]
-
-
-def _bounds(name, pair):
-    if pair is None:
-        return None
-    lo, hi = pair
-    return (-math.inf if lo is None else float(lo), math.inf if hi is None else float(hi))
-
-
-def _drop_none(d):
-    return {k: v for k, v in d.items() if v is not None}
-
+from ._options import (_UNSET, _as_list, _bound, _bounds, _drop_none, _flags, _num,
+                       _ode_output_units, _parameter_options)
 
 class Phase:
     """One phase: ``Phase(ode_class=MyODE, transcription=dm.Radau(num_segments=10))``.
@@ -68,7 +46,8 @@ class Phase:
         transcription = transcription if transcription is not None else Radau()
         if not isinstance(transcription, _Transcription):
             raise TypeError(
-                f"transcription must be dm.Radau(...) or dm.GaussLobatto(...), got {transcription!r}"
+                "transcription must be dm.Radau, dm.GaussLobatto, dm.Birkhoff, "
+                f"dm.ExplicitShooting or dm.PicardShooting, got {transcription!r}"
             )
         self.transcription = transcription
         self.name = None
@@ -211,20 +190,16 @@ class Phase:
         self._check_open("add_boundary_constraint")
         if loc not in ("initial", "final"):
             raise ValueError(f"boundary constraint '{name}': loc must be 'initial' or 'final', got {loc!r}")
-        if units is not None:
-            raise NotImplementedError(f"boundary constraint '{name}': units= is not supported")
         self._boundary.append((name, loc, _bound(name, lower, upper, equals, indices, ref,
-                                                 ref0, scaler, adder, linear)))
+                                                 ref0, scaler, adder, linear), units))
 
     def add_path_constraint(self, name, lower=None, upper=None, equals=None, indices=None,
                             ref=None, ref0=None, scaler=None, adder=None, units=None,
                             shape=None):
         """Constrain a variable (or ``"name = expr"``) at every node."""
         self._check_open("add_path_constraint")
-        if units is not None:
-            raise NotImplementedError(f"path constraint '{name}': units= is not supported")
         self._path.append((name, _bound(name, lower, upper, equals, indices, ref, ref0,
-                                        scaler, adder, False)))
+                                        scaler, adder, False), units))
 
     def add_objective(self, name, loc="final", index=None, ref=None, ref0=None, scaler=None,
                       adder=None, shape=None):
@@ -248,15 +223,13 @@ class Phase:
 
     def set_time_val(self, initial=None, duration=None, units=None):
         """Guess (or fix, with ``fix_initial``/``fix_duration``) the initial time and duration."""
-        if units is not None:
-            raise NotImplementedError("set_time_val: units= is not supported; give the time units")
         self._guess(("time", None if initial is None else float(initial),
-                     None if duration is None else float(duration)))
+                     None if duration is None else float(duration), units))
 
     def set_state_val(self, name, vals=None, time_vals=None, units=None,
                       interpolation_kind="linear"):
         """Guess a state: ``vals`` from the phase's start to its end (two values: a line), or
-        at ``time_vals``."""
+        at ``time_vals``; in ``units`` when not in the state's own."""
         self._guess_var("set_state_val", name, vals, time_vals, units, interpolation_kind)
 
     def set_control_val(self, name, vals=None, time_vals=None, units=None,
@@ -271,10 +244,8 @@ class Phase:
                         interpolation_kind)
 
     def set_parameter_val(self, name, val=None, units=None):
-        """Set a parameter's value."""
-        if units is not None:
-            raise NotImplementedError("set_parameter_val: units= is not supported")
-        self._guess(("parameter", name, _as_list(val)))
+        """Set a parameter's value (given in ``units`` when not in the parameter's own)."""
+        self._guess(("parameter", name, _as_list(val), units))
 
     def interp(self, name=None, ys=None, xs=None, nodes=None, kind="linear", axis=0):
         """A guess for ``problem.set_val('traj.<phase>.states:<name>', ...)``: ``ys`` at
@@ -285,9 +256,6 @@ class Phase:
         return _Interp(self, name, ys, xs, kind)
 
     def _guess_var(self, call, name, vals, time_vals, units, kind):
-        if units is not None:
-            raise NotImplementedError(
-                f"{call}('{name}'): units= is not supported; give the values in the variable's units")
         if vals is None:
             raise TypeError(f"{call}('{name}') needs vals")
         if kind not in ("linear", "cubic"):
@@ -295,13 +263,67 @@ class Phase:
         vals = np.asarray(vals, dtype=float)
         rows = vals.reshape(vals.shape[0], -1) if vals.ndim > 0 else vals.reshape(1, 1)
         times = None if time_vals is None else [float(t) for t in np.asarray(time_vals).reshape(-1)]
-        self._guess(("var", name, [list(map(float, r)) for r in rows], times, kind))
+        self._guess(("var", name, [list(map(float, r)) for r in rows], times, kind, units))
 
     def _guess(self, g):
         if self._problem is None:
             self._pending.append(g)
         else:
             self._problem._apply_guess(self.name, g)
+
+    def _units_of(self, name):
+        """The units of a phase variable or ODE output by name (``KeyError`` when unknown)."""
+        if name in ("time", "t"):
+            return self._time.get("units", "s")
+        if name == "time_phase":
+            return self._time.get("units", "s")
+        for group in (self._states, self._controls, self._polynomial_controls,
+                      self._parameters):
+            for n, opts in group:
+                if n == name:
+                    return opts.get("units")
+        for n, units in _ode_output_units(self._ode):
+            if n == name:
+                return units
+        raise KeyError(name)
+
+    def _in_own_units(self, name, bound, units):
+        """A constraint given in ``units`` as bounds in its variable's own units (Dymos'
+        ``units=`` of a constraint: its values and ``ref``/``ref0`` are in those units)."""
+        if units is None:
+            return bound
+        try:
+            have = self._units_of(name)
+        except KeyError:
+            raise NotImplementedError(
+                f"phase '{self.name}' constraint '{name}': units= needs a state, control, "
+                "parameter, time or ODE output with declared units") from None
+        from ._core import unit_conversion
+        factor, offset = unit_conversion(units, have)
+        if factor == 1.0 and offset == 0.0:
+            return bound
+        out = dict(bound)
+        for k in ("lower", "upper", "equals", "ref", "ref0"):
+            if k in out:
+                out[k] = (out[k] + offset) * factor
+        if "scaler" in out or "adder" in out:
+            raise NotImplementedError(
+                f"phase '{self.name}' constraint '{name}': scaler/adder with units= in units "
+                f"other than the variable's ({have}); give ref/ref0")
+        return out
+
+    def _parameter_spec(self, name, opts):
+        """A parameter's options as the core takes them: in the timeseries when
+        add_timeseries_output names it (Dymos' parameter timeseries); without
+        ``static_target`` when the ODE is an ExprODE, whose inputs all take a value per node
+        (the static value, broadcast, is the same input; Dymos' flag says how the ODE
+        declared the input, and an ExprODE declares none static)."""
+        opts = dict(opts)
+        if name in self._timeseries:
+            opts["include_timeseries"] = True
+        if self._ode[0] == "expr":
+            opts.pop("static_target", None)
+        return opts
 
     def _spec(self):
         return {
@@ -312,11 +334,14 @@ class Phase:
             "states": list(self._states),
             "controls": list(self._controls),
             "polynomial_controls": list(self._polynomial_controls),
-            "parameters": list(self._parameters),
-            "boundary": list(self._boundary),
-            "path": list(self._path),
+            # A parameter named by add_timeseries_output is in the timeseries by its
+            # include_timeseries option (Dymos' parameter timeseries).
+            "parameters": [(n, self._parameter_spec(n, o)) for n, o in self._parameters],
+            "boundary": [(n, loc, self._in_own_units(n, b, u)) for n, loc, b, u in self._boundary],
+            "path": [(n, self._in_own_units(n, b, u)) for n, b, u in self._path],
             "objectives": list(self._objectives),
-            "timeseries": list(self._timeseries),
+            "timeseries": [n for n in self._timeseries
+                           if n not in {p for p, _ in self._parameters}],
         }
 
 
@@ -332,46 +357,3 @@ class _Interp:
         ys = np.asarray(ys, dtype=float)
         self.rows = [list(map(float, r)) for r in ys.reshape(ys.shape[0], -1)]
         self.xs = None if xs is None else [float(x) for x in np.asarray(xs).reshape(-1)]
-
-
-def _as_list(v):
-    return [float(x) for x in np.atleast_1d(np.asarray(v, dtype=float)).reshape(-1)]
-
-
-def _flags(v):
-    a = np.asarray(v)
-    if a.ndim == 0:
-        return bool(a)
-    return [bool(x) for x in a.reshape(-1)]
-
-
-def _bound(name, lower, upper, equals, indices, ref, ref0, scaler, adder, linear):
-    if equals is not None and (lower is not None or upper is not None):
-        raise ValueError(f"constraint '{name}': give equals, or lower/upper, not both")
-    if equals is None and lower is None and upper is None:
-        raise ValueError(f"constraint '{name}': give equals, lower or upper")
-    for k, v in (("equals", equals), ("lower", lower), ("upper", upper)):
-        if v is not None and np.ndim(v) != 0:
-            raise NotImplementedError(f"constraint '{name}': {k} must be a scalar")
-    return _drop_none(dict(
-        lower=None if lower is None else float(lower),
-        upper=None if upper is None else float(upper),
-        equals=None if equals is None else float(equals),
-        indices=None if indices is None else [int(i) for i in np.atleast_1d(indices)],
-        ref=ref, ref0=ref0, scaler=scaler, adder=adder, linear=linear or None))
-
-
-def _parameter_options(name, val, units, opt, lower, upper, ref, ref0, scaler, adder, targets,
-                       static_target, include_timeseries, shape):
-    if shape is not None and int(np.prod(shape)) != np.size(val):
-        val = np.full(shape, val)
-    if isinstance(targets, dict):
-        raise NotImplementedError(
-            f"parameter '{name}': per-phase targets are not supported; name the ODE inputs")
-    return _drop_none(dict(
-        val=_as_list(val), units=None if units is _UNSET else units, opt=bool(opt),
-        lower=None if lower is None else float(lower),
-        upper=None if upper is None else float(upper),
-        ref=ref, ref0=ref0, scaler=scaler, adder=adder,
-        targets=None if targets is None else list(np.atleast_1d(targets)),
-        static_target=static_target or None, include_timeseries=include_timeseries or None))

@@ -46,6 +46,29 @@ pub struct ColumnLimits {
     pub limits: Vec<Limit>,
 }
 
+impl ColumnLimits {
+    /// The limits as the labelled horizontal lines of a plot (`"lower bound"`, `"upper path
+    /// constraint"`, `"bound (equals)"`, ...; infinite sides left out): what `dymos run
+    /// --plot` and the Python package's `make_plots` draw.
+    pub fn plot_lines(&self) -> Vec<(String, f64)> {
+        let mut lines = Vec::new();
+        for l in &self.limits {
+            let kind = l.kind.as_str();
+            if l.lower == l.upper {
+                lines.push((format!("{kind} (equals)"), l.lower));
+                continue;
+            }
+            if l.lower.is_finite() {
+                lines.push((format!("lower {kind}"), l.lower));
+            }
+            if l.upper.is_finite() {
+                lines.push((format!("upper {kind}"), l.upper));
+            }
+        }
+        lines
+    }
+}
+
 /// A phase's transcription and grid, for summaries.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PhaseSummary {
@@ -191,5 +214,41 @@ impl OptimalControlProblem {
                 }
             })
             .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn plot_lines_label_each_finite_side_and_equalities() {
+        let c = ColumnLimits {
+            column: "phase0.h".into(),
+            limits: vec![
+                Limit {
+                    kind: LimitKind::Bound,
+                    lower: 0.0,
+                    upper: f64::INFINITY,
+                },
+                Limit {
+                    kind: LimitKind::PathConstraint,
+                    lower: 100.0,
+                    upper: 20_000.0,
+                },
+                Limit {
+                    kind: LimitKind::PathConstraint,
+                    lower: 5.0,
+                    upper: 5.0,
+                },
+            ],
+        };
+        let want: Vec<(String, f64)> = vec![
+            ("lower bound".into(), 0.0),
+            ("lower path constraint".into(), 100.0),
+            ("upper path constraint".into(), 20_000.0),
+            ("path constraint (equals)".into(), 5.0),
+        ];
+        assert_eq!(c.plot_lines(), want);
     }
 }
