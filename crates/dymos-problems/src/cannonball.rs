@@ -112,7 +112,14 @@ fn phases(
     grid_d: GridSpec,
     landing: Landing,
 ) -> (Phase<CannonballOde>, Phase<CannonballOde>) {
-    let shooting = |g: &GridSpec| matches!(g.transcription, Transcription::ExplicitShooting(_));
+    // Where the final states are integrated (shooting, or states solved forward by
+    // solve_segments), a fixed final value is a final boundary constraint.
+    let shooting = |g: &GridSpec| {
+        matches!(
+            g.transcription,
+            Transcription::ExplicitShooting(_) | Transcription::PicardShooting(_)
+        ) || g.solve_segments.is_on()
+    };
     let (shoot_a, shoot_d) = (shooting(&grid_a), shooting(&grid_d));
     let mut a = Phase::new("ascent", CannonballOde::default(), grid_a);
     a.set_time_options(
@@ -175,9 +182,10 @@ pub fn problem(
 
 /// The same problem with the descent ended by a boundary balance on h = 0 (its duration an
 /// implicit output, found by Newton inside the model, no design variable), as Dymos'
-/// `test_cannonball_implicit_duration` poses it. The balance needs a descent under explicit
-/// shooting (the collocation grids refuse it: there the final height does not depend on
-/// the duration inside the model).
+/// `test_cannonball_implicit_duration` poses it. The balance needs a descent whose final
+/// height is integrated inside the model: explicit or Picard shooting, or Radau or
+/// Gauss-Lobatto with `solve_segments` forward (the plain collocation grids refuse it:
+/// there the final height is a design value, independent of the duration).
 pub fn problem_with_landing_balance(
     grid_a: GridSpec,
     grid_d: GridSpec,

@@ -142,7 +142,8 @@ impl std::ops::DerefMut for RunSummary {
 
 impl RunSummary {
     /// A summary of `result` for problem `name`, without named values.
-    pub fn new(name: &str, result: RunResult) -> Self {
+    pub fn new(name: &str, mut result: RunResult) -> Self {
+        result.warnings.extend(solve_segments_hint(&result));
         RunSummary {
             problem: name.to_string(),
             values: Vec::new(),
@@ -150,6 +151,30 @@ impl RunSummary {
             result,
         }
     }
+}
+
+/// Why a phase with `solve_segments` may fail before the first iteration: the states are
+/// integrated inside the model from the guess's one free value per phase (compressed) or
+/// per segment, with the guessed controls, and where those controls do not fly the
+/// guessed states the integration can leave the ODE's domain (NaN, or a Newton solve that
+/// does not converge). Dymos behaves the same (its release notes recommend explicit
+/// shooting where solve_segments fails to converge); the hint names the remedies.
+fn solve_segments_hint(r: &RunResult) -> Option<String> {
+    if r.status != dymos_nlp::Status::EvaluationError || r.iterations > 0 {
+        return None;
+    }
+    let phases: Vec<&str> = r
+        .phases
+        .iter()
+        .filter(|p| p.transcription.contains("solve_segments"))
+        .map(|p| p.phase.as_str())
+        .collect();
+    (!phases.is_empty()).then(|| {
+        format!(
+            "the model failed at the initial point of phase(s) {}, whose states solve_segments integrates from the guess with the guessed controls: a control guess that does not fly the guessed states can drive them out of the ODE's domain; use an uncompressed grid (compressed = false: each segment starts from its guessed states, multiple shooting), a control guess consistent with the states, explicit shooting, or solve_segments off",
+            phases.join(", ")
+        )
+    })
 }
 
 /// Errors of the problems crate: bad options or a model error.

@@ -51,7 +51,10 @@ pub struct ColumnLimits {
 pub struct PhaseSummary {
     /// The phase.
     pub phase: String,
-    /// `"Radau"` or `"Gauss-Lobatto"`.
+    /// The transcription's name ([`Transcription::name`](crate::grid::Transcription::name))
+    /// with what sets it apart: `"Radau"`, `"Gauss-Lobatto with solve_segments forward"`,
+    /// `"Birkhoff (LGL nodes)"`, `"explicit shooting (RK4, 10 steps per segment)"`,
+    /// `"Picard shooting (CGL nodes, forward)"`.
     pub transcription: String,
     /// Number of segments.
     pub segments: usize,
@@ -112,7 +115,7 @@ impl<O: OdeSystem> Phase<O> {
         };
         PhaseLimits {
             limits,
-            transcription: self.grid.transcription.name().to_string(),
+            transcription: transcription_label(&self.grid),
             segments: n,
             orders,
         }
@@ -132,6 +135,36 @@ impl<O: OdeSystem> Phase<O> {
             return o.val.len();
         }
         self.ode.ode_signature().output(name).map_or(1, |v| v.size)
+    }
+}
+
+/// The transcription of `g` as summaries name it: the method and the options that change
+/// the NLP (node family, direction, Runge-Kutta method, solved segments).
+fn transcription_label(g: &crate::grid::GridSpec) -> String {
+    use crate::grid::Transcription as T;
+    let t = g.transcription;
+    match t {
+        T::Birkhoff(n) => format!("{} ({} nodes)", t.name(), n.name().to_uppercase()),
+        T::ExplicitShooting(o) => format!(
+            "{} ({}, {} steps per segment)",
+            t.name(),
+            o.method.name(),
+            o.steps
+        ),
+        T::PicardShooting(o) => format!(
+            "{} ({} nodes, {})",
+            t.name(),
+            o.nodes.name().to_uppercase(),
+            o.direction.name()
+        ),
+        T::Radau | T::GaussLobatto if g.solve_segments.is_on() => {
+            format!(
+                "{} with solve_segments {}",
+                t.name(),
+                g.solve_segments.key()
+            )
+        }
+        _ => t.name().to_string(),
     }
 }
 

@@ -4,12 +4,15 @@
 //! ends a phase at an event (a height of zero, a mass depleted) without the optimizer.
 //!
 //! The balance only makes sense where the boundary value depends on the balanced variable
-//! inside the model: under explicit shooting the final states are integrated from the
-//! duration and the parameters, and in an analytic phase they are the closed-form
-//! solution's outputs. Under a collocation transcription (Radau, Gauss-Lobatto,
-//! Birkhoff) the states are the optimizer's design values, independent of the duration,
-//! so the Newton matrix would be singular: refused at set-up, as are the combinations that
-//! are singular under every transcription (a duration balanced at the initial node).
+//! inside the model: under explicit and Picard shooting the final states are integrated
+//! from the duration and the parameters, with `solve_segments` on Radau or Gauss-Lobatto
+//! they are solved from each segment's start (Newton converges the defects and the balance
+//! together, as in Dymos), and in an analytic phase they are the closed-form solution's
+//! outputs. Where the states are the optimizer's design values (Birkhoff, Radau or
+//! Gauss-Lobatto without `solve_segments`, the final states of a backward integration) the
+//! boundary value is independent of the balanced variable and the Newton matrix would be
+//! singular: refused at set-up, as are the combinations that are singular under every
+//! transcription (a duration balanced at the initial node).
 
 use super::common::Build;
 use super::{Loc, Phase};
@@ -17,7 +20,6 @@ use crate::error::DymosError;
 use crate::grid::Transcription;
 use crate::ode_system::OdeSystem;
 use crate::transcription::BalanceComp;
-use dymos_model::{NewtonOptions, NonlinearSolver};
 
 /// A boundary balance: `param` (`"t_duration"` or the name of one of the phase's own
 /// parameters) is found by Newton so that `name` (a state, control, parameter, ODE output,
@@ -92,8 +94,10 @@ impl BoundaryBalance {
 impl<O: OdeSystem> Phase<O> {
     /// Find the duration or a parameter by Newton so that a quantity takes a target value at
     /// a boundary (Dymos' `add_boundary_balance`); see [`BoundaryBalance`]. Supported under
-    /// explicit shooting, where the boundary values are integrated, and on analytic grids;
-    /// refused at set-up under the collocation transcriptions.
+    /// explicit and Picard shooting, where the boundary values are integrated, under Radau
+    /// and Gauss-Lobatto with every state solved by `solve_segments`, and on analytic grids;
+    /// refused at set-up where the boundary value is a design value (Birkhoff, collocation
+    /// without `solve_segments`).
     ///
     /// Newton converges the whole phase group, so under multiple shooting the segments
     /// after the first start from their design values: without the optimizer (a bare
@@ -125,17 +129,7 @@ impl<O: OdeSystem> Phase<O> {
             reason,
         };
         for (k, b) in self.balances.iter().enumerate() {
-            if !matches!(
-                tr,
-                Transcription::ExplicitShooting(_) | Transcription::Analytic
-            ) {
-                return Err(DymosError::UnsupportedByTranscription {
-                    phase: self.name.clone(),
-                    option: format!("the boundary balance of '{}' on '{}'", b.param, b.name),
-                    transcription: tr.name(),
-                    fix: "the states are design values there, independent of the balanced variable (the Newton matrix is singular): use explicit shooting (GridSpec::explicit_shooting) or an analytic grid, or a boundary constraint (add_boundary_constraint) with the variable free".into(),
-                });
-            }
+            self.check_balance_transcription(b, tr)?;
             if self.balances[..k].iter().any(|a| a.param == b.param) {
                 return Err(err(
                     b,
@@ -208,14 +202,61 @@ impl<O: OdeSystem> Phase<O> {
     }
 }
 
+impl<O: OdeSystem> Phase<O> {
+    /// Refuse a balance where the transcription makes its boundary value a design value,
+    /// independent of the balanced variable (the Newton matrix would be singular): every
+    /// state under Birkhoff, the unsolved states under Radau and Gauss-Lobatto (with
+    /// `solve_segments` they are solved from the segment's start or end, as in Dymos), and
+    /// under backward integration (Picard shooting or `solve_segments` backward) the final
+    /// states, which are then the design values.
+    fn check_balance_transcription(
+        &self,
+        b: &BoundaryBalance,
+        tr: Transcription,
+    ) -> Result<(), DymosError> {
+        let refuse = |fix: String| DymosError::UnsupportedByTranscription {
+            phase: self.name.clone(),
+            option: format!("the boundary balance of '{}' on '{}'", b.param, b.name),
+            transcription: tr.name(),
+            fix,
+        };
+        let solve = |o: &super::StateOptions| o.solve_segments.unwrap_or(self.grid.solve_segments);
+        let backward = match tr {
+            Transcription::ExplicitShooting(_) | Transcription::Analytic => false,
+            Transcription::PicardShooting(p) => {
+                p.direction == crate::grid::PicardDirection::Backward
+            }
+            Transcription::Radau | Transcription::GaussLobatto => {
+                if let Some((s, _)) = self.states.iter().find(|(_, o)| !solve(o).is_on()) {
+                    return Err(refuse(format!(
+                        "the state '{s}' is a design value at every node, independent of the balanced variable (the Newton matrix is singular): solve the states by Newton (GridSpec::with_solve_segments(SolveSegments::Forward), Dymos' solve_segments='forward'), use explicit or Picard shooting (GridSpec::explicit_shooting, GridSpec::picard_shooting), or use a boundary constraint (add_boundary_constraint) with the variable free"
+                    )));
+                }
+                self.states
+                    .iter()
+                    .any(|(_, o)| solve(o) == crate::grid::SolveSegments::Backward)
+            }
+            Transcription::Birkhoff(_) => {
+                return Err(refuse("the states are design values there, independent of the balanced variable (the Newton matrix is singular): use explicit or Picard shooting (GridSpec::explicit_shooting, GridSpec::picard_shooting), Radau or Gauss-Lobatto with solve_segments, an analytic grid, or a boundary constraint (add_boundary_constraint) with the variable free".into()));
+            }
+        };
+        let is_state = self.states.iter().any(|(s, _)| s == &b.name);
+        if backward && b.loc == Loc::Final && is_state {
+            return Err(refuse(format!(
+                "integrating backward, the final value of the state '{}' is a design value, independent of the balanced variable (the Newton matrix is singular): integrate forward (PicardDirection::Forward, SolveSegments::Forward), or use a boundary constraint",
+                b.name
+            )));
+        }
+        Ok(())
+    }
+}
+
 impl<O: OdeSystem> Build<'_, O> {
     /// Add the balance components (after every other system, so that the first pass runs
-    /// the phase from the guesses) and put Newton on the phase's group.
+    /// the phase from the guesses) and set the phase group's solver
+    /// ([`Build::phase_solver`], also for solved segments).
     pub fn boundary_balances(&mut self) -> Result<(), DymosError> {
         let ph = self.ph;
-        if ph.balances.is_empty() {
-            return Ok(());
-        }
         for (k, b) in ph.balances.iter().enumerate() {
             let node = match b.loc {
                 Loc::Initial => 0,
@@ -260,13 +301,7 @@ impl<O: OdeSystem> Build<'_, O> {
             );
             self.g.connect_indices(&src, &format!("{comp}.value"), idx);
         }
-        // Dymos' example gives its Newton 100 iterations; from a poor guess of the event
-        // time the bounded steps may need more than the default 20.
-        self.g
-            .nonlinear_solver(NonlinearSolver::Newton(NewtonOptions {
-                max_iter: 50,
-                ..NewtonOptions::default()
-            }));
+        self.phase_solver();
         Ok(())
     }
 }

@@ -188,6 +188,7 @@ pub(super) fn transcribe<O: OdeSystem>(
         .filter(|&k| !(compressed && k > 0 && seg[k] != seg[k - 1]))
         .collect();
     b.path_constraints(&path_nodes, &path_nodes)?;
+    b.boundary_balances()?;
     let mut t = b.finish()?;
     t.warnings.extend(super::solve_segments::warnings(ph));
     Ok(t)

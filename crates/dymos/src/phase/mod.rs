@@ -18,6 +18,7 @@ mod expressions;
 mod gauss_lobatto;
 mod layout;
 mod parameter;
+mod phase_solver;
 mod picard;
 mod polynomial;
 mod radau;

@@ -240,6 +240,7 @@ pub(super) fn transcribe<O: OdeSystem>(
     b.time_and_parameter_dvs();
     b.boundary_constraints()?;
     b.path_constraints(&path_nodes, &path_nodes)?;
+    b.boundary_balances()?;
     let mut t = b.finish()?;
     // The ODE's components sit at `<phase>.picard.rhs...`: a fault there names its node.
     t.layout.ode_nodes = vec![("picard", all)];

@@ -97,6 +97,7 @@ pub(super) fn transcribe<O: OdeSystem>(
         .filter(|&k| k == 0 || input_of_node[k] != input_of_node[k - 1])
         .collect();
     b.path_constraints(&state_nodes, &all)?;
+    b.boundary_balances()?;
     let mut t = b.finish()?;
     t.warnings.extend(super::solve_segments::warnings(ph));
     Ok(t)

@@ -17,15 +17,7 @@ use crate::error::DymosError;
 use crate::grid::{SolveSegments, Transcription};
 use crate::ode_system::OdeSystem;
 use crate::transcription::SolvedStates;
-use dymos_model::{Constraint, NewtonOptions, NonlinearSolver};
-
-/// The Newton iteration limit on a phase with solved segments (Dymos sets 100).
-const MAX_NEWTON_ITER: usize = 100;
-
-/// The tolerance on the residual 2-norm of the phase, relative to the largest defect
-/// reference of its solved states: the defects are then converged to about 1e-10 of the
-/// scale the optimizer sees them in.
-const NEWTON_TOL: f64 = 1e-10;
+use dymos_model::Constraint;
 
 impl<O: OdeSystem> Build<'_, O> {
     /// The effective `solve_segments` of a state: its own option, else the grid's.
@@ -74,14 +66,13 @@ impl<O: OdeSystem> Build<'_, O> {
         d
     }
 
-    /// The implicit components of the solved states (`solve_<s>`, output `states:<s>`)
-    /// and, when there is any, the Newton solver on the phase group. Added right after the
-    /// independent variables, before anything reads the states.
+    /// The implicit components of the solved states (`solve_<s>`, output `states:<s>`),
+    /// added right after the independent variables, before anything reads the states (the
+    /// Newton solver on the phase group is set by [`Build::phase_solver`]).
     pub fn solved_states(&mut self) -> Result<(), DymosError> {
         let ph = self.ph;
         let n_si = self.grid.num_state_inputs();
         let n_col = self.grid.num_col_nodes();
-        let mut scale: f64 = 1.0;
         for (s, o) in &ph.states {
             let solve = self.solved(o);
             if !solve.is_on() {
@@ -112,16 +103,6 @@ impl<O: OdeSystem> Build<'_, O> {
             };
             self.g
                 .add_implicit(&format!("solve_{s}"), comp, &[out.as_str(), free.as_str()]);
-            scale = scale.max(1.0 / o.defect_multiplier().abs());
-        }
-        if ph.states.iter().any(|(_, o)| self.solved(o).is_on()) {
-            self.g
-                .nonlinear_solver(NonlinearSolver::Newton(NewtonOptions {
-                    max_iter: MAX_NEWTON_ITER,
-                    atol: NEWTON_TOL * scale,
-                    rtol: NEWTON_TOL,
-                    ..Default::default()
-                }));
         }
         Ok(())
     }
