@@ -46,11 +46,18 @@ fn grid(ph: &PhaseSpec) -> GridSpec {
             Transcription::ExplicitShooting(ph.steps.map_or(o, |n| o.steps(n)))
         }
         crate::schema::Method::Birkhoff => {
-            let g = GridSpec::birkhoff(ph.nodes.unwrap_or(25));
-            return match ph.grid_type {
-                Some(t) => g.with_birkhoff_nodes(nodes(t)),
-                None => g,
-            };
+            let mut g =
+                GridSpec::birkhoff_segments(ph.segments.unwrap_or(1), ph.nodes.unwrap_or(25));
+            if let Some(t) = ph.grid_type {
+                g = g.with_birkhoff_nodes(nodes(t));
+            }
+            if let Some(e) = &ph.segment_ends {
+                g = g.with_segment_ends(e.clone());
+            }
+            if let Some(c) = ph.compressed {
+                g = g.with_compressed(c);
+            }
+            return g;
         }
         crate::schema::Method::PicardShooting => {
             let mut g =

@@ -175,7 +175,7 @@ fn check_phase(i: usize, ph: &PhaseSpec) -> Result<(), Fail> {
             "nodes",
             ph.nodes.is_some(),
             birkhoff,
-            "transcription = \"birkhoff\" (the number of nodes of its one segment)",
+            "transcription = \"birkhoff\" (the number of nodes of each of its segments)",
         ),
         (
             "grid_type",
@@ -211,19 +211,9 @@ fn check_phase(i: usize, ph: &PhaseSpec) -> Result<(), Fail> {
     }
     for (key, given, instead) in [
         (
-            "segments",
-            birkhoff && ph.segments.is_some(),
-            "a Birkhoff grid is one segment: give its nodes with nodes = N",
-        ),
-        (
             "order",
             birkhoff && ph.order.is_some(),
-            "a Birkhoff grid's order is its number of nodes: give nodes = N",
-        ),
-        (
-            "segment_ends",
-            birkhoff && ph.segment_ends.is_some(),
-            "a Birkhoff grid is one segment",
+            "a Birkhoff segment's order is its number of nodes: give nodes = N (per segment)",
         ),
         (
             "order",

@@ -52,6 +52,18 @@ fn brachistochrone_file_under_birkhoff() {
     assert_eq!(n, 30, "one segment of 30 nodes");
 }
 
+/// `segments` under Birkhoff: three segments of 12 CGL nodes, continuous states across the
+/// boundaries (timeseries: boundary nodes once per segment).
+#[test]
+fn brachistochrone_file_under_birkhoff_segments() {
+    let (tf, n, d) = solved_final_time(&with_grid(
+        "transcription = \"birkhoff\"\nsegments = 3\nnodes = 12\ngrid_type = \"cgl\"",
+    ));
+    assert!(d.contains("birkhoff"), "{d}");
+    assert!((tf - 1.801603).abs() < 1e-4, "t_f = {tf}");
+    assert_eq!(n, 36, "3 segments of 12 nodes");
+}
+
 #[test]
 fn brachistochrone_file_under_picard_shooting() {
     let (tf, n, d) = solved_final_time(&picard_text(
@@ -93,9 +105,9 @@ fn keys_outside_their_transcription_are_refused() {
             "picard-shooting",
         ),
         (
-            "transcription = \"birkhoff\"\nsegments = 2".into(),
-            "segments",
-            "one segment",
+            "transcription = \"birkhoff\"\nnodes = 20\norder = 5".into(),
+            "order",
+            "nodes = N",
         ),
         (
             "transcription = \"picard-shooting\"\norder = 5".into(),

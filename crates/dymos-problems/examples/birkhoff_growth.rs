@@ -3,10 +3,13 @@
 //! against the baseline of the same run, Radau with `n / 3` segments of order 3 (about the
 //! same number of nodes, `4n/3`). For each: set-up (transcription, guesses, model graph,
 //! total sparsity, coloring, Hessian plan), the coloring alone, the colors, then a solve
-//! capped at `max_iter` iterations and its time per iteration.
+//! capped at `max_iter` iterations and its time per iteration. A third row: Birkhoff on
+//! `n / 20` segments of 20 LGL nodes (block-diagonal Birkhoff matrices).
 //!
 //! `cargo run --release --example birkhoff_growth -- [max_iter] [n ...]`
-//! (default `max_iter` 500, `n` 100 300 1000). The coloring cache is off.
+//! (default `max_iter` 500, `n` 100 300 1000). The coloring cache is off. The one-segment
+//! row is skipped above `BIRKHOFF_SINGLE_MAX` nodes (environment, default 1000): its
+//! matrices are dense, `n^2` entries per state.
 
 use dymos::grid::GridSpec;
 use dymos_model::{ColoringCache, DerivMode};
@@ -58,6 +61,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     } else {
         vec![100, 300, 1000]
     };
+    let single_max: usize = std::env::var("BIRKHOFF_SINGLE_MAX")
+        .ok()
+        .map_or(Ok(1000), |s| s.parse())?;
     ColoringCache::set_enabled(false);
     println!(
         "| nodes | transcription | set-up s | coloring s | colors | iterations | s / iteration | of which totals | of which Hessian | t_f | set-up ratio | s/iter ratio |"
@@ -65,11 +71,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
     for n in sizes {
         let radau = measure(GridSpec::radau(n.div_ceil(3), 3), max_iter)?;
-        let birk = measure(GridSpec::birkhoff(n), max_iter)?;
-        for (name, m, base) in [
-            ("Radau n/3 x 3", radau, radau),
-            ("Birkhoff LGL", birk, radau),
-        ] {
+        let mut rows = vec![("Radau n/3 x 3", radau)];
+        if n <= single_max {
+            rows.push((
+                "Birkhoff LGL 1 x n",
+                measure(GridSpec::birkhoff(n), max_iter)?,
+            ));
+        }
+        let segs = measure(GridSpec::birkhoff_segments(n.div_ceil(20), 20), max_iter)?;
+        rows.push(("Birkhoff LGL n/20 x 20", segs));
+        for (name, m) in rows {
+            let base = radau;
             println!(
                 "| {n} | {name} | {:.3} | {:.4} | {} | {} | {:.4} | {:.4} | {:.4} | {:.6} | {:.2} | {:.2} |",
                 m.0,

@@ -221,7 +221,7 @@ pub fn check_transcription_options(opts: &RunOptions, chosen: &str) -> Result<()
         ("order", "radau or gauss-lobatto or explicit-shooting"),
         (
             "segments",
-            "radau or gauss-lobatto or explicit-shooting or picard-shooting",
+            "radau or gauss-lobatto or explicit-shooting or picard-shooting or birkhoff",
         ),
         ("steps", "explicit-shooting"),
         ("method", "explicit-shooting"),
@@ -289,10 +289,13 @@ pub fn shooting_transcription(opts: &RunOptions) -> Result<Transcription, Proble
     ))
 }
 
-/// A Birkhoff grid from the options `nodes` (default `default_nodes`) and `grid-type`
-/// (`lgl`, the default as in Dymos, or `cgl`).
+/// A Birkhoff grid from the options `segments` (default 1), `nodes` (per segment, default
+/// `default_nodes`), `grid-type` (`lgl`, the default here; Dymos' default is `cgl`) and
+/// `compressed` (default true).
 pub fn birkhoff_grid(opts: &RunOptions, default_nodes: usize) -> Result<GridSpec, ProblemError> {
     let nodes: usize = opts.get("nodes", default_nodes)?;
+    let segments: usize = opts.get("segments", 1)?;
+    let compressed: bool = opts.get("compressed", true)?;
     let kind = match opts.get("grid-type", "lgl".to_string())?.as_str() {
         "lgl" => dymos::grid::BirkhoffNodes::Lgl,
         "cgl" => dymos::grid::BirkhoffNodes::Cgl,
@@ -303,7 +306,9 @@ pub fn birkhoff_grid(opts: &RunOptions, default_nodes: usize) -> Result<GridSpec
             });
         }
     };
-    Ok(GridSpec::birkhoff(nodes).with_birkhoff_nodes(kind))
+    Ok(GridSpec::birkhoff_segments(segments, nodes)
+        .with_birkhoff_nodes(kind)
+        .with_compressed(compressed))
 }
 
 /// The grid options [`grid_from`] reads, for `dymos list`.
@@ -312,7 +317,10 @@ pub const GRID_OPTIONS: &[(&str, &str)] = &[
         "transcription",
         "radau|gauss-lobatto|birkhoff|explicit-shooting|picard-shooting (default radau)",
     ),
-    ("nodes", "number of nodes of a Birkhoff grid (default 25)"),
+    (
+        "nodes",
+        "number of nodes of each Birkhoff segment (default 25; --segments, default 1)",
+    ),
     (
         "grid-type",
         "lgl|cgl: the nodes of a Birkhoff grid (default lgl) or of Picard segments (default cgl)",

@@ -54,13 +54,54 @@ fn colors_do_not_grow_with_the_number_of_nodes() {
     assert!(counts.iter().all(|&c| c == counts[0]), "colors {counts:?}");
 }
 
+/// Several Birkhoff segments (each integrating from its own first node, states continuous
+/// across the boundaries): 2 x 20, 3 x 15 and 4 x 12 LGL nodes, compressed (one shared state
+/// value per boundary) and uncompressed (a continuity constraint per boundary), and CGL.
 #[test]
-fn several_segments_are_refused() {
-    let mut g = GridSpec::birkhoff(10);
-    g.num_segments = 2;
-    let e = problem(g, DerivMode::Auto).err().expect("refused");
-    assert!(matches!(e, DymosError::Grid { .. }), "{e}");
-    assert!(e.to_string().contains("one segment"), "{e}");
+fn brachistochrone_on_several_segments() {
+    for (segs, k, compressed, nodes) in [
+        (2, 20, true, BirkhoffNodes::Lgl),
+        (3, 15, true, BirkhoffNodes::Lgl),
+        (4, 12, true, BirkhoffNodes::Lgl),
+        (3, 15, false, BirkhoffNodes::Lgl),
+        (4, 12, true, BirkhoffNodes::Cgl),
+    ] {
+        let g = GridSpec::birkhoff_segments(segs, k)
+            .with_birkhoff_nodes(nodes)
+            .with_compressed(compressed);
+        let mut p = problem(g, DerivMode::Auto).unwrap();
+        let t_f = solve(&mut p);
+        // the states at the two nodes of every boundary agree
+        for s in ["x", "y", "v"] {
+            let x = p.timeseries("phase0", s).unwrap();
+            for b in 1..segs {
+                let (end, start) = (b * k - 1, b * k);
+                assert!(
+                    (x[end] - x[start]).abs() <= 1e-9 * x[end].abs().max(1.0),
+                    "{s} at boundary {b}: {} vs {}",
+                    x[end],
+                    x[start]
+                );
+            }
+        }
+        eprintln!("Birkhoff {segs} x {k} {nodes:?} compressed={compressed}: t_f = {t_f:.9}");
+        assert!((t_f - 1.801603).abs() < 1e-5, "{segs} x {k}: t_f = {t_f}");
+    }
+}
+
+/// The colors of the total Jacobian stay the same as segments are added (10, 40 and 160
+/// segments of 10 nodes: 100 to 1,600 nodes), as they do on one segment. (Below about ten
+/// segments there are fewer: 5 colors at 4 segments, 7 from 16 on.)
+#[test]
+fn colors_do_not_grow_with_the_number_of_segments() {
+    let mut counts = Vec::new();
+    for segs in [10, 40, 160] {
+        let p = problem(GridSpec::birkhoff_segments(segs, 10), DerivMode::Auto).unwrap();
+        let (fwd, rev) = p.problem().colors().unwrap();
+        eprintln!("Birkhoff {segs} x 10 nodes: {fwd} forward + {rev} reverse colors");
+        counts.push(fwd + rev);
+    }
+    assert!(counts.iter().all(|&c| c == counts[0]), "colors {counts:?}");
 }
 
 #[test]

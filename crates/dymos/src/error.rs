@@ -134,7 +134,8 @@ pub enum GridError {
         value: f64,
     },
 
-    /// The Birkhoff transcription is implemented on one segment.
+    /// The Birkhoff transcription was implemented on one segment (no longer returned: a
+    /// Birkhoff grid may have several segments; kept so that code matching it still builds).
     #[error(
         "a Birkhoff grid was given {segments} segments: the Birkhoff transcription of dymos-rs supports one segment (its number of nodes is the order); use GridSpec::birkhoff(num_nodes), or Radau / Gauss-Lobatto for several segments"
     )]

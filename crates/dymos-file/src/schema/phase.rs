@@ -18,7 +18,8 @@ pub(crate) enum Method {
     GaussLobatto,
     /// Multiple explicit shooting with a fixed-step Runge-Kutta method (`steps`, `method`).
     ExplicitShooting,
-    /// Dymos' `Birkhoff` transcription: one segment of `nodes` LGL or CGL nodes (`grid_type`).
+    /// Dymos' `Birkhoff` transcription: `segments` (default 1) segments of `nodes` LGL or CGL
+    /// nodes each (`grid_type`).
     Birkhoff,
     /// Dymos' `PicardShooting`: `segments` segments of `nodes_per_seg` nodes (`grid_type`),
     /// solved `solve_segments = "forward"` or `"backward"`.
@@ -102,7 +103,7 @@ pub(crate) struct PhaseSpec {
     pub steps: Option<usize>,
     /// Explicit shooting: the Runge-Kutta method.
     pub method: Option<RkSpec>,
-    /// Birkhoff: the number of nodes of its one segment.
+    /// Birkhoff: the number of nodes of each segment.
     pub nodes: Option<usize>,
     /// Birkhoff and Picard shooting: the node family.
     pub grid_type: Option<GridTypeSpec>,

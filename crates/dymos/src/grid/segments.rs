@@ -22,7 +22,7 @@ use crate::error::GridError;
 /// |---|---|---|---|---|
 /// | Gauss-Lobatto ($k$ odd, $\ge 3$) | the $k$ LGL nodes | even indices $0, 2, \dots, k-1$ | odd indices | all $k$ nodes |
 /// | Radau ($k \ge 1$) | the $k$ LGR nodes and $\sigma = 1$ | all $k + 1$ nodes | the $k$ LGR nodes | the $k$ LGR nodes |
-/// | Birkhoff ($k \ge 3$, one segment) | the $k$ LGL or CGL nodes | all nodes | all nodes | all nodes |
+/// | Birkhoff ($k \ge 3$, one or several segments) | the $k$ LGL or CGL nodes | all nodes | all nodes | all nodes |
 /// | analytic ($k \ge 2$) | the $k$ LGL nodes | first node (unused: the states are outputs) | none | none |
 /// | Picard shooting ($k \ge 2$) | the $k$ LGL or CGL nodes | the phase's first (forward) or last (backward) node | none | all nodes |
 ///
@@ -61,9 +61,6 @@ impl GridData {
     pub fn new(spec: &GridSpec) -> Result<Self, GridError> {
         let orders = segment_orders(spec)?;
         let n = orders.len();
-        if matches!(spec.transcription, Transcription::Birkhoff(_)) && n > 1 {
-            return Err(GridError::BirkhoffSegments { segments: n });
-        }
         let ends = segment_ends(spec)?;
         let mut g = Self {
             transcription: spec.transcription,

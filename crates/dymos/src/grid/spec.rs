@@ -15,9 +15,10 @@ pub enum Transcription {
     GaussLobatto,
     /// The Radau pseudospectral method on flipped LGR nodes (paper II.B.2).
     Radau,
-    /// The Birkhoff (integral) pseudospectral method on one segment of LGL or CGL nodes:
-    /// states and state rates at every node, related by the Birkhoff matrix (Dymos'
-    /// `Birkhoff(num_nodes, grid_type)`). The segment order is the number of nodes.
+    /// The Birkhoff (integral) pseudospectral method on segments of LGL or CGL nodes:
+    /// states and state rates at every node, related by each segment's Birkhoff matrix
+    /// (Dymos' `Birkhoff(num_nodes, grid_type)`, one segment; several segments are an
+    /// extension). The segment order is its number of nodes.
     Birkhoff(BirkhoffNodes),
     /// Multiple explicit shooting: each segment integrated from its initial states by a
     /// fixed-step Runge-Kutta method, with state continuity between segments (Dymos'
@@ -170,9 +171,9 @@ impl GridSpec {
         Self::new(Transcription::GaussLobatto, segments, order)
     }
 
-    /// A Birkhoff grid of `num_nodes` LGL nodes on one segment (Dymos' `Birkhoff(num_nodes)`,
-    /// whose default `grid_type` is `'lgl'`); pick CGL nodes with
-    /// [`with_birkhoff_nodes`](Self::with_birkhoff_nodes).
+    /// A Birkhoff grid of `num_nodes` LGL nodes on one segment (Dymos'
+    /// `Birkhoff(num_nodes, grid_type='lgl')`; Dymos' own default `grid_type` is `'cgl'`);
+    /// pick CGL nodes with [`with_birkhoff_nodes`](Self::with_birkhoff_nodes).
     ///
     /// ```
     /// use dymos::grid::{BirkhoffNodes, GridSpec};
@@ -183,6 +184,26 @@ impl GridSpec {
     /// ```
     pub fn birkhoff(num_nodes: usize) -> Self {
         Self::new(Transcription::Birkhoff(BirkhoffNodes::Lgl), 1, num_nodes)
+    }
+
+    /// A compressed Birkhoff grid of `num_segments` equal segments of `nodes_per_seg` LGL
+    /// nodes each: every segment integrates from its first node with its own Birkhoff
+    /// matrix, and the states are continuous across the boundaries (one shared value).
+    /// The linear defects' Jacobian then has `num_segments * nodes_per_seg^2` entries per
+    /// state instead of `n^2` for one segment of the same `n` nodes.
+    ///
+    /// ```
+    /// use dymos::grid::GridSpec;
+    /// let g = GridSpec::birkhoff_segments(4, 10).build().unwrap();
+    /// // boundary nodes once per segment; one state value shared at each boundary
+    /// assert_eq!((g.num_nodes(), g.num_state_inputs()), (40, 37));
+    /// ```
+    pub fn birkhoff_segments(num_segments: usize, nodes_per_seg: usize) -> Self {
+        Self::new(
+            Transcription::Birkhoff(BirkhoffNodes::Lgl),
+            num_segments,
+            nodes_per_seg,
+        )
     }
 
     /// An analytic grid: `num_nodes` LGL nodes on one segment (Dymos'

@@ -1,6 +1,12 @@
 //! The Birkhoff pseudospectral transcription of a phase (Dymos' `Birkhoff`).
 //!
-//! One segment of $n$ LGL or CGL nodes. The design values of each state are its values $X$
+//! One segment of $n$ LGL or CGL nodes (Dymos' `Birkhoff(num_nodes, grid_type)`), or
+//! several: each segment integrates from its own first node with its own Birkhoff matrix
+//! (see [`BirkhoffStateDefects`]), and the states are continuous across segment boundaries
+//! (one shared design value on a compressed grid, a continuity constraint otherwise). The
+//! Dymos source (1.15) carries the block-diagonal matrices for several segments in its
+//! defect component but builds its Birkhoff grid with one segment only; several segments
+//! keep the linear part's Jacobian at `sum k_s^2` entries instead of `n^2`. The design values of each state are its values $X$
 //! and its rates in phase tau $V$ at every node, and its initial and final values $x_a$,
 //! $x_b$; the ODE is evaluated once at every node. The constraints are
 //! * the state defect $X - x_a - B V = 0$ and $x_b - x_a - w^T V = 0$ (linear, constant
@@ -23,7 +29,7 @@ use super::{Phase, Transcribed};
 use crate::error::DymosError;
 use crate::grid::{BirkhoffGrid, BirkhoffNodes, GridData, Transcription};
 use crate::ode_system::{OdeSignature, OdeSystem};
-use crate::transcription::{BirkhoffRateDefects, BirkhoffStateDefects};
+use crate::transcription::{BirkhoffRateDefects, BirkhoffSegment, BirkhoffStateDefects};
 use dymos_model::{Constraint, DesignVar, IndepVarComp, VarSpec};
 
 fn with_units(v: &mut VarSpec, u: &Option<String>) {
@@ -59,13 +65,34 @@ pub(super) fn transcribe<O: OdeSystem>(
         _ => BirkhoffNodes::Lgl,
     };
     let n = grid.num_nodes();
-    let bg = BirkhoffGrid::new(family, n).map_err(|e| DymosError::Grid {
-        phase: ph.name.clone(),
-        source: e,
-    })?;
+    // One Birkhoff matrix per segment (built once per distinct number of nodes).
+    let mut by_order: Vec<(usize, BirkhoffGrid)> = Vec::new();
+    let mut segments = Vec::with_capacity(grid.num_segments());
+    for s in 0..grid.num_segments() {
+        let nodes = grid.segment_nodes(s);
+        let k = nodes.len();
+        let bg = match by_order.iter().find(|(m, _)| *m == k) {
+            Some((_, g)) => g.clone(),
+            None => {
+                let g = BirkhoffGrid::new(family, k).map_err(|e| DymosError::Grid {
+                    phase: ph.name.clone(),
+                    source: e,
+                })?;
+                by_order.push((k, g.clone()));
+                g
+            }
+        };
+        segments.push((nodes, bg));
+    }
+    // The state design value of every node (a boundary node of a compressed grid shares
+    // one with the next segment's first node).
+    let mut input_of_node = vec![0usize; n];
+    for (k, &node) in grid.state_disc_indices().iter().enumerate() {
+        input_of_node[node] = grid.state_input_map()[k];
+    }
     let all: Vec<usize> = (0..n).collect();
     let tu = ph.time.units.clone();
-    let mut b = Build::new(ph, sig, grid, all.clone(), false);
+    let mut b = Build::new(ph, sig, grid, input_of_node.clone(), false);
     b.indep_and_time();
     // V, x_a and x_b of every state, beside the shared independent variables.
     let mut ivc = IndepVarComp::new();
@@ -82,8 +109,9 @@ pub(super) fn transcribe<O: OdeSystem>(
 
     // The ODE at every node, fed by name.
     ph.ode.add_instance(&mut b.g, "rhs", n);
+    let ion = input_of_node.clone();
     b.connect_ode_inputs("rhs", &all, |s, o| {
-        (format!("states:{s}"), flat(0..n, o.size))
+        (format!("states:{s}"), flat(ion.iter().copied(), o.size))
     });
 
     for (s, o) in &ph.states {
@@ -94,14 +122,24 @@ pub(super) fn transcribe<O: OdeSystem>(
         b.g.add_explicit(
             &lin,
             BirkhoffStateDefects {
-                b: bg.b.clone(),
-                weights: bg.weights.clone(),
+                segments: segments
+                    .iter()
+                    .map(|(nodes, g)| BirkhoffSegment {
+                        nodes: nodes.clone(),
+                        b: g.b.clone(),
+                        weights: g.weights.clone(),
+                    })
+                    .collect(),
                 size: o.size,
                 units: o.units.clone(),
             },
             &[],
         );
-        b.g.connect(&format!("states:{s}"), &format!("{lin}.x"));
+        b.g.connect_indices(
+            &format!("states:{s}"),
+            &format!("{lin}.x"),
+            flat(input_of_node.iter().copied(), o.size),
+        );
         b.g.connect(&format!("state_rates:{s}"), &format!("{lin}.v"));
         b.g.connect(&format!("initial_states:{s}"), &format!("{lin}.x_a"));
         b.g.connect(&format!("final_states:{s}"), &format!("{lin}.x_b"));
@@ -129,7 +167,11 @@ pub(super) fn transcribe<O: OdeSystem>(
         if sig.output(rs).is_some() {
             b.g.connect(&format!("rhs.{rs}"), &f);
         } else if ph.states.iter().any(|(m, _)| m == rs) {
-            b.g.connect(&format!("states:{rs}"), &f);
+            b.g.connect_indices(
+                &format!("states:{rs}"),
+                &f,
+                flat(input_of_node.iter().copied(), o.size),
+            );
         } else if ph.controls.iter().any(|(m, _)| m == rs) {
             b.g.connect(&format!("ci_{rs}.u"), &f);
         } else if ph.params.iter().any(|(m, _)| m == rs) {
@@ -161,6 +203,10 @@ pub(super) fn transcribe<O: OdeSystem>(
     b.expressions()?;
     b.time_and_parameter_dvs();
     b.boundary_constraints()?;
-    b.path_constraints(&all, &all)?;
+    // States once per design value (shared boundary nodes only once); the rest everywhere.
+    let state_nodes: Vec<usize> = (0..n)
+        .filter(|&k| k == 0 || input_of_node[k] != input_of_node[k - 1])
+        .collect();
+    b.path_constraints(&state_nodes, &all)?;
     b.finish()
 }

@@ -21,7 +21,7 @@ mod state_assemble;
 mod step_gather;
 mod time_comp;
 
-pub(crate) use birkhoff_defects::{BirkhoffRateDefects, BirkhoffStateDefects};
+pub(crate) use birkhoff_defects::{BirkhoffRateDefects, BirkhoffSegment, BirkhoffStateDefects};
 pub(crate) use boundary_balance::BalanceComp;
 pub(crate) use continuity::Difference;
 pub(crate) use control_interp::ControlInterp;
