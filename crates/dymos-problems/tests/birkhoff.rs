@@ -129,11 +129,18 @@ fn min_time_climb_on_100_lgl_nodes() {
 }
 
 /// The explicit simulation integrates the ODE with the Birkhoff solution's controls (the
-/// Lagrange interpolant through the 50 LGL nodes) and lands on its final states: to 1e-6
-/// relative with the integrator at rtol = atol = 1e-8 (the grid's own error is far smaller).
+/// Lagrange interpolant through the 50 LGL nodes; on 4 segments of 15 nodes, each
+/// segment's) and lands on its final states: to 1e-6 relative with the integrator at
+/// rtol = atol = 1e-8 (the grid's own error is far smaller).
 #[test]
 fn simulation_of_the_birkhoff_brachistochrone_matches_the_solution() {
-    let mut p = problem(GridSpec::birkhoff(50), DerivMode::Auto).unwrap();
+    for grid in [GridSpec::birkhoff(50), GridSpec::birkhoff_segments(4, 15)] {
+        simulation_matches(grid);
+    }
+}
+
+fn simulation_matches(grid: GridSpec) {
+    let mut p = problem(grid, DerivMode::Auto).unwrap();
     solve(&mut p);
     let opts = SimulateOptions {
         rtol: 1e-8,
