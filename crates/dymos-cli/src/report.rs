@@ -185,6 +185,16 @@ pub fn html(s: &RunSummary) -> Result<String> {
         rows.push(("timeseries nodes".into(), first.len().to_string()));
     }
     body += &table(&rows);
+    // What the run warned about (set-up warnings, a solution the ODE's simulation does not
+    // follow, a negative duration): the same lines `dymos run` prints.
+    let warnings: Vec<&String> = s.setup_warnings.iter().chain(&s.warnings).collect();
+    if !warnings.is_empty() {
+        body += "<h2>Warnings</h2>\n<ul>\n";
+        for w in warnings {
+            body += &format!("<li>{}</li>\n", esc(w));
+        }
+        body += "</ul>\n";
+    }
     if s.attempts.len() > 1 {
         body += "<h2>Recovery</h2>\n";
         body += &crate::attempts::html(&s.attempts, esc);

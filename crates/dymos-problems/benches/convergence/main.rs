@@ -12,7 +12,9 @@
 //! so the benchmark can compare the two barrier updates (and the retries' order follows:
 //! the barrier retry flips whichever the first attempt used). System IPOPT is
 //! compiled in with `--features dymos-problems/ipopt`. `--only K` solves draw K alone (with
-//! `--print-level 5`, to watch a failure); `--json FILE` writes every run, with its first
+//! `--print-level 5`, to watch a failure; `--diagnose` then prints the returned point's
+//! simulation error per phase and state, the refinement's error estimate per segment and
+//! every constraint or bound it violates); `--json FILE` writes every run, with its first
 //! attempt (status, objective, iterations) and the number of attempts, so one run with
 //! recovery also gives the figures without it. `--coarse K` solves each guess first on
 //! K segments of the same order and then the case's grid restarted from that solution
@@ -53,7 +55,9 @@
 //! acceptable) and its objective is within a relative 1e-3 of the reference: the objective
 //! of the built-in's default run (its own guess, default settings) on the same grid, which
 //! must itself lie in the known answer's window of known-answers.md (else the benchmark
-//! stops). 1e-3 is the tolerance of the known answers on these grids; distinct local optima
+//! stops), and the run's consistency check passes (an explicit simulation of the solution
+//! follows the collocated states, [`dymos::run::OdeConsistency`]; a success it refutes is
+//! counted apart, as a *success the ODE refutes*). 1e-3 is the tolerance of the known answers on these grids; distinct local optima
 //! of these problems differ by more. A success at another objective is a *false optimum*;
 //! everything else *failed*, counted by status (`error` when `run_problem` returned an
 //! error, `panic` when it panicked). The table also counts the false optima that lie inside
@@ -88,6 +92,7 @@ struct Args {
     only: Option<usize>,
     print_level: i32,
     json: Option<String>,
+    diagnose: bool,
 }
 
 fn parse_args() -> Result<Args, String> {
@@ -107,12 +112,17 @@ fn parse_args() -> Result<Args, String> {
         only: None,
         print_level: 0,
         json: None,
+        diagnose: false,
     };
     let list = |v: &str| v.split(',').map(|s| s.trim().to_string()).collect();
     let mut it = argv.iter();
     while let Some(flag) = it.next() {
         // `cargo bench` passes `--bench` to every harness-less bench.
         if flag == "--bench" {
+            continue;
+        }
+        if flag == "--diagnose" {
+            a.diagnose = true;
             continue;
         }
         let val = it.next().ok_or_else(|| format!("{flag}: needs a value"))?;
@@ -178,6 +188,9 @@ struct Run {
 enum Verdict {
     Reached,
     FalseOptimum,
+    /// A success whose explicit simulation misses the collocated states
+    /// ([`dymos::run::OdeConsistency`]): not the ODE's solution, whatever its objective.
+    Inconsistent,
     Failed,
 }
 
@@ -212,6 +225,9 @@ fn solve(case: &Case, rng: Option<Rng>, c: &Config, a: &Args, re: f64) -> Run {
         let Some(k) = a.coarse else {
             let (mut p, guess) = (case.build)(rng.as_mut(), None)?;
             let r = dymos::run_problem(&mut p, &settings).map_err(|e| e.to_string())?;
+            if a.diagnose && rng.is_some() {
+                diagnose(&mut p, &r);
+            }
             return Ok::<_, String>((guess, r));
         };
         // The guess on the coarse grid, solved, then the case's grid from its solution.
@@ -232,6 +248,7 @@ fn solve(case: &Case, rng: Option<Rng>, c: &Config, a: &Args, re: f64) -> Run {
     let seconds = t0.elapsed().as_secs_f64();
     let mut first = (String::new(), f64::NAN, 0);
     let (mut attempts, mut total_iterations) = (1, 0);
+    let mut consistent = true;
     let (guess, status, objective, iterations, success) = match out {
         Ok(Ok((g, r))) => {
             first = match r.attempts.first() {
@@ -239,6 +256,7 @@ fn solve(case: &Case, rng: Option<Rng>, c: &Config, a: &Args, re: f64) -> Run {
                 None => (r.status.to_string(), r.objective, r.iterations),
             };
             attempts = r.attempts.len().max(1);
+            consistent = r.is_verified_success() || !r.is_success();
             total_iterations = coarse_iterations
                 + match r.attempts.is_empty() {
                     true => r.iterations,
@@ -259,6 +277,7 @@ fn solve(case: &Case, rng: Option<Rng>, c: &Config, a: &Args, re: f64) -> Run {
         first = (status.clone(), objective, iterations);
     }
     let verdict = match success {
+        true if !consistent => Verdict::Inconsistent,
         true if at_reference(objective, re) => Verdict::Reached,
         true => Verdict::FalseOptimum,
         false => Verdict::Failed,
@@ -275,6 +294,82 @@ fn solve(case: &Case, rng: Option<Rng>, c: &Config, a: &Args, re: f64) -> Run {
         attempts,
         total_iterations,
     }
+}
+
+/// `--diagnose`: what the returned point is, beyond its status: the consistency check per
+/// phase and state, the grid refinement's error estimate per segment, the largest
+/// violation of each constraint and bound (unscaled and scaled), and the phases' times.
+fn diagnose(p: &mut dymos::OptimalControlProblem, r: &dymos::RunResult) {
+    println!("diagnosis: status {}, objective {}", r.status, r.objective);
+    for ph in p.phase_names() {
+        if let Ok(t) = p.timeseries(&ph, "time") {
+            let (a, b) = (t[0], t[t.len() - 1]);
+            println!("  phase {ph}: t {a:.6} -> {b:.6} (duration {:.6})", b - a);
+        }
+    }
+    let check = dymos::run::ConsistencyCheck::new().simulate_with(dymos::SimulateOptions {
+        rtol: 1e-10,
+        atol: 1e-10,
+        ..dymos::SimulateOptions::default()
+    });
+    let (c, _) = dymos::run::check_consistency(p, &check);
+    println!(
+        "  simulation (rtol 1e-10): {:.3} s, {} evaluations, failed {:?}, skipped {:?}",
+        c.seconds, c.evaluations, c.failed, c.skipped
+    );
+    for s in &c.states {
+        println!(
+            "    {}.{}: error {:.3e} at t = {:.4} (simulated {:.6}, collocated {:.6})",
+            s.phase, s.state, s.error, s.time, s.simulated, s.collocated
+        );
+    }
+    match dymos::refine::estimate_errors(p) {
+        Ok(e) => {
+            for ph in e {
+                let segs: Vec<String> = ph.segments.iter().map(|v| format!("{v:.1e}")).collect();
+                println!("  refine estimate {}: {}", ph.phase, segs.join(" "));
+            }
+        }
+        Err(e) => println!("  refine estimate failed: {e}"),
+    }
+    let problem = p.problem_mut();
+    let _ = problem.run_model();
+    let over = |v: f64, lo: f64, hi: f64| (lo - v).max(v - hi).max(0.0);
+    for (name, con) in problem.constraints().to_vec() {
+        let Ok(v) = problem.get_val(&name) else {
+            continue;
+        };
+        let idx: Vec<usize> = con
+            .indices
+            .clone()
+            .unwrap_or_else(|| (0..v.len()).collect());
+        let worst = idx
+            .iter()
+            .map(|&i| over(v[i], con.lower, con.upper))
+            .fold(0.0, f64::max);
+        let scaled = worst * con.scaling.scaler.abs();
+        if worst > 1e-9 || scaled > 1e-9 {
+            println!("  constraint {name}: violation {worst:.3e} (scaled {scaled:.3e})");
+        }
+    }
+    for (name, dv) in problem.design_vars().to_vec() {
+        let Ok(v) = problem.get_val(&name) else {
+            continue;
+        };
+        let idx: Vec<usize> = dv.indices.clone().unwrap_or_else(|| (0..v.len()).collect());
+        let mut worst = 0.0_f64;
+        for (j, &i) in idx.iter().enumerate() {
+            let (lo, hi) = dv
+                .bounds_per_index
+                .as_ref()
+                .map_or((dv.lower, dv.upper), |b| b[j]);
+            worst = worst.max(over(v[i], lo, hi));
+        }
+        if worst > 1e-9 {
+            println!("  design variable {name}: bound violation {worst:.3e}");
+        }
+    }
+    println!("  largest constraint violation reported: see above (none printed = all within 1e-9)");
 }
 
 /// Whether `objective` is the reference's to the tolerance.
@@ -357,8 +452,8 @@ fn main() {
         load()
     );
     let mut table = String::new();
-    table.push_str("| problem | grid | backend | Hessian | barrier | reference | default guess | runs | reached | first attempt reached | false optimum (in the known window) | failed (by status) | median iterations | median time, s |\n");
-    table.push_str("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    table.push_str("| problem | grid | backend | Hessian | barrier | reference | default guess | runs | reached | first attempt reached | false optimum (in the known window) | success the ODE refutes | failed (by status) | median iterations | median time, s |\n");
+    table.push_str("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     let mut notes = String::new();
     let mut json = Vec::new();
     for case in &cases {
@@ -423,6 +518,7 @@ fn main() {
                 let default = match d.verdict {
                     Verdict::Reached => format!("reached ({} it.)", d.iterations),
                     Verdict::FalseOptimum => format!("false optimum {:.4}", d.objective),
+                    Verdict::Inconsistent => format!("ODE-inconsistent {:.4}", d.objective),
                     Verdict::Failed => d.status.clone(),
                 };
                 let runs: Vec<Run> = draws
@@ -463,6 +559,7 @@ fn main() {
                     .filter(|r| {
                         matches!(r.first.0.as_str(), "optimal" | "acceptable")
                             && at_reference(r.first.1, reference)
+                            && !(r.attempts == 1 && r.verdict == Verdict::Inconsistent)
                     })
                     .count();
                 // False optima inside the known answer's window (a nearby local optimum)
@@ -473,13 +570,14 @@ fn main() {
                     .filter(|r| (case.known.0..=case.known.1).contains(&r.objective))
                     .count();
                 let row = format!(
-                    "| {} | {} | {backend} | {hessian} | {barrier} | {reference:.4} | {default} | {} | {reached} ({:.0}%) | {first_reached} ({:.0}%) | {} ({near} in the window) | {by_status} | {} | {:.3} |",
+                    "| {} | {} | {backend} | {hessian} | {barrier} | {reference:.4} | {default} | {} | {reached} ({:.0}%) | {first_reached} ({:.0}%) | {} ({near} in the window) | {} | {by_status} | {} | {:.3} |",
                     case.name,
                     case.grid,
                     runs.len(),
                     100.0 * reached as f64 / runs.len().max(1) as f64,
                     100.0 * first_reached as f64 / runs.len().max(1) as f64,
                     count(Verdict::FalseOptimum),
+                    count(Verdict::Inconsistent),
                     median(runs.iter().map(|r| r.iterations as f64).collect()),
                     median(runs.iter().map(|r| r.seconds).collect()),
                 );
@@ -489,6 +587,10 @@ fn main() {
                 for r in runs.iter().filter(|r| r.verdict != Verdict::Reached) {
                     let what = match r.verdict {
                         Verdict::FalseOptimum => format!("false optimum {:.4}", r.objective),
+                        Verdict::Inconsistent => format!(
+                            "{} at {:.4} that the ODE's simulation refutes",
+                            r.status, r.objective
+                        ),
                         _ if at_reference(r.objective, reference) => {
                             format!("{} at the answer's objective {:.4}", r.status, r.objective)
                         }
@@ -519,6 +621,7 @@ fn main() {
                         json_str(match r.verdict {
                             Verdict::Reached => "reached",
                             Verdict::FalseOptimum => "false_optimum",
+                            Verdict::Inconsistent => "ode_inconsistent",
                             Verdict::Failed => "failed",
                         }),
                         r.iterations,

@@ -156,6 +156,7 @@ pub(super) fn drive_point(
         setup_warnings: Vec::new(),
         warnings: Vec::new(),
         attempts: Vec::new(),
+        consistency: None,
     };
     Ok(Driven {
         result,
@@ -240,6 +241,7 @@ fn setup_result(
         setup_warnings: Vec::new(),
         warnings: Vec::new(),
         attempts: Vec::new(),
+        consistency: None,
     }
 }
 

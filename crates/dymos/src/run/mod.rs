@@ -55,6 +55,7 @@
 //! ```
 
 mod active;
+mod consistency;
 mod drive;
 mod fault;
 mod observe;
@@ -65,6 +66,7 @@ mod settings;
 mod stall;
 
 pub use active::{ActiveConstraint, ActiveKind, Side, active_constraints};
+pub use consistency::{ConsistencyCheck, OdeConsistency, StateMismatch, check_consistency};
 pub use fault::OdeFault;
 pub use observe::{
     AttemptCallback, AttemptStart, IterateCallback, IterationCallback, SetupCallback, SetupInfo,
@@ -170,6 +172,11 @@ pub fn run_problem_since(
     }
     if let Some(opts) = &settings.simulate {
         r.simulation = Some(oc.simulate(opts)?);
+    }
+    if let (true, Some(check)) = (r.is_success(), &settings.consistency_check) {
+        let (c, _) = check_consistency(oc, check);
+        r.warnings.extend(c.warning());
+        r.consistency = Some(c);
     }
     Ok(r)
 }

@@ -110,12 +110,26 @@ pub struct RunResult {
     /// [`Attempt::kept`]. One entry when the first attempt succeeded or recovery is off;
     /// empty for a set-up-only run.
     pub attempts: Vec<Attempt>,
+    /// The check of a successful optimal-control solve against an explicit simulation of
+    /// its ODE ([`RunSettings::consistency_check`](super::RunSettings::consistency_check),
+    /// on by default); `None` when it did not run (a failed solve, a plain NLP, the check
+    /// turned off). When it did not pass, [`warnings`](Self::warnings) says where.
+    pub consistency: Option<super::OdeConsistency>,
 }
 
 impl RunResult {
-    /// Whether the solve converged (optimal or acceptable).
+    /// Whether the solve converged (optimal or acceptable). This is the solver's word
+    /// about the NLP; see [`is_verified_success`](Self::is_verified_success) for the
+    /// ODE's.
     pub fn is_success(&self) -> bool {
         self.status.is_success()
+    }
+
+    /// Whether the solve converged and nothing contradicts it: the consistency check of
+    /// [`consistency`](Self::consistency) passed or did not run. A success whose explicit
+    /// simulation misses the collocated states is `false` here.
+    pub fn is_verified_success(&self) -> bool {
+        self.is_success() && self.consistency.as_ref().is_none_or(|c| c.passed())
     }
 
     /// The timeseries column `name` (`<phase>.<variable>`, vector entries `name[k]`).

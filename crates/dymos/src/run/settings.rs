@@ -1,6 +1,7 @@
 //! What a run does: the backend and its settings, and the optional steps around the solve
 //! (restart, grid refinement, simulation), with the observers that watch it.
 
+use super::consistency::ConsistencyCheck;
 use super::observe::{AttemptCallback, IterateCallback, IterationCallback, SetupCallback};
 use super::recover::Recovery;
 use super::restart::RestartGuess;
@@ -78,6 +79,13 @@ pub struct RunSettings {
     /// iteration limit (default on, see [`StallDetection`]; `None` turns it off). A
     /// converging solve is never stopped, so solves that succeed are unchanged.
     pub stall_detection: Option<StallDetection>,
+    /// After a successful solve of an optimal-control problem, simulate the solution
+    /// explicitly and compare it with the collocated states (default on, see
+    /// [`ConsistencyCheck`]; `None` turns it off): a success the ODE does not follow gets
+    /// [`RunResult::consistency`](super::RunResult::consistency) failed and a warning
+    /// naming the phase and state. It runs after the solve and never changes it, so
+    /// answers and iteration counts are the same with and without it.
+    pub consistency_check: Option<ConsistencyCheck>,
 }
 
 impl Default for RunSettings {
@@ -98,6 +106,7 @@ impl Default for RunSettings {
             on_attempt: None,
             recovery: Recovery::Default,
             stall_detection: Some(StallDetection::default()),
+            consistency_check: Some(ConsistencyCheck::default()),
         }
     }
 }
@@ -180,6 +189,12 @@ impl RunSettings {
     /// Detect stalls with these options (`None`: run every solve to its own end).
     pub fn stall_detection(mut self, opts: Option<StallDetection>) -> Self {
         self.stall_detection = opts;
+        self
+    }
+    /// Check successful solves against their ODE with these options (`None`: do not
+    /// check; see [`consistency_check`](Self::consistency_check)).
+    pub fn consistency_check(mut self, opts: Option<ConsistencyCheck>) -> Self {
+        self.consistency_check = opts;
         self
     }
     /// Retry failed solves as `recovery` says (see [`Recovery`]).
