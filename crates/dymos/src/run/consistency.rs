@@ -177,6 +177,17 @@ pub fn check_consistency(
         seconds: 0.0,
         evaluations: 0,
     };
+    // The simulation integrates forward in time; a phase that ran to a negative duration
+    // (warned about by the run) has nothing it could be compared with.
+    if let Some(phase) = oc.phase_names().into_iter().find(|ph| {
+        oc.timeseries(ph, "time")
+            .is_ok_and(|t| t.windows(2).any(|w| w[1] < w[0]))
+    }) {
+        out.skipped = Some(format!(
+            "phase '{phase}' runs backward in time, and the simulation integrates forward only"
+        ));
+        return (out, None);
+    }
     let sim = match oc.simulate(&opts.simulate) {
         Ok(s) => s,
         Err(e) => {
