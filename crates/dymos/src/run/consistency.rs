@@ -120,7 +120,7 @@ impl OdeConsistency {
         let mut v: Vec<&StateMismatch> = self
             .states
             .iter()
-            .filter(|s| !(s.error <= self.tol))
+            .filter(|s| s.error > self.tol || s.error.is_nan())
             .collect();
         v.sort_by(|a, b| b.error.total_cmp(&a.error));
         v.into_iter()
@@ -228,7 +228,7 @@ pub(super) fn compare(oc: &OptimalControlProblem, sim: &Simulation, out: &mut Od
             for i in 0..n {
                 let e = (simulated[i] - collocated[i]).abs() / scale;
                 // NaN counts as the worst.
-                if !(e <= worst.error) {
+                if e > worst.error || e.is_nan() {
                     worst.error = if e.is_nan() { f64::INFINITY } else { e };
                     worst.time = ph.time[i / size];
                     worst.simulated = simulated[i];
