@@ -25,6 +25,7 @@
 
 use crate::error::DymosError;
 use crate::grid::{GridData, Transcription, differentiation_matrix, lgl, lgr};
+use crate::paths;
 use crate::phase::PhaseLayout;
 use crate::problem::OptimalControlProblem;
 
@@ -90,7 +91,7 @@ impl OptimalControlProblem {
         }
         let mut out = Vec::new();
         for (s, size, _) in &l.states {
-            let name = l.path(&format!("collocation_{s}.defect"));
+            let name = l.path(&paths::of(&paths::collocation(s), "defect"));
             let mu = self.problem().multipliers_of(&name)?;
             let mut lam = vec![f64::NAN; grid.num_nodes() * size];
             for e in 0..*size {

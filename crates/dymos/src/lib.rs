@@ -135,6 +135,7 @@ mod limits;
 pub mod memory;
 mod ode;
 mod ode_system;
+mod paths;
 mod phase;
 pub mod prelude;
 mod problem;

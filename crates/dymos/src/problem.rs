@@ -3,6 +3,7 @@
 mod params;
 
 use crate::error::DymosError;
+use crate::paths;
 use crate::phase::PhaseLayout;
 use crate::simulate::{PhaseData, SimulateOptions, Simulation, simulate_phase};
 use crate::trajectory::{AnyPhase, Trajectory};
@@ -162,7 +163,7 @@ impl OptimalControlProblem {
                 .iter()
                 .map(|(p, _)| {
                     self.problem
-                        .get_val(&l.path(&format!("parameters:{p}")))
+                        .get_val(&l.path(&paths::parameter(p)))
                         .map(|v| (p.clone(), v))
                 })
                 .collect::<Result<Vec<_>, _>>()?;
@@ -257,7 +258,7 @@ impl OptimalControlProblem {
         }
         // A non-positive duration in a minimum-time phase whose duration has no lower bound
         // would be walked to negative time (phase-level guesses are refused at set-up too).
-        let duration = l.path("t_duration");
+        let duration = l.path(paths::T_DURATION);
         let unbounded_below = self
             .problem
             .design_vars()
@@ -266,7 +267,7 @@ impl OptimalControlProblem {
         let minimizes_time = self
             .problem
             .objective()
-            .is_some_and(|(n, o)| *n == l.path("t") && o.scaling.scaler > 0.0);
+            .is_some_and(|(n, o)| *n == l.path(paths::TIME) && o.scaling.scaler > 0.0);
         if t_duration <= 0.0 && unbounded_below && minimizes_time {
             return Err(bad(format!(
                 "set_time was given duration {t_duration} and the duration has no lower bound in a minimum-time problem: the solver would walk to negative time; give a positive duration and a lower bound (TimeOptions::duration_bounds(0.0, ..))"
@@ -274,9 +275,11 @@ impl OptimalControlProblem {
         }
         // A connected initial time comes from elsewhere.
         if !l.input_initial.iter().any(|s| s == "time") {
-            self.problem.set_val(&l.path("t_initial"), &[t_initial])?;
+            self.problem
+                .set_val(&l.path(paths::T_INITIAL), &[t_initial])?;
         }
-        self.problem.set_val(&l.path("t_duration"), &[t_duration])?;
+        self.problem
+            .set_val(&l.path(paths::T_DURATION), &[t_duration])?;
         Ok(())
     }
 
@@ -345,8 +348,8 @@ impl OptimalControlProblem {
         };
         let (path, taus, size) = self.guess_target(&l, name).map_err(bad)?;
         crate::guess::check_samples(times, values, size, kind).map_err(bad)?;
-        let t0 = self.problem.get_val(&l.path("t_initial"))?[0];
-        let dt = self.problem.get_val(&l.path("t_duration"))?[0];
+        let t0 = self.problem.get_val(&l.path(paths::T_INITIAL))?[0];
+        let dt = self.problem.get_val(&l.path(paths::T_DURATION))?[0];
         let at: Vec<f64> = taus.iter().map(|tau| t0 + 0.5 * (tau + 1.0) * dt).collect();
         let v = crate::guess::interpolate(times, values, size, kind, &at);
         self.problem.set_val(&path, &v)?;
@@ -369,10 +372,10 @@ impl OptimalControlProblem {
             ))
         } else if let Some((_, sz, _)) = l.controls.iter().find(|c| c.0 == name) {
             let taus = l.control_input_ptau.clone();
-            Ok((l.path(&format!("controls:{name}")), taus, *sz))
+            Ok((l.path(&paths::control(name)), taus, *sz))
         } else if let Some(p) = l.polynomial_controls.iter().find(|p| p.name == name) {
             Ok((
-                l.path(&format!("polynomial_controls:{name}")),
+                l.path(&paths::polynomial_control(name)),
                 p.tau.clone(),
                 p.size,
             ))
@@ -441,7 +444,7 @@ impl OptimalControlProblem {
             )));
         }
         self.problem
-            .set_val(&l.path(&format!("parameters:{name}")), val)?;
+            .set_val(&l.path(&paths::parameter(name)), val)?;
         Ok(())
     }
 
@@ -465,16 +468,16 @@ impl OptimalControlProblem {
     pub fn timeseries(&self, phase: &str, name: &str) -> Result<Vec<f64>, DymosError> {
         let l = self.layout(phase)?;
         if name == "time" {
-            return Ok(self.problem.get_val(&l.path("t"))?);
+            return Ok(self.problem.get_val(&l.path(paths::TIME))?);
         }
         if let Some((_, sz, _)) = l.states.iter().find(|s| s.0 == name) {
             // Gauss-Lobatto phases interleave every node's state in `state_all`.
             // (Probed with `has_val`: a failed `get_val` builds a suggestion list.)
-            let all = l.path(&format!("state_all.{name}"));
+            let all = l.path(&paths::state_all(name));
             if self.problem.has_val(&all) {
                 return Ok(self.problem.get_val(&all)?);
             }
-            let v = self.problem.get_val(&l.path(&format!("states:{name}")))?;
+            let v = self.problem.get_val(&l.path(&paths::state(name)))?;
             return Ok(l
                 .state_input_of_node
                 .iter()
@@ -482,15 +485,13 @@ impl OptimalControlProblem {
                 .collect());
         }
         if l.controls.iter().any(|c| c.0 == name) {
-            return Ok(self.problem.get_val(&l.path(&format!("ci_{name}.u")))?);
+            return Ok(self.problem.get_val(&l.path(&paths::control_value(name)))?);
         }
         if let Some(c) = l.controls.iter().find(|c| name == format!("{}_rate", c.0)) {
-            return Ok(self
-                .problem
-                .get_val(&l.path(&format!("ci_{}.u_rate", c.0)))?);
+            return Ok(self.problem.get_val(&l.path(&paths::control_rate(&c.0)))?);
         }
         if let Some(c) = l.controls.iter().find(|c| name == format!("{}_rate2", c.0)) {
-            let path = l.path(&format!("ci2_{}.u_rate2", c.0));
+            let path = l.path(&paths::control_rate2(&c.0));
             if !self.problem.has_val(&path) {
                 return Err(DymosError::Phase {
                     phase: phase.into(),
@@ -507,7 +508,7 @@ impl OptimalControlProblem {
             return Ok(self.problem.get_val(&l.path(&path))?);
         }
         if l.outputs.iter().any(|o| o.0 == name) {
-            return Ok(self.problem.get_val(&l.path(&format!("rhs.{name}")))?);
+            return Ok(self.problem.get_val(&l.path(&paths::ode_output(name)))?);
         }
         if let Some((path, _)) = l.expression(name).and_then(|_| l.locate(name, None)) {
             return Ok(self.problem.get_val(&l.path(&path))?);

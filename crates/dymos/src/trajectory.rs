@@ -3,6 +3,7 @@
 use crate::error::DymosError;
 use crate::handle::PhaseHandle;
 use crate::ode_system::OdeSystem;
+use crate::paths;
 use crate::phase::{Bound, Loc, ParameterOptions, Phase, PhaseLayout, Transcribed};
 use crate::transcription::add_linkage_systems;
 use dymos_model::{Constraint, DesignVar, Group, IndepVarComp};
@@ -497,7 +498,7 @@ pub(crate) fn add_trajectory_systems(
         let mut ivc = IndepVarComp::new();
         for p in traj.params.iter().filter(|p| !p.opts.connected) {
             let v = ivc
-                .add_output(&format!("parameters:{}", p.name), p.opts.val.len())
+                .add_output(&paths::parameter(&p.name), p.opts.val.len())
                 .val(&p.opts.val);
             if let Some(u) = &p.opts.units {
                 v.units(u);

@@ -17,6 +17,7 @@ use super::{Phase, Transcribed};
 use crate::error::DymosError;
 use crate::grid::GridData;
 use crate::ode_system::{OdeSignature, OdeSystem};
+use crate::paths;
 use crate::transcription::StepGather;
 
 /// The transcription's name in messages.
@@ -88,9 +89,9 @@ pub(super) fn transcribe<O: OdeSystem>(
     let mut b = Build::new(ph, sig, grid, input_of_node, true);
     b.integrated_states = true;
     b.indep_and_time();
-    ph.ode.add_instance(&mut b.g, "rhs", n);
-    b.connect_ode_inputs("rhs", &all, |s, o| {
-        (format!("state_all.{s}"), (0..n * o.size).collect())
+    ph.ode.add_instance(&mut b.g, paths::RHS, n);
+    b.connect_ode_inputs(paths::RHS, &all, |s, o| {
+        (paths::state_all(s), (0..n * o.size).collect())
     });
     if !ph.states.is_empty() {
         // Every node as a "step" of one segment: `state_all.<s>` node-major.
@@ -103,12 +104,12 @@ pub(super) fn transcribe<O: OdeSystem>(
                 .map(|(s, o)| (s.clone(), o.size, o.units.clone()))
                 .collect(),
         };
-        b.g.add_explicit("state_all", gather, &[]);
+        b.g.add_explicit(paths::STATE_ALL, gather, &[]);
         for (s, o) in &ph.states {
             for k in 0..n {
                 b.g.connect_indices(
-                    &format!("rhs.{}", o.rate_source),
-                    &format!("state_all.{}", StepGather::input(k, s)),
+                    &paths::ode_output(&o.rate_source),
+                    &paths::state_all(&StepGather::input(k, s)),
                     flat([k], o.size),
                 );
             }
@@ -120,6 +121,6 @@ pub(super) fn transcribe<O: OdeSystem>(
     b.path_constraints(&all, &all)?;
     b.boundary_balances()?;
     let mut t = b.finish()?;
-    t.layout.ode_nodes = vec![("rhs", all)];
+    t.layout.ode_nodes = vec![(paths::RHS, all)];
     Ok(t)
 }

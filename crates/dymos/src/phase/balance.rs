@@ -16,6 +16,7 @@ use super::{Loc, Phase};
 use crate::error::DymosError;
 use crate::grid::Transcription;
 use crate::ode_system::OdeSystem;
+use crate::paths;
 use crate::transcription::BalanceComp;
 use dymos_model::{NewtonOptions, NonlinearSolver};
 
@@ -237,7 +238,7 @@ impl<O: OdeSystem> Build<'_, O> {
                     .find(|(p, _)| p == &b.param)
                     .ok_or_else(|| self.err(&b.param, "no such parameter".into()))?;
                 (
-                    format!("parameters:{}", b.param),
+                    paths::parameter(&b.param),
                     o.units.clone(),
                     o.val[0],
                     o.bounds,

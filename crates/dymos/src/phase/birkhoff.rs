@@ -23,6 +23,7 @@ use super::{Phase, Transcribed};
 use crate::error::DymosError;
 use crate::grid::{BirkhoffGrid, BirkhoffNodes, GridData, Transcription};
 use crate::ode_system::{OdeSignature, OdeSystem};
+use crate::paths;
 use crate::transcription::{BirkhoffRateDefects, BirkhoffStateDefects};
 use dymos_model::{Constraint, DesignVar, IndepVarComp, VarSpec};
 
@@ -81,9 +82,9 @@ pub(super) fn transcribe<O: OdeSystem>(
     b.controls(true)?;
 
     // The ODE at every node, fed by name.
-    ph.ode.add_instance(&mut b.g, "rhs", n);
-    b.connect_ode_inputs("rhs", &all, |s, o| {
-        (format!("states:{s}"), flat(0..n, o.size))
+    ph.ode.add_instance(&mut b.g, paths::RHS, n);
+    b.connect_ode_inputs(paths::RHS, &all, |s, o| {
+        (paths::state(s), flat(0..n, o.size))
     });
 
     for (s, o) in &ph.states {
@@ -101,7 +102,7 @@ pub(super) fn transcribe<O: OdeSystem>(
             },
             &[],
         );
-        b.g.connect(&format!("states:{s}"), &format!("{lin}.x"));
+        b.g.connect(&paths::state(s), &format!("{lin}.x"));
         b.g.connect(&format!("state_rates:{s}"), &format!("{lin}.v"));
         b.g.connect(&format!("initial_states:{s}"), &format!("{lin}.x_a"));
         b.g.connect(&format!("final_states:{s}"), &format!("{lin}.x_b"));
@@ -112,7 +113,7 @@ pub(super) fn transcribe<O: OdeSystem>(
                 .linear(),
         ));
         // The nonlinear part: V - (dt/dtau) f at every node.
-        let name = format!("collocation_{s}");
+        let name = paths::collocation(s);
         b.g.add_explicit(
             &name,
             BirkhoffRateDefects {
@@ -127,19 +128,19 @@ pub(super) fn transcribe<O: OdeSystem>(
         let rs = &o.rate_source;
         let f = format!("{name}.f");
         if sig.output(rs).is_some() {
-            b.g.connect(&format!("rhs.{rs}"), &f);
+            b.g.connect(&paths::ode_output(rs), &f);
         } else if ph.states.iter().any(|(m, _)| m == rs) {
-            b.g.connect(&format!("states:{rs}"), &f);
+            b.g.connect(&paths::state(rs), &f);
         } else if ph.controls.iter().any(|(m, _)| m == rs) {
-            b.g.connect(&format!("ci_{rs}.u"), &f);
+            b.g.connect(&paths::control_value(rs), &f);
         } else if ph.params.iter().any(|(m, _)| m == rs) {
             // A parameter rate: the same value at every node.
             let idx = all.iter().flat_map(|_| 0..o.size).collect();
-            b.g.connect_indices(&format!("parameters:{rs}"), &f, idx);
+            b.g.connect_indices(&paths::parameter(rs), &f, idx);
         } else {
-            b.g.connect("t", &f);
+            b.g.connect(paths::TIME, &f);
         }
-        b.g.connect("dt_dstau", &format!("{name}.dt_dstau"));
+        b.g.connect(paths::DT_DSTAU, &format!("{name}.dt_dstau"));
         b.cons.push((
             format!("{name}.defect"),
             Constraint::equals(0.0).scaler(o.defect_multiplier(), 0.0),

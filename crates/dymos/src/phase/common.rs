@@ -9,6 +9,7 @@ use super::{Phase, PhaseLayout, StateOptions, Transcribed};
 use crate::error::DymosError;
 use crate::grid::GridData;
 use crate::ode_system::{OdeSignature, OdeSystem};
+use crate::paths;
 use crate::transcription::{Passthrough, StateAssemble, TimeComp};
 use dymos_model::{Constraint, DesignVar, Group, IndepVarComp, VarSpec};
 
@@ -42,9 +43,9 @@ pub(super) fn flat(pos: impl IntoIterator<Item = usize>, size: usize) -> Vec<usi
 /// `free_states:<s>` when the initial value is connected (then `states:<s>` is assembled).
 pub(crate) fn state_design_name(s: &str, o: &StateOptions) -> String {
     if o.input_initial {
-        format!("free_states:{s}")
+        paths::free_state(s)
     } else {
-        format!("states:{s}")
+        paths::state(s)
     }
 }
 
@@ -130,18 +131,24 @@ impl<'a, O: OdeSystem> Build<'a, O> {
         let (n_si, n_ci) = (self.grid.num_state_inputs(), self.n_control_inputs);
         let mut ivc = IndepVarComp::new();
         if !t.input_initial {
-            with_units(ivc.add_output("t_initial", 1).val(&[t.initial]), &t.units);
+            with_units(
+                ivc.add_output(paths::T_INITIAL, 1).val(&[t.initial]),
+                &t.units,
+            );
         }
         // A balanced duration or parameter is an output of its balance (`balance.rs`).
-        if !ph.balanced("t_duration") {
-            with_units(ivc.add_output("t_duration", 1).val(&[t.duration]), &t.units);
+        if !ph.balanced(paths::T_DURATION) {
+            with_units(
+                ivc.add_output(paths::T_DURATION, 1).val(&[t.duration]),
+                &t.units,
+            );
         }
         for (s, o) in &ph.states {
             let v = ivc.add_output(&self.design_name(s, o), n_si * o.size);
             with_units(v.val(&state_default_values(o, n_si)), &o.units);
         }
         for (c, o) in &ph.controls {
-            let v = ivc.add_output(&format!("controls:{c}"), n_ci * o.size);
+            let v = ivc.add_output(&paths::control(c), n_ci * o.size);
             with_units(v.val(&control_default_values(o, n_ci)), &o.units);
         }
         for (p, o) in ph
@@ -149,22 +156,22 @@ impl<'a, O: OdeSystem> Build<'a, O> {
             .iter()
             .filter(|(p, o)| !o.connected && !ph.balanced(p))
         {
-            let v = ivc.add_output(&format!("parameters:{p}"), o.val.len());
+            let v = ivc.add_output(&paths::parameter(p), o.val.len());
             with_units(v.val(&o.val), &o.units);
         }
-        self.g.add_ivc("indep", ivc, &["*"]);
+        self.g.add_ivc(paths::INDEP, ivc, &["*"]);
         if t.input_initial {
             let pass = Passthrough {
                 size: 1,
                 val: vec![t.initial],
                 units: t.units.clone(),
-                output: "t_initial".into(),
+                output: paths::T_INITIAL.into(),
             };
-            self.g.add_explicit("tin", pass, &["t_initial"]);
+            self.g.add_explicit("tin", pass, &[paths::T_INITIAL]);
         }
         // States whose initial value is connected: `states:<s>` = [initial, free[1..]].
         for (s, o) in ph.states.iter().filter(|(_, o)| o.input_initial) {
-            let out = format!("states:{s}");
+            let out = paths::state(s);
             let asm = StateAssemble {
                 n: n_si,
                 size: o.size,
@@ -179,7 +186,7 @@ impl<'a, O: OdeSystem> Build<'a, O> {
         // Connected parameters pass through a component whose input is reachable from
         // outside the phase as `param_<p>.val`.
         for (p, o) in ph.params.iter().filter(|(_, o)| o.connected) {
-            let out = format!("parameters:{p}");
+            let out = paths::parameter(p);
             let pass = Passthrough {
                 size: o.val.len(),
                 val: o.val.clone(),
@@ -222,7 +229,7 @@ impl<'a, O: OdeSystem> Build<'a, O> {
                 self.g.connect_indices(&src, &tgt, idx);
             } else if let Some((c, o)) = ph.controls.iter().find(|(c, o)| feeds(c, &o.targets)) {
                 self.g.connect_indices(
-                    &format!("ci_{c}.u"),
+                    &paths::control_value(c),
                     &tgt,
                     flat(nodes.iter().copied(), o.size),
                 );
@@ -232,7 +239,7 @@ impl<'a, O: OdeSystem> Build<'a, O> {
                     .map_or(inp == &format!("{c}_rate"), |t| t.contains(inp))
             }) {
                 self.g.connect_indices(
-                    &format!("ci_{c}.u_rate"),
+                    &paths::control_rate(c),
                     &tgt,
                     flat(nodes.iter().copied(), o.size),
                 );
@@ -242,7 +249,7 @@ impl<'a, O: OdeSystem> Build<'a, O> {
                 .find(|(c, _)| inp == &format!("{c}_rate2"))
             {
                 self.g.connect_indices(
-                    &format!("ci2_{c}.u_rate2"),
+                    &paths::control_rate2(c),
                     &tgt,
                     flat(nodes.iter().copied(), o.size),
                 );
@@ -254,12 +261,12 @@ impl<'a, O: OdeSystem> Build<'a, O> {
                 let sz = o.val.len();
                 let copies = if is_static { 1 } else { m };
                 self.g.connect_indices(
-                    &format!("parameters:{p}"),
+                    &paths::parameter(p),
                     &tgt,
                     (0..copies).flat_map(|_| 0..sz).collect(),
                 );
             } else if inp == &ph.time.target {
-                self.g.connect_indices("t", &tgt, nodes.to_vec());
+                self.g.connect_indices(paths::TIME, &tgt, nodes.to_vec());
             }
         }
     }
@@ -269,15 +276,15 @@ impl<'a, O: OdeSystem> Build<'a, O> {
         let (ph, t) = (self.ph, &self.ph.time);
         if !t.fix_initial && !t.input_initial {
             self.dvs.push((
-                "t_initial".into(),
+                paths::T_INITIAL.into(),
                 DesignVar::new()
                     .bounds(t.initial_bounds.0, t.initial_bounds.1)
                     .refs(t.initial_ref0, t.initial_ref),
             ));
         }
-        if !t.fix_duration && !ph.balanced("t_duration") {
+        if !t.fix_duration && !ph.balanced(paths::T_DURATION) {
             self.dvs.push((
-                "t_duration".into(),
+                paths::T_DURATION.into(),
                 DesignVar::new()
                     .bounds(t.duration_bounds.0, t.duration_bounds.1)
                     .refs(t.duration_ref0, t.duration_ref),
@@ -285,7 +292,7 @@ impl<'a, O: OdeSystem> Build<'a, O> {
         }
         for (p, o) in &ph.params {
             if o.opt && !o.connected && !ph.balanced(p) {
-                self.dvs.push((format!("parameters:{p}"), o.design_var()));
+                self.dvs.push((paths::parameter(p), o.design_var()));
             }
         }
     }
@@ -311,20 +318,17 @@ impl<'a, O: OdeSystem> Build<'a, O> {
         let ph = self.ph;
         if name == "time" {
             // Time is a scalar: an index other than 0 is refused, not ignored.
-            return Ok(("t".into(), pick(1, node)?));
+            return Ok((paths::TIME.into(), pick(1, node)?));
         }
         if let Some((s, o)) = ph.states.iter().find(|(s, _)| s == name) {
             return if (design && !self.integrated_states) || !self.state_all {
-                Ok((
-                    format!("states:{s}"),
-                    pick(o.size, self.input_of_node[node])?,
-                ))
+                Ok((paths::state(s), pick(o.size, self.input_of_node[node])?))
             } else {
-                Ok((format!("state_all.{s}"), pick(o.size, node)?))
+                Ok((paths::state_all(s), pick(o.size, node)?))
             };
         }
         if let Some((c, o)) = ph.controls.iter().find(|(c, _)| c == name) {
-            return Ok((format!("ci_{c}.u"), pick(o.size, node)?));
+            return Ok((paths::control_value(c), pick(o.size, node)?));
         }
         for (suffix, out, prefix) in [("_rate", "u_rate", "ci_"), ("_rate2", "u_rate2", "ci2_")] {
             if let Some((c, o)) = ph
@@ -340,10 +344,10 @@ impl<'a, O: OdeSystem> Build<'a, O> {
         }
         // A parameter is one value for the whole phase, whatever the node.
         if let Some((p, o)) = ph.params.iter().find(|(p, _)| p == name) {
-            return Ok((format!("parameters:{p}"), pick(o.val.len(), 0)?));
+            return Ok((paths::parameter(p), pick(o.val.len(), 0)?));
         }
         if let Some(v) = self.sig.output(name) {
-            return Ok((format!("rhs.{}", v.name), pick(v.size, node)?));
+            return Ok((paths::ode_output(&v.name), pick(v.size, node)?));
         }
         if ph.exprs.defines(name) {
             let path = format!("{}.{name}", super::expression_nodes::COMPONENT);
@@ -448,8 +452,8 @@ impl<'a, O: OdeSystem> Build<'a, O> {
             node_segment: self.grid.node_segment().to_vec(),
             ode_nodes: if self.state_all {
                 vec![
-                    ("rhs_disc", self.grid.state_disc_indices().to_vec()),
-                    ("rhs_col", self.grid.col_indices().to_vec()),
+                    (paths::RHS_DISC, self.grid.state_disc_indices().to_vec()),
+                    (paths::RHS_COL, self.grid.col_indices().to_vec()),
                 ]
             } else {
                 Vec::new()

@@ -7,6 +7,7 @@ use super::common::{Build, rate_units, rate2_units};
 use super::state_options::default_guess;
 use crate::error::DymosError;
 use crate::ode_system::OdeSystem;
+use crate::paths;
 use crate::transcription::{ControlInterp, ControlRate2, Difference, Rate2Spec, SegmentMaps};
 use dymos_model::{Constraint, DesignVar};
 
@@ -24,7 +25,7 @@ impl<O: OdeSystem> Build<'_, O> {
         for (c, o) in &ph.controls {
             let maps = SegmentMaps::new(&self.grid, &cdisc, &all).map_err(|e| self.grid_err(e))?;
             let ru = rate_units(&o.units, tu);
-            let name = format!("ci_{c}");
+            let name = paths::control_interp(c);
             let interp = ControlInterp::new(
                 maps,
                 n_ci,
@@ -35,9 +36,8 @@ impl<O: OdeSystem> Build<'_, O> {
                 ru.clone(),
             );
             self.g.add_explicit(&name, interp, &[]);
-            self.g
-                .connect(&format!("controls:{c}"), &format!("{name}.u_in"));
-            self.g.connect("dt_dstau", &format!("{name}.dt_dstau"));
+            self.g.connect(&paths::control(c), &format!("{name}.u_in"));
+            self.g.connect(paths::DT_DSTAU, &format!("{name}.dt_dstau"));
             let needs_rate2 = o.rate2_continuity
                 || self
                     .sig
@@ -56,10 +56,16 @@ impl<O: OdeSystem> Build<'_, O> {
                     rate2_units: rate2_units(&o.units, tu),
                 })
                 .map_err(|e| self.grid_err(e))?;
-                self.g.add_explicit(&format!("ci2_{c}"), r2, &[]);
                 self.g
-                    .connect(&format!("controls:{c}"), &format!("ci2_{c}.u_in"));
-                self.g.connect("dt_dstau", &format!("ci2_{c}.dt_dstau"));
+                    .add_explicit(&paths::control_rate2_interp(c), r2, &[]);
+                self.g.connect(
+                    &paths::control(c),
+                    &paths::of(&paths::control_rate2_interp(c), "u_in"),
+                );
+                self.g.connect(
+                    paths::DT_DSTAU,
+                    &paths::of(&paths::control_rate2_interp(c), paths::DT_DSTAU),
+                );
             }
             // A control held at its value (opt = false) has nothing to constrain.
             if !self.boundaries.is_empty() && o.opt {
@@ -92,7 +98,7 @@ impl<O: OdeSystem> Build<'_, O> {
                         continue;
                     }
                     let src = if out == "u_rate2" {
-                        format!("ci2_{c}.u_rate2")
+                        paths::control_rate2(c)
                     } else {
                         format!("{name}.{out}")
                     };
@@ -119,7 +125,7 @@ impl<O: OdeSystem> Build<'_, O> {
                     ));
                 }
                 if let Some(dv) = control_design_var(o, n_ci, last) {
-                    self.dvs.push((format!("controls:{c}"), dv));
+                    self.dvs.push((paths::control(c), dv));
                 }
             }
         }

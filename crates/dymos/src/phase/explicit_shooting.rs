@@ -26,6 +26,7 @@ use super::{Phase, Transcribed};
 use crate::error::DymosError;
 use crate::grid::{GridData, ShootingOptions};
 use crate::ode_system::{OdeSignature, OdeSystem};
+use crate::paths;
 use crate::transcription::{Difference, RkCombine, RkVar, StepGather, TimeComp};
 use dymos_model::Constraint;
 
@@ -35,7 +36,7 @@ const NAME: &str = "explicit shooting";
 /// The path of a state's values after `j` steps of every segment.
 fn step_path(j: usize, s: &str) -> String {
     if j == 0 {
-        format!("states:{s}")
+        paths::state(s)
     } else {
         format!("step{j}.{s}")
     }
@@ -131,8 +132,11 @@ pub(super) fn transcribe<O: OdeSystem>(
         },
         &[],
     );
-    b.g.connect("t_initial", "stage_time.t_initial");
-    b.g.connect("t_duration", "stage_time.t_duration");
+    b.g.connect(paths::T_INITIAL, &paths::of("stage_time", paths::T_INITIAL));
+    b.g.connect(
+        paths::T_DURATION,
+        &paths::of("stage_time", paths::T_DURATION),
+    );
     b.shooting_controls(&plan)?;
 
     let vars: Vec<RkVar> = ph
@@ -155,10 +159,10 @@ pub(super) fn transcribe<O: OdeSystem>(
         } else if ph.states.iter().any(|(m, _)| m == rs) {
             (stage_path(j, l, rs), (0..nseg * size).collect())
         } else if ph.controls.iter().any(|(m, _)| m == rs) {
-            (format!("cs_{rs}.u"), stage_idx(j, l, size))
+            (paths::stage_control_value(rs), stage_idx(j, l, size))
         } else if ph.params.iter().any(|(m, _)| m == rs) {
             let idx = (0..nseg).flat_map(|_| 0..size).collect();
-            (format!("parameters:{rs}"), idx)
+            (paths::parameter(rs), idx)
         } else {
             ("stage_time.t".into(), stage_idx(j, l, 1))
         }
@@ -179,7 +183,11 @@ pub(super) fn transcribe<O: OdeSystem>(
                 .collect(),
         };
         b.g.add_explicit(name, comp, &[]);
-        b.g.connect_indices("dt_dstau", &format!("{name}.dt_dstau"), seg_first.clone());
+        b.g.connect_indices(
+            paths::DT_DSTAU,
+            &format!("{name}.dt_dstau"),
+            seg_first.clone(),
+        );
         for (s, o) in &ph.states {
             b.g.connect(
                 &step_path(j, s),
@@ -223,20 +231,20 @@ pub(super) fn transcribe<O: OdeSystem>(
                 .map(|v| (v.name.clone(), v.size, v.units.clone()))
                 .collect(),
         };
-        b.g.add_explicit("state_all", gather, &[]);
+        b.g.add_explicit(paths::STATE_ALL, gather, &[]);
         for (s, _) in &ph.states {
             for j in 0..=steps {
                 b.g.connect(
                     &step_path(j, s),
-                    &format!("state_all.{}", StepGather::input(j, s)),
+                    &paths::state_all(&StepGather::input(j, s)),
                 );
             }
         }
     }
     // The ODE's outputs at every node, for timeseries and constraints.
-    ph.ode.add_instance(&mut b.g, "rhs", n);
-    b.connect_ode_inputs("rhs", &all, |s, o| {
-        (format!("state_all.{s}"), (0..n * o.size).collect())
+    ph.ode.add_instance(&mut b.g, paths::RHS, n);
+    b.connect_ode_inputs(paths::RHS, &all, |s, o| {
+        (paths::state_all(s), (0..n * o.size).collect())
     });
     // State continuity between segments, and the segments' initial states as design values.
     for (s, o) in &ph.states {
@@ -247,10 +255,10 @@ pub(super) fn transcribe<O: OdeSystem>(
                 pairs: b.boundaries.clone(),
                 units: o.units.clone(),
             };
-            b.g.add_explicit(&format!("continuity_{s}"), d, &[]);
-            b.g.connect(&format!("state_all.{s}"), &format!("continuity_{s}.a"));
+            b.g.add_explicit(&paths::continuity(s), d, &[]);
+            b.g.connect(&paths::state_all(s), &paths::of(&paths::continuity(s), "a"));
             b.cons.push((
-                format!("continuity_{s}.diff"),
+                paths::of(&paths::continuity(s), "diff"),
                 Constraint::equals(0.0).scaler(o.defect_multiplier(), 0.0),
             ));
         }
@@ -269,7 +277,7 @@ pub(super) fn transcribe<O: OdeSystem>(
     b.boundary_balances()?;
     let mut t = b.finish()?;
     t.layout.control_input_ptau = plan.input_ptau;
-    t.layout.ode_nodes = vec![("rhs", all)];
+    t.layout.ode_nodes = vec![(paths::RHS, all)];
     Ok(t)
 }
 
@@ -294,18 +302,22 @@ fn connect_stage_inputs<O: OdeSystem>(
         if let Some((s, o)) = ph.states.iter().find(|(s, o)| feeds(s, &o.targets)) {
             b.g.connect_indices(&stage_path(j, k, s), &tgt, (0..nseg * o.size).collect());
         } else if let Some((c, o)) = ph.controls.iter().find(|(c, o)| feeds(c, &o.targets)) {
-            b.g.connect_indices(&format!("cs_{c}.u"), &tgt, stage_idx(j, k, o.size));
+            b.g.connect_indices(
+                &paths::stage_control_value(c),
+                &tgt,
+                stage_idx(j, k, o.size),
+            );
         } else if let Some((c, o)) = ph.controls.iter().find(|(c, o)| {
             o.rate_targets
                 .as_ref()
                 .map_or(inp == &format!("{c}_rate"), |t| t.contains(inp))
         }) {
-            b.g.connect_indices(&format!("cs_{c}.u_rate"), &tgt, stage_idx(j, k, o.size));
+            b.g.connect_indices(&paths::stage_control_rate(c), &tgt, stage_idx(j, k, o.size));
         } else if let Some((p, o)) = ph.params.iter().find(|(p, o)| feeds(p, &o.targets)) {
             let sz = o.val.len();
             let copies = if is_static { 1 } else { nseg };
             b.g.connect_indices(
-                &format!("parameters:{p}"),
+                &paths::parameter(p),
                 &tgt,
                 (0..copies).flat_map(|_| 0..sz).collect(),
             );

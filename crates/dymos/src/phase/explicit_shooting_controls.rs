@@ -12,6 +12,7 @@ use super::common::{Build, rate_units, state_design_name};
 use crate::error::DymosError;
 use crate::grid::{GridData, Tableau, differentiation_matrix, interpolation_matrix, lgl};
 use crate::ode_system::OdeSystem;
+use crate::paths;
 use crate::transcription::{ControlInterp, Difference, SegMap, SegmentMaps};
 use dymos_model::{Constraint, DesignVar};
 
@@ -110,9 +111,9 @@ impl<O: OdeSystem> Build<'_, O> {
         for (c, o) in &ph.controls {
             let ru = rate_units(&o.units, tu);
             for (name, to, n_to, dt) in [
-                (format!("ci_{c}"), &plan.outputs, n, "dt_dstau"),
+                (paths::control_interp(c), &plan.outputs, n, paths::DT_DSTAU),
                 (
-                    format!("cs_{c}"),
+                    paths::stage_control_interp(c),
                     &plan.stages,
                     plan.n_stage_points,
                     "stage_time.dt_dstau",
@@ -129,8 +130,7 @@ impl<O: OdeSystem> Build<'_, O> {
                     ru.clone(),
                 );
                 self.g.add_explicit(&name, interp, &[]);
-                self.g
-                    .connect(&format!("controls:{c}"), &format!("{name}.u_in"));
+                self.g.connect(&paths::control(c), &format!("{name}.u_in"));
                 self.g.connect(dt, &format!("{name}.dt_dstau"));
             }
             if !self.boundaries.is_empty() && o.opt {
@@ -159,8 +159,10 @@ impl<O: OdeSystem> Build<'_, O> {
                         units,
                     };
                     self.g.add_explicit(&format!("{prefix}_{c}"), d, &[]);
-                    self.g
-                        .connect(&format!("ci_{c}.{out}"), &format!("{prefix}_{c}.a"));
+                    self.g.connect(
+                        &paths::of(&paths::control_interp(c), out),
+                        &format!("{prefix}_{c}.a"),
+                    );
                     self.cons.push((
                         format!("{prefix}_{c}.diff"),
                         Constraint::equals(0.0).scaler(scaler, 0.0),
@@ -170,7 +172,7 @@ impl<O: OdeSystem> Build<'_, O> {
             if o.opt {
                 let last = plan.n_inputs - 1;
                 if let Some(dv) = super::controls::control_design_var(o, plan.n_inputs, last) {
-                    self.dvs.push((format!("controls:{c}"), dv));
+                    self.dvs.push((paths::control(c), dv));
                 }
             }
         }

@@ -14,6 +14,7 @@ use super::{Phase, StateOptions, Transcribed};
 use crate::error::DymosError;
 use crate::grid::GridData;
 use crate::ode_system::{OdeSignature, OdeSystem};
+use crate::paths;
 use crate::transcription::{GlDefects, GlStateInterp, Interleave, gl_segments};
 
 pub(super) fn transcribe<O: OdeSystem>(
@@ -54,32 +55,38 @@ pub(super) fn transcribe<O: OdeSystem>(
             (format!("{ode}.{rs}"), (0..nodes.len() * o.size).collect())
         } else if ph.states.iter().any(|(m, _)| m == rs) {
             if at_col {
-                (format!("interp_{rs}.x_c"), (0..nc * o.size).collect())
+                (
+                    paths::of(&paths::state_interp(rs), "x_c"),
+                    (0..nc * o.size).collect(),
+                )
             } else {
-                (format!("states:{rs}"), flat(smap.iter().copied(), o.size))
+                (paths::state(rs), flat(smap.iter().copied(), o.size))
             }
         } else if ph.controls.iter().any(|(m, _)| m == rs) {
-            (format!("ci_{rs}.u"), flat(nodes.iter().copied(), o.size))
+            (
+                paths::control_value(rs),
+                flat(nodes.iter().copied(), o.size),
+            )
         } else if let Some(src) = super::polynomial::rate_source(ph, rs, o.size) {
             (src, flat(nodes.iter().copied(), o.size))
         } else if ph.params.iter().any(|(m, _)| m == rs) {
             // A parameter rate: the same value at every node.
             let idx = nodes.iter().flat_map(|_| 0..o.size).collect();
-            (format!("parameters:{rs}"), idx)
+            (paths::parameter(rs), idx)
         } else {
-            ("t".into(), nodes.to_vec())
+            (paths::TIME.into(), nodes.to_vec())
         }
     };
 
     // The ODE at the discretization nodes and at the collocation nodes, fed by name.
-    ph.ode.add_instance(&mut b.g, "rhs_disc", nd);
-    b.connect_ode_inputs("rhs_disc", &disc, |s, o| {
-        (format!("states:{s}"), flat(smap.iter().copied(), o.size))
+    ph.ode.add_instance(&mut b.g, paths::RHS_DISC, nd);
+    b.connect_ode_inputs(paths::RHS_DISC, &disc, |s, o| {
+        (paths::state(s), flat(smap.iter().copied(), o.size))
     });
     // State interpolation to the collocation nodes (needs the disc rates).
     for (s, o) in &ph.states {
         let ru = rate_units(&o.units, &tu);
-        let name = format!("interp_{s}");
+        let name = paths::state_interp(s);
         b.g.add_explicit(
             &name,
             GlStateInterp::new(
@@ -93,23 +100,26 @@ pub(super) fn transcribe<O: OdeSystem>(
             &[],
         );
         b.g.connect_indices(
-            &format!("states:{s}"),
+            &paths::state(s),
             &format!("{name}.x_d"),
             flat(smap.iter().copied(), o.size),
         );
-        let (src, idx) = rate_src(o, "rhs_disc", false);
+        let (src, idx) = rate_src(o, paths::RHS_DISC, false);
         b.g.connect_indices(&src, &format!("{name}.f_d"), idx);
-        b.g.connect_indices("dt_dstau", &format!("{name}.dt_dstau"), col.clone());
+        b.g.connect_indices(paths::DT_DSTAU, &format!("{name}.dt_dstau"), col.clone());
     }
-    ph.ode.add_instance(&mut b.g, "rhs_col", nc);
-    b.connect_ode_inputs("rhs_col", &col, |s, o| {
-        (format!("interp_{s}.x_c"), (0..nc * o.size).collect())
+    ph.ode.add_instance(&mut b.g, paths::RHS_COL, nc);
+    b.connect_ode_inputs(paths::RHS_COL, &col, |s, o| {
+        (
+            paths::of(&paths::state_interp(s), "x_c"),
+            (0..nc * o.size).collect(),
+        )
     });
 
     // Defects per state, and state continuity when uncompressed.
     for (s, o) in &ph.states {
         let ru = rate_units(&o.units, &tu);
-        let name = format!("collocation_{s}");
+        let name = paths::collocation(s);
         b.g.add_explicit(
             &name,
             GlDefects::new(
@@ -123,15 +133,15 @@ pub(super) fn transcribe<O: OdeSystem>(
             &[],
         );
         b.g.connect_indices(
-            &format!("states:{s}"),
+            &paths::state(s),
             &format!("{name}.x_d"),
             flat(smap.iter().copied(), o.size),
         );
-        let (src, idx) = rate_src(o, "rhs_disc", false);
+        let (src, idx) = rate_src(o, paths::RHS_DISC, false);
         b.g.connect_indices(&src, &format!("{name}.f_d"), idx);
-        let (src, idx) = rate_src(o, "rhs_col", true);
+        let (src, idx) = rate_src(o, paths::RHS_COL, true);
         b.g.connect_indices(&src, &format!("{name}.f_c"), idx);
-        b.g.connect_indices("dt_dstau", &format!("{name}.dt_dstau"), col.clone());
+        b.g.connect_indices(paths::DT_DSTAU, &format!("{name}.dt_dstau"), col.clone());
         b.defects(s, o, &format!("{name}.defect"));
         b.state_dvs_and_continuity(s, o);
     }
@@ -149,14 +159,17 @@ pub(super) fn transcribe<O: OdeSystem>(
             col: col.clone(),
             vars,
         };
-        b.g.add_explicit("state_all", il, &[]);
+        b.g.add_explicit(paths::STATE_ALL, il, &[]);
         for (s, o) in &ph.states {
             b.g.connect_indices(
-                &format!("states:{s}"),
-                &format!("state_all.disc:{s}"),
+                &paths::state(s),
+                &paths::state_all(&format!("disc:{s}")),
                 flat(smap.iter().copied(), o.size),
             );
-            b.g.connect(&format!("interp_{s}.x_c"), &format!("state_all.col:{s}"));
+            b.g.connect(
+                &paths::of(&paths::state_interp(s), "x_c"),
+                &paths::state_all(&format!("col:{s}")),
+            );
         }
     }
     if !sig.outputs.is_empty() {
@@ -171,11 +184,17 @@ pub(super) fn transcribe<O: OdeSystem>(
             col: col.clone(),
             vars,
         };
-        b.g.add_explicit("rhs", il, &[]);
+        b.g.add_explicit(paths::RHS, il, &[]);
         for v in &sig.outputs {
             let out = &v.name;
-            b.g.connect(&format!("rhs_disc.{out}"), &format!("rhs.disc:{out}"));
-            b.g.connect(&format!("rhs_col.{out}"), &format!("rhs.col:{out}"));
+            b.g.connect(
+                &paths::of(paths::RHS_DISC, out),
+                &paths::ode_output(&format!("disc:{out}")),
+            );
+            b.g.connect(
+                &paths::of(paths::RHS_COL, out),
+                &paths::ode_output(&format!("col:{out}")),
+            );
         }
     }
 

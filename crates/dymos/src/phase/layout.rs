@@ -1,5 +1,7 @@
 //! Where a transcribed phase keeps its values: for initial guesses and the timeseries.
 
+use crate::paths;
+
 /// How a phase's variables map onto nodes (names relative to the problem's root).
 #[derive(Debug, Clone)]
 pub struct PhaseLayout {
@@ -143,17 +145,17 @@ impl PhaseLayout {
                 .collect()
         };
         if name == "time" {
-            return Some(("t".into(), nodes));
+            return Some((paths::TIME.into(), nodes));
         }
         if self.states.iter().any(|s| s.0 == name) {
             if (node.is_none() && self.state_all) || self.integrated_states {
-                return Some((format!("state_all.{name}"), flat(&nodes)));
+                return Some((paths::state_all(name), flat(&nodes)));
             }
             let pos: Vec<usize> = nodes.iter().map(|&k| self.state_input_of_node[k]).collect();
-            return Some((format!("states:{name}"), flat(&pos)));
+            return Some((paths::state(name), flat(&pos)));
         }
         if self.controls.iter().any(|c| c.0 == name) {
-            return Some((format!("ci_{name}.u"), flat(&nodes)));
+            return Some((paths::control_value(name), flat(&nodes)));
         }
         if let Some((path, _)) = self.polynomial(name) {
             return Some((path, flat(&nodes)));
@@ -161,12 +163,12 @@ impl PhaseLayout {
         if let Some(c) = name.strip_suffix("_rate2")
             && self.controls.iter().any(|x| x.0 == c)
         {
-            return Some((format!("ci2_{c}.u_rate2"), flat(&nodes)));
+            return Some((paths::control_rate2(c), flat(&nodes)));
         }
         if let Some(c) = name.strip_suffix("_rate")
             && self.controls.iter().any(|x| x.0 == c)
         {
-            return Some((format!("ci_{c}.u_rate"), flat(&nodes)));
+            return Some((paths::control_rate(c), flat(&nodes)));
         }
         if self.expression(name).is_some() {
             let path = format!("{}.{name}", super::expression_nodes::COMPONENT);
@@ -175,9 +177,9 @@ impl PhaseLayout {
         if self.outputs.iter().all(|o| o.0 != name) && self.param(name).is_some() {
             // One value, repeated at every node asked for.
             let idx = nodes.iter().flat_map(|_| 0..size).collect();
-            return Some((format!("parameters:{name}"), idx));
+            return Some((paths::parameter(name), idx));
         }
-        Some((format!("rhs.{name}"), flat(&nodes)))
+        Some((paths::ode_output(name), flat(&nodes)))
     }
 
     /// Whether a variable's value at the first (`initial`) or last node is fixed.
@@ -240,7 +242,7 @@ impl PhaseLayout {
     /// The phase node of node `k` of the ODE instance `instance` (`rhs`, `rhs_disc`,
     /// `rhs_col`); `None` for another name or a node out of range.
     pub(crate) fn ode_node(&self, instance: &str, k: usize) -> Option<usize> {
-        if instance == "rhs" && self.ode_nodes.is_empty() {
+        if instance == paths::RHS && self.ode_nodes.is_empty() {
             return (k < self.ptau.len()).then_some(k);
         }
         let (_, nodes) = self.ode_nodes.iter().find(|(n, _)| *n == instance)?;

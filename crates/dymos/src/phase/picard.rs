@@ -22,6 +22,7 @@ use super::{Phase, Transcribed};
 use crate::error::DymosError;
 use crate::grid::{BirkhoffGrid, GridData, Matrix, PicardDirection, PicardOptions, PicardSolver};
 use crate::ode_system::{OdeSignature, OdeSystem};
+use crate::paths;
 use crate::transcription::{PicardUpdate, PicardVar, SegmentStarts};
 use dymos_model::{Constraint, DesignVar, Group, NewtonOptions, NlbgsOptions, NonlinearSolver};
 
@@ -153,7 +154,7 @@ pub(super) fn transcribe<O: OdeSystem>(
             &[],
         );
     }
-    ph.ode.add_instance(&mut sub, "rhs", n);
+    ph.ode.add_instance(&mut sub, paths::RHS, n);
     if !ph.states.is_empty() {
         let vars = ph
             .states
@@ -166,7 +167,7 @@ pub(super) fn transcribe<O: OdeSystem>(
             })
             .collect();
         sub.add_explicit(
-            "state_all",
+            paths::STATE_ALL,
             PicardUpdate {
                 segments: segments.clone(),
                 mats,
@@ -190,40 +191,40 @@ pub(super) fn transcribe<O: OdeSystem>(
         });
     }
     b.g.add_group("picard", sub, &["*"]);
-    b.connect_ode_inputs("rhs", &all, |s, o| {
-        (format!("state_all.{s}"), (0..n * o.size).collect())
+    b.connect_ode_inputs(paths::RHS, &all, |s, o| {
+        (paths::state_all(s), (0..n * o.size).collect())
     });
     if !ph.states.is_empty() {
-        b.g.connect("dt_dstau", "state_all.dt_dstau");
+        b.g.connect(paths::DT_DSTAU, &paths::state_all(paths::DT_DSTAU));
     }
     for (s, o) in &ph.states {
         b.g.connect(
-            &format!("states:{s}"),
+            &paths::state(s),
             &format!("seg_x0.{}", SegmentStarts::design_input(s)),
         );
         if nseg > 1 {
             b.g.connect(
-                &format!("state_all.{s}"),
+                &paths::state_all(s),
                 &format!("seg_x0.{}", SegmentStarts::nodes_input(s)),
             );
         }
         b.g.connect(
             &format!("seg_x0.{s}"),
-            &format!("state_all.{}", PicardUpdate::start_input(s)),
+            &paths::state_all(&PicardUpdate::start_input(s)),
         );
-        let f = format!("state_all.{}", PicardUpdate::rate_input(s));
+        let f = paths::state_all(&PicardUpdate::rate_input(s));
         let rs = &o.rate_source;
         if sig.output(rs).is_some() {
-            b.g.connect(&format!("rhs.{rs}"), &f);
+            b.g.connect(&paths::ode_output(rs), &f);
         } else if ph.states.iter().any(|(m, _)| m == rs) {
-            b.g.connect(&format!("state_all.{rs}"), &f);
+            b.g.connect(&paths::state_all(rs), &f);
         } else if ph.controls.iter().any(|(m, _)| m == rs) {
-            b.g.connect(&format!("ci_{rs}.u"), &f);
+            b.g.connect(&paths::control_value(rs), &f);
         } else if ph.params.iter().any(|(m, _)| m == rs) {
             let idx = all.iter().flat_map(|_| 0..o.size).collect();
-            b.g.connect_indices(&format!("parameters:{rs}"), &f, idx);
+            b.g.connect_indices(&paths::parameter(rs), &f, idx);
         } else {
-            b.g.connect("t", &f);
+            b.g.connect(paths::TIME, &f);
         }
     }
     // Path constraints (and state bounds) at every node once: a segment's first node equals
@@ -304,7 +305,7 @@ fn bound_solved_states<O: OdeSystem>(
             continue;
         }
         b.cons.push((
-            format!("state_all.{s}"),
+            paths::state_all(s),
             Constraint::new()
                 .lower(lo)
                 .upper(hi)

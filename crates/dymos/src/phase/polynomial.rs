@@ -11,6 +11,7 @@ use super::{Phase, PhaseLayout};
 use crate::error::DymosError;
 use crate::grid::lgl;
 use crate::ode_system::{OdeSignature, OdeSystem};
+use crate::paths;
 use crate::transcription::{PolySpec, PolynomialControlInterp};
 use dymos_model::{DesignVar, IndepVarComp};
 
@@ -242,7 +243,7 @@ impl<O: OdeSystem> Build<'_, O> {
         let mut ivc = IndepVarComp::new();
         for (c, o) in &ph.polynomial_controls {
             let v = ivc
-                .add_output(&format!("polynomial_controls:{c}"), (o.order + 1) * o.size)
+                .add_output(&paths::polynomial_control(c), (o.order + 1) * o.size)
                 .val(&[o.default_guess()]);
             if let Some(u) = &o.units {
                 v.units(u);
@@ -263,15 +264,16 @@ impl<O: OdeSystem> Build<'_, O> {
             let name = format!("pc_{c}");
             self.g.add_explicit(&name, comp, &[]);
             self.g
-                .connect(&format!("polynomial_controls:{c}"), &format!("{name}.u_in"));
-            self.g.connect("t_duration", &format!("{name}.t_duration"));
+                .connect(&paths::polynomial_control(c), &format!("{name}.u_in"));
+            self.g
+                .connect(paths::T_DURATION, &format!("{name}.t_duration"));
             if o.opt {
                 let keep = (0..=o.order)
                     .filter(|&k| !((o.fix_initial && k == 0) || (o.fix_final && k == o.order)));
                 let idx = flat(keep, o.size);
                 if !idx.is_empty() {
                     self.dvs.push((
-                        format!("polynomial_controls:{c}"),
+                        paths::polynomial_control(c),
                         DesignVar::new()
                             .bounds(o.lower, o.upper)
                             .refs(o.ref0, o.ref_)

@@ -11,6 +11,7 @@ use super::{Phase, Transcribed};
 use crate::error::DymosError;
 use crate::grid::GridData;
 use crate::ode_system::{OdeSignature, OdeSystem};
+use crate::paths;
 use crate::transcription::{RadauDefects, SegmentMaps};
 
 pub(super) fn transcribe<O: OdeSystem>(
@@ -37,16 +38,16 @@ pub(super) fn transcribe<O: OdeSystem>(
     b.solved_states()?;
 
     // The ODE at every node, fed by name.
-    ph.ode.add_instance(&mut b.g, "rhs", n);
+    ph.ode.add_instance(&mut b.g, paths::RHS, n);
     let ion = input_of_node.clone();
-    b.connect_ode_inputs("rhs", &all, |s, o| {
-        (format!("states:{s}"), flat(ion.iter().copied(), o.size))
+    b.connect_ode_inputs(paths::RHS, &all, |s, o| {
+        (paths::state(s), flat(ion.iter().copied(), o.size))
     });
 
     // Defects per state, and state continuity when uncompressed.
     for (s, o) in &ph.states {
         let ru = rate_units(&o.units, &tu);
-        let name = format!("collocation_{s}");
+        let name = paths::collocation(s);
         let maps = SegmentMaps::new(&b.grid, &all, &col).map_err(|e| b.grid_err(e))?;
         let d = RadauDefects::new(
             maps,
@@ -59,32 +60,40 @@ pub(super) fn transcribe<O: OdeSystem>(
         );
         b.g.add_explicit(&name, d, &[]);
         b.g.connect_indices(
-            &format!("states:{s}"),
+            &paths::state(s),
             &format!("{name}.x"),
             flat(input_of_node.iter().copied(), o.size),
         );
         let rs = &o.rate_source;
         let f = format!("{name}.f");
         if sig.output(rs).is_some() {
-            b.g.connect_indices(&format!("rhs.{rs}"), &f, flat(col.iter().copied(), o.size));
+            b.g.connect_indices(
+                &paths::ode_output(rs),
+                &f,
+                flat(col.iter().copied(), o.size),
+            );
         } else if ph.states.iter().any(|(m, _)| m == rs) {
             b.g.connect_indices(
-                &format!("states:{rs}"),
+                &paths::state(rs),
                 &f,
                 flat(col.iter().map(|&k| input_of_node[k]), o.size),
             );
         } else if ph.controls.iter().any(|(m, _)| m == rs) {
-            b.g.connect_indices(&format!("ci_{rs}.u"), &f, flat(col.iter().copied(), o.size));
+            b.g.connect_indices(
+                &paths::control_value(rs),
+                &f,
+                flat(col.iter().copied(), o.size),
+            );
         } else if let Some(src) = super::polynomial::rate_source(ph, rs, o.size) {
             b.g.connect_indices(&src, &f, flat(col.iter().copied(), o.size));
         } else if ph.params.iter().any(|(m, _)| m == rs) {
             // A parameter rate: the same value at every collocation node.
             let idx = col.iter().flat_map(|_| 0..o.size).collect();
-            b.g.connect_indices(&format!("parameters:{rs}"), &f, idx);
+            b.g.connect_indices(&paths::parameter(rs), &f, idx);
         } else {
-            b.g.connect_indices("t", &f, col.clone());
+            b.g.connect_indices(paths::TIME, &f, col.clone());
         }
-        b.g.connect_indices("dt_dstau", &format!("{name}.dt_dstau"), col.clone());
+        b.g.connect_indices(paths::DT_DSTAU, &format!("{name}.dt_dstau"), col.clone());
         b.defects(s, o, &format!("{name}.defect"));
         b.state_dvs_and_continuity(s, o);
     }

@@ -16,6 +16,7 @@ use super::{Phase, StateOptions};
 use crate::error::DymosError;
 use crate::grid::{SolveSegments, Transcription};
 use crate::ode_system::OdeSystem;
+use crate::paths;
 use crate::transcription::SolvedStates;
 use dymos_model::{Constraint, NewtonOptions, NonlinearSolver};
 
@@ -38,9 +39,9 @@ impl<O: OdeSystem> Build<'_, O> {
     /// `states:<s>`.
     pub fn design_name(&self, s: &str, o: &StateOptions) -> String {
         if o.input_initial || self.solved(o).is_on() {
-            format!("free_states:{s}")
+            paths::free_state(s)
         } else {
-            format!("states:{s}")
+            paths::state(s)
         }
     }
 
@@ -98,7 +99,7 @@ impl<O: OdeSystem> Build<'_, O> {
                     ),
                 ));
             }
-            let (free, out) = (self.design_name(s, o), format!("states:{s}"));
+            let (free, out) = (self.design_name(s, o), paths::state(s));
             let comp = SolvedStates {
                 n: n_si,
                 size: o.size,

@@ -6,6 +6,7 @@ use super::StateOptions;
 use super::common::Build;
 use super::state_options::default_guess;
 use crate::ode_system::OdeSystem;
+use crate::paths;
 use crate::transcription::Difference;
 use dymos_model::{Constraint, DesignVar};
 
@@ -31,7 +32,7 @@ impl<O: OdeSystem> Build<'_, O> {
                 &[],
             );
             self.g
-                .connect(&format!("states:{s}"), &format!("state_cont_{s}.a"));
+                .connect(&paths::state(s), &format!("state_cont_{s}.a"));
             self.cons.push((
                 format!("state_cont_{s}.diff"),
                 Constraint::equals(0.0).scaler(o.continuity_multiplier(), 0.0),

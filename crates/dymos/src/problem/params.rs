@@ -3,6 +3,7 @@
 
 use super::OptimalControlProblem;
 use crate::error::DymosError;
+use crate::paths;
 use crate::phase::PhaseLayout;
 
 impl OptimalControlProblem {
@@ -26,9 +27,7 @@ impl OptimalControlProblem {
                 ),
             });
         }
-        Ok(self
-            .problem()
-            .get_val(&l.path(&format!("parameters:{name}")))?)
+        Ok(self.problem().get_val(&l.path(&paths::parameter(name)))?)
     }
 
     /// The value of a scalar trajectory parameter (one added with

@@ -7,6 +7,7 @@
 use crate::error::DymosError;
 use crate::error::GridError;
 use crate::grid::{Matrix, interpolation_matrix, lgl, lgr};
+use crate::paths;
 use crate::problem::OptimalControlProblem;
 use crate::simulate::{PhaseData, SegmentRhs, SimModel};
 use std::cell::RefCell;
@@ -85,7 +86,7 @@ pub(crate) fn phase_data(
         .iter()
         .map(|(p, _)| {
             oc.problem()
-                .get_val(&l.path(&format!("parameters:{p}")))
+                .get_val(&l.path(&paths::parameter(p)))
                 .map(|v| (p.clone(), v))
         })
         .collect::<Result<Vec<_>, _>>()?;

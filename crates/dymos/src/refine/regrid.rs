@@ -3,6 +3,7 @@
 use super::estimate::segment_ranges;
 use crate::error::DymosError;
 use crate::grid::{GridSpec, interpolation_matrix};
+use crate::paths;
 use crate::phase::PhaseLayout;
 use crate::problem::OptimalControlProblem;
 
@@ -65,11 +66,11 @@ impl OptimalControlProblem {
             let Some(ol) = old.layouts().iter().find(|o| o.name == l.name) else {
                 continue;
             };
-            let mut scalars = vec!["t_duration".to_string()];
+            let mut scalars = vec![paths::T_DURATION.to_string()];
             if !l.input_initial.iter().any(|s| s == "time") {
-                scalars.push("t_initial".into());
+                scalars.push(paths::T_INITIAL.into());
             }
-            scalars.extend(l.params.iter().map(|(p, _)| format!("parameters:{p}")));
+            scalars.extend(l.params.iter().map(|(p, _)| paths::parameter(p)));
             for v in scalars {
                 let path = l.path(&v);
                 if let Ok(val) = old.problem().get_val(&path) {
@@ -108,7 +109,7 @@ impl OptimalControlProblem {
                     .collect();
                 let v = interpolate(old, ol, l, name, *size, &at)?;
                 self.problem_mut()
-                    .set_val(&l.path(&format!("controls:{name}")), &v)?;
+                    .set_val(&l.path(&paths::control(name)), &v)?;
             }
         }
         let phase_var = |n: &str| {

@@ -17,6 +17,7 @@ pub use model::SimModel;
 pub(crate) use model::{Rate, Source};
 
 use crate::grid::{differentiation_matrix, interpolation_matrix};
+use crate::paths;
 use ode_solvers::dop_shared::OutputType;
 use ode_solvers::{DVector, Dopri5, System};
 use std::cell::RefCell;
@@ -238,7 +239,7 @@ impl SegmentRhs<'_> {
             let r = match rate {
                 Rate::Output(o, f) => m
                     .eval
-                    .get_val(&format!("rhs.{o}"))
+                    .get_val(&paths::ode_output(&o))
                     .map_err(|e| e.to_string())?
                     .iter()
                     .map(|v| v * f)
@@ -304,7 +305,7 @@ pub(crate) fn polynomial_data(
                 .unwrap_or_default();
             let v = oc
                 .problem()
-                .get_val(&l.path(&format!("polynomial_controls:{c}")))?;
+                .get_val(&l.path(&paths::polynomial_control(c)))?;
             Ok((tau, v))
         })
         .collect()

@@ -2,6 +2,7 @@
 
 use crate::error::DymosError;
 use crate::ode_system::OdeSystem;
+use crate::paths;
 use crate::phase::Phase;
 use dymos_model::units::conversion;
 use dymos_model::{DesignVar, Group, IndepVarComp, Objective, Problem};
@@ -124,9 +125,9 @@ impl<O: OdeSystem> Phase<O> {
         }
         let mut g = Group::new();
         g.add_ivc("in", ivc, &[]);
-        self.ode.add_instance(&mut g, "rhs", 1);
+        self.ode.add_instance(&mut g, paths::RHS, 1);
         for (inp, _, _) in &inputs {
-            g.connect(&format!("in.{inp}"), &format!("rhs.{inp}"));
+            g.connect(&format!("in.{inp}"), &paths::ode_output(inp));
         }
         let mut eval = Problem::new(g);
         for (inp, _, _) in &inputs {
@@ -136,7 +137,7 @@ impl<O: OdeSystem> Phase<O> {
             .outputs
             .first()
             .ok_or_else(|| err("ODE", "has no outputs".into()))?;
-        eval.add_objective(&format!("rhs.{}", first.name), Objective::new());
+        eval.add_objective(&paths::ode_output(&first.name), Objective::new());
         if inputs.is_empty() {
             return Err(err(
                 "ODE",

@@ -9,6 +9,7 @@ use super::SegmentRhs;
 use super::model::Source;
 use crate::error::DymosError;
 use crate::ode_system::OdeSystem;
+use crate::paths;
 use crate::phase::Phase;
 use dymos_model::{DesignVar, Group, IndepVarComp, Objective, Problem};
 
@@ -131,7 +132,7 @@ impl SegmentRhs<'_> {
                     .model
                     .borrow()
                     .eval
-                    .get_val(&format!("rhs.{o}"))
+                    .get_val(&paths::ode_output(o))
                     .map_err(|e| e.to_string())?,
                 QSource::Initial => vec![t0],
                 QSource::Duration => vec![t1 - t0],
