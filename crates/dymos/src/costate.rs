@@ -24,31 +24,10 @@
 //! these estimates are only as good as the grid there.
 
 use crate::error::DymosError;
-use crate::grid::{GridData, Transcription, differentiation_matrix, lgl, lgr};
+use crate::grid::{GridData, differentiation_matrix, lgl, lgr};
 use crate::paths;
 use crate::phase::PhaseLayout;
 use crate::problem::OptimalControlProblem;
-
-/// Costates are estimated from collocation-defect multipliers; the Birkhoff defects have
-/// other multipliers (not derived here yet), so the estimate is refused rather than wrong.
-fn no_birkhoff_costates(phase: &str) -> DymosError {
-    DymosError::UnsupportedByTranscription {
-        phase: phase.into(),
-        option: "costate estimates (costates)".into(),
-        transcription: "Birkhoff",
-        fix: "solve the phase under Radau or Gauss-Lobatto to estimate its costates".into(),
-    }
-}
-
-/// Shooting (explicit or Picard) has no defects whose multipliers estimate the costates.
-fn no_shooting_costates(phase: &str, transcription: &'static str) -> DymosError {
-    DymosError::UnsupportedByTranscription {
-        phase: phase.into(),
-        option: "costate estimation".into(),
-        transcription,
-        fix: "explicit shooting has no collocation defects whose multipliers estimate the costates; solve on a Radau or Gauss-Lobatto grid for them".into(),
-    }
-}
 
 impl OptimalControlProblem {
     /// Costate estimates of every state of `phase` at every node (node-major, `size`
@@ -60,35 +39,23 @@ impl OptimalControlProblem {
     /// solved (no multipliers yet).
     pub fn costates(&self, phase: &str) -> Result<Vec<(String, Vec<f64>)>, DymosError> {
         let (l, spec) = self.phase_grid(phase)?;
-        if let Transcription::ExplicitShooting(_) | Transcription::PicardShooting(_) =
-            spec.transcription
-        {
-            return Err(no_shooting_costates(phase, spec.transcription.name()));
+        let t = spec.transcription;
+        if let Some(r) = t.costate_refusal() {
+            return Err(r.error(phase, t.name()));
         }
         // A state solved by `solve_segments` has no defect constraints, hence no multipliers.
         if let Some(s) = l.solved_states.first() {
             return Err(DymosError::UnsupportedByTranscription {
                 phase: phase.into(),
                 option: format!("costate estimates of state '{s}' with solve_segments"),
-                transcription: spec.transcription.name(),
+                transcription: t.name(),
                 fix: "the solved defects are not constraints and have no multipliers; solve with solve_segments off to estimate the costates".into(),
-            });
-        }
-        if let Transcription::Analytic = spec.transcription {
-            return Err(DymosError::UnsupportedByTranscription {
-                phase: phase.into(),
-                option: "costate estimation".into(),
-                transcription: "analytic",
-                fix: "an analytic phase has no collocation defects whose multipliers estimate the costates; pose the ODE on a Radau or Gauss-Lobatto grid for them".into(),
             });
         }
         let grid = GridData::new(spec).map_err(|source| DymosError::Grid {
             phase: phase.into(),
             source,
         })?;
-        if let Transcription::Birkhoff(_) = grid.transcription() {
-            return Err(no_birkhoff_costates(phase));
-        }
         let mut out = Vec::new();
         for (s, size, _) in &l.states {
             let name = l.path(&paths::of(&paths::collocation(s), "defect"));
@@ -98,16 +65,15 @@ impl OptimalControlProblem {
                 let mu_e: Vec<f64> = (0..grid.num_col_nodes())
                     .map(|r| mu.get(r * size + e).copied().flatten().unwrap_or(0.0))
                     .collect();
-                let lam_e = match grid.transcription() {
-                    Transcription::Radau => radau_costate(&grid, &mu_e),
-                    Transcription::GaussLobatto => gl_costate(&grid, &mu_e),
-                    Transcription::Birkhoff(_) => return Err(no_birkhoff_costates(phase)),
-                    t @ (Transcription::ExplicitShooting(_)
-                    | Transcription::PicardShooting(_)
-                    | Transcription::Analytic) => {
-                        return Err(no_shooting_costates(phase, t.name()));
-                    }
-                }
+                let lam_e = grid
+                    .transcription()
+                    .costate(&grid, &mu_e)
+                    .ok_or_else(|| DymosError::UnsupportedByTranscription {
+                        phase: phase.into(),
+                        option: "costate estimation".into(),
+                        transcription: t.name(),
+                        fix: "the transcription has no collocation defects whose multipliers estimate the costates; solve on a Radau or Gauss-Lobatto grid for them".into(),
+                    })?
                 .map_err(|source| DymosError::Grid {
                     phase: phase.into(),
                     source,
@@ -151,7 +117,7 @@ impl OptimalControlProblem {
 
 /// Radau: `lambda_j = -mu_j / w_j` at the LGR nodes of each segment and
 /// `lambda_end = -sum_j mu_j D_{j,end}` at its end node.
-fn radau_costate(grid: &GridData, mu: &[f64]) -> Result<Vec<f64>, crate::GridError> {
+pub(crate) fn radau_costate(grid: &GridData, mu: &[f64]) -> Result<Vec<f64>, crate::GridError> {
     let mut lam = vec![0.0; grid.num_nodes()];
     let mut row = 0;
     for seg in 0..grid.num_segments() {
@@ -173,7 +139,7 @@ fn radau_costate(grid: &GridData, mu: &[f64]) -> Result<Vec<f64>, crate::GridErr
 
 /// Gauss-Lobatto: `lambda_c = -mu_c / W_c` at the collocation (odd LGL) nodes, the local
 /// cubic in phase time in between and beyond.
-fn gl_costate(grid: &GridData, mu: &[f64]) -> Result<Vec<f64>, crate::GridError> {
+pub(crate) fn gl_costate(grid: &GridData, mu: &[f64]) -> Result<Vec<f64>, crate::GridError> {
     let mut at: Vec<(f64, f64)> = Vec::with_capacity(mu.len());
     let mut row = 0;
     for seg in 0..grid.num_segments() {

@@ -124,17 +124,10 @@ impl OptimalControlProblem {
     /// holding the nodes it reached.
     pub fn simulate(&self, opts: &SimulateOptions) -> Result<Simulation, DymosError> {
         // An analytic phase has no rates to integrate (its states are the ODE's outputs).
-        if let Some((phase, _)) = self
-            .grids()
-            .into_iter()
-            .find(|(_, g)| g.transcription == crate::grid::Transcription::Analytic)
-        {
-            return Err(DymosError::UnsupportedByTranscription {
-                phase,
-                option: "simulation".into(),
-                transcription: "analytic",
-                fix: "the states of an analytic phase are its closed-form solution already; there are no rates to integrate (Dymos gives an AnalyticPhase no simulate options)".into(),
-            });
+        for (phase, g) in self.grids() {
+            if let Some(r) = g.transcription.simulate_refusal() {
+                return Err(r.error(&phase, g.transcription.name()));
+            }
         }
         let mut out = Vec::new();
         for (ph, l) in self.phases.iter().zip(&self.layouts) {

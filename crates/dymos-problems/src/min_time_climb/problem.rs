@@ -98,15 +98,7 @@ pub fn grid_with(
     transcription: Transcription,
     segments: usize,
 ) -> Result<GridSpec, ProblemError> {
-    let default = match transcription {
-        Transcription::Radau => "radau",
-        Transcription::GaussLobatto => "gauss-lobatto",
-        Transcription::Birkhoff(_) => "birkhoff",
-        Transcription::ExplicitShooting(_) => "explicit-shooting",
-        // No built-in problem is posed as a closed form: the CLI never asks for it.
-        Transcription::Analytic => "analytic",
-        Transcription::PicardShooting(_) => "picard-shooting",
-    };
+    let default = transcription.key();
     let chosen: String = opts.get("transcription", default.to_string())?;
     crate::brachistochrone::check_transcription_options(opts, &chosen)?;
     let t = match chosen.as_str() {

@@ -11,6 +11,7 @@
 //! | `hermite` | Hermite matrices of the Gauss-Lobatto transcription |
 //! | `spec` | the options that define a grid, and their validation |
 //! | `segments` | the segment layout of a phase and its input maps |
+//! | `method_grid` | the builder of the grids whose method has options (shooting, Picard) |
 //! | `shooting` | explicit shooting's Runge-Kutta tableaus, steps and constructor |
 //! | `picard` | Picard shooting's node family, direction, solver and constructor |
 
@@ -23,6 +24,7 @@ mod legendre;
 mod lgl;
 mod lgr;
 mod matrix;
+mod method_grid;
 mod newton;
 mod picard;
 mod quadrature;
@@ -40,6 +42,7 @@ pub use legendre::{LegendreEval, legendre, legendre_eval};
 pub use lgl::lgl;
 pub use lgr::lgr;
 pub use matrix::Matrix;
+pub use method_grid::MethodGrid;
 pub use picard::{PicardDirection, PicardGrid, PicardOptions, PicardSolver};
 pub use quadrature::Quadrature;
 pub use segments::GridData;

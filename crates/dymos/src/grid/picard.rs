@@ -10,7 +10,8 @@
 //! final state (backward).
 
 use super::birkhoff::BirkhoffNodes;
-use super::spec::{GridSpec, SegmentOrders, Transcription};
+use super::method_grid::MethodGrid;
+use super::spec::{GridSpec, Transcription};
 
 /// The direction in which Picard shooting integrates its segments (Dymos' `solve_segments`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
@@ -78,15 +79,9 @@ impl Default for PicardOptions {
     }
 }
 
-/// A Picard-shooting grid being specified: made by [`GridSpec::picard_shooting`], finished
-/// into a [`GridSpec`] by `into()` (a [`Phase`](crate::Phase) takes it as it is).
-///
-/// A type of its own, so that the Picard-only settings cannot be given to another grid.
-#[derive(Debug, Clone, PartialEq)]
-pub struct PicardGrid {
-    spec: GridSpec,
-    opts: PicardOptions,
-}
+/// A Picard-shooting grid being specified (see [`MethodGrid`]): the Picard-only settings
+/// cannot be given to another grid.
+pub type PicardGrid = MethodGrid<PicardOptions>;
 
 impl PicardGrid {
     /// Sets the node family of the segments (Dymos' `grid_type`; default CGL).
@@ -104,30 +99,11 @@ impl PicardGrid {
         self.opts.solver = solver;
         self
     }
-    /// Sets the number of nodes of each segment (one value, or one per segment).
-    pub fn with_orders(mut self, orders: impl Into<SegmentOrders>) -> Self {
-        self.spec.orders = orders.into();
-        self
-    }
-    /// Sets the segment ends in phase tau.
-    pub fn with_segment_ends(mut self, ends: Vec<f64>) -> Self {
-        self.spec.segment_ends = Some(ends);
-        self
-    }
-    /// Sets whether the control values at segment boundaries are shared (the default) or
-    /// separate, tied by continuity constraints.
-    pub fn with_compressed(mut self, compressed: bool) -> Self {
-        self.spec.compressed = compressed;
-        self
-    }
 }
 
-impl From<PicardGrid> for GridSpec {
-    fn from(g: PicardGrid) -> Self {
-        GridSpec {
-            transcription: Transcription::PicardShooting(g.opts),
-            ..g.spec
-        }
+impl From<PicardOptions> for Transcription {
+    fn from(o: PicardOptions) -> Self {
+        Transcription::PicardShooting(o)
     }
 }
 
@@ -151,13 +127,6 @@ impl GridSpec {
     /// assert_eq!(back.build().unwrap().state_disc_indices(), &[23]); // the final node
     /// ```
     pub fn picard_shooting(segments: usize, nodes_per_seg: usize) -> PicardGrid {
-        PicardGrid {
-            spec: GridSpec::new(
-                Transcription::PicardShooting(PicardOptions::default()),
-                segments,
-                nodes_per_seg,
-            ),
-            opts: PicardOptions::default(),
-        }
+        MethodGrid::new(segments, nodes_per_seg, PicardOptions::default())
     }
 }

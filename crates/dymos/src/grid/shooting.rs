@@ -9,7 +9,8 @@
 //! path constraints and boundary values live) are the `steps + 1` step points of every
 //! segment.
 
-use super::spec::{GridSpec, SegmentOrders, Transcription};
+use super::method_grid::MethodGrid;
+use super::spec::{GridSpec, Transcription};
 
 /// A fixed-step explicit Runge-Kutta method, given by its Butcher tableau.
 ///
@@ -146,16 +147,9 @@ impl ShootingOptions {
     }
 }
 
-/// An explicit-shooting grid being specified: made by [`GridSpec::explicit_shooting`],
-/// finished into a [`GridSpec`] by `into()` (a [`Phase`](crate::Phase) takes it as it is).
-///
-/// A type of its own, so that the shooting-only settings (steps, method) cannot be given to
-/// a collocation grid, where they would mean nothing.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ShootingGrid {
-    spec: GridSpec,
-    opts: ShootingOptions,
-}
+/// An explicit-shooting grid being specified (see [`MethodGrid`]): the shooting-only
+/// settings (steps, method) cannot be given to a collocation grid.
+pub type ShootingGrid = MethodGrid<ShootingOptions>;
 
 impl ShootingGrid {
     /// Sets the Runge-Kutta steps per segment (at least 1; default 10).
@@ -168,31 +162,11 @@ impl ShootingGrid {
         self.opts.method = method;
         self
     }
-    /// Sets the number of control nodes of each segment (one value, or one per segment).
-    pub fn with_orders(mut self, orders: impl Into<SegmentOrders>) -> Self {
-        self.spec.orders = orders.into();
-        self
-    }
-    /// Sets the segment ends in phase tau.
-    pub fn with_segment_ends(mut self, ends: Vec<f64>) -> Self {
-        self.spec.segment_ends = Some(ends);
-        self
-    }
-    /// Sets whether the control values at segment boundaries are shared (the default, as
-    /// Dymos' compressed Gauss-Lobatto control grid) or separate, tied by continuity
-    /// constraints.
-    pub fn with_compressed(mut self, compressed: bool) -> Self {
-        self.spec.compressed = compressed;
-        self
-    }
 }
 
-impl From<ShootingGrid> for GridSpec {
-    fn from(g: ShootingGrid) -> Self {
-        GridSpec {
-            transcription: Transcription::ExplicitShooting(g.opts),
-            ..g.spec
-        }
+impl From<ShootingOptions> for Transcription {
+    fn from(o: ShootingOptions) -> Self {
+        Transcription::ExplicitShooting(o)
     }
 }
 
@@ -215,13 +189,6 @@ impl GridSpec {
     /// assert!(euler.build().is_ok());
     /// ```
     pub fn explicit_shooting(segments: usize, order: usize) -> ShootingGrid {
-        ShootingGrid {
-            spec: GridSpec::new(
-                Transcription::ExplicitShooting(ShootingOptions::default()),
-                segments,
-                order,
-            ),
-            opts: ShootingOptions::default(),
-        }
+        MethodGrid::new(segments, order, ShootingOptions::default())
     }
 }

@@ -37,14 +37,8 @@ pub enum Transcription {
 impl Transcription {
     /// The human-readable name used in error messages.
     pub fn name(self) -> &'static str {
-        match self {
-            Self::GaussLobatto => "Gauss-Lobatto",
-            Self::Radau => "Radau",
-            Self::Birkhoff(_) => "Birkhoff",
-            Self::ExplicitShooting(_) => "explicit shooting",
-            Self::Analytic => "analytic",
-            Self::PicardShooting(_) => "Picard shooting",
-        }
+        // Each method names itself (crate::transcription).
+        self.method_name()
     }
 
     /// The smallest allowed segment order (3 for Gauss-Lobatto, 1 for Radau, 2 control

@@ -11,13 +11,13 @@
 //! so the Newton matrix would be singular: refused at set-up, as are the combinations that
 //! are singular under every transcription (a duration balanced at the initial node).
 
-use super::common::Build;
 use super::{Loc, Phase};
 use crate::error::DymosError;
 use crate::grid::Transcription;
 use crate::ode_system::OdeSystem;
 use crate::paths;
 use crate::transcription::BalanceComp;
+use crate::transcription::build::Build;
 use dymos_model::{NewtonOptions, NonlinearSolver};
 
 /// A boundary balance: `param` (`"t_duration"` or the name of one of the phase's own
@@ -126,10 +126,7 @@ impl<O: OdeSystem> Phase<O> {
             reason,
         };
         for (k, b) in self.balances.iter().enumerate() {
-            if !matches!(
-                tr,
-                Transcription::ExplicitShooting(_) | Transcription::Analytic
-            ) {
+            if !tr.supports_boundary_balance() {
                 return Err(DymosError::UnsupportedByTranscription {
                     phase: self.name.clone(),
                     option: format!("the boundary balance of '{}' on '{}'", b.param, b.name),

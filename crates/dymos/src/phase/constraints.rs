@@ -2,10 +2,10 @@
 //! boundary constraints, path constraints and the objective, on the entries, bounds and
 //! scaling the user gave, checked first.
 
-use super::common::Build;
 use super::{Bound, Loc};
 use crate::error::DymosError;
 use crate::ode_system::OdeSystem;
+use crate::transcription::build::Build;
 use dymos_model::Objective;
 
 impl<O: OdeSystem> Build<'_, O> {

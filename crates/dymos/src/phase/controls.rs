@@ -3,11 +3,11 @@
 //! (with per-element bounds).
 
 use super::ControlOptions;
-use super::common::{Build, rate_units, rate2_units};
 use super::state_options::default_guess;
 use crate::error::DymosError;
 use crate::ode_system::OdeSystem;
 use crate::paths;
+use crate::transcription::build::{Build, rate_units, rate2_units};
 use crate::transcription::{ControlInterp, ControlRate2, Difference, Rate2Spec, SegmentMaps};
 use dymos_model::{Constraint, DesignVar};
 
@@ -136,7 +136,7 @@ impl<O: OdeSystem> Build<'_, O> {
 /// A control's design variable over its `n_inputs` input nodes: every element but those
 /// fixed by `fix_initial` (node 0) and `fix_final` (node `last`), bounded per element.
 /// `None` when every value is fixed. Shared by every transcription with control inputs.
-pub(super) fn control_design_var(
+pub(crate) fn control_design_var(
     o: &ControlOptions,
     n_inputs: usize,
     last: usize,
@@ -159,7 +159,7 @@ pub(super) fn control_design_var(
 
 /// The value of every control input before any guess is set: per element, 0 or the bound
 /// nearest to it.
-pub(super) fn control_default_values(o: &ControlOptions, n_inputs: usize) -> Vec<f64> {
+pub(crate) fn control_default_values(o: &ControlOptions, n_inputs: usize) -> Vec<f64> {
     if o.bounds_per_element.is_none() {
         return vec![o.default_guess()];
     }

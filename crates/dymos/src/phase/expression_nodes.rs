@@ -5,13 +5,13 @@
 //! `ExprComponent` of the compiled program (`expression_program.rs`): first and second derivatives are exact
 //! (dual numbers through the tape), and each quantity depends only on the inputs it reads.
 
-use super::common::Build;
 use super::expression_error::ExpressionProblem;
 use super::expression_error::nearest;
 use super::expression_program::readable;
 use super::expressions::is_name;
 use crate::error::DymosError;
 use crate::ode_system::OdeSystem;
+use crate::transcription::build::Build;
 
 /// The component's name in the phase group.
 pub(crate) const COMPONENT: &str = "exprs";
@@ -24,7 +24,7 @@ impl<O: OdeSystem> Build<'_, O> {
     /// The error for a constraint or objective on a name the phase does not have: an
     /// expression without `name = ` is told so; a name keeps the usual message, with the
     /// nearest names.
-    pub(super) fn unknown_name(&self, name: &str) -> DymosError {
+    pub(crate) fn unknown_name(&self, name: &str) -> DymosError {
         if !is_name(name.trim()) {
             return self.expr_err(name, ExpressionProblem::NotAnEquation);
         }
@@ -61,7 +61,7 @@ impl<O: OdeSystem> Build<'_, O> {
     /// Whether the quantity `name` reads (itself or through other quantities) only states,
     /// parameters and time: values that a shared segment-boundary node holds once, so that
     /// a path constraint on it takes that node once (as on a state), not as two equal rows.
-    pub(super) fn reads_node_values_only(&self, name: &str) -> bool {
+    pub(crate) fn reads_node_values_only(&self, name: &str) -> bool {
         let ph = self.ph;
         let mut todo = vec![name.to_string()];
         let mut seen: Vec<String> = Vec::new();

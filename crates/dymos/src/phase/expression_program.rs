@@ -5,12 +5,12 @@
 //! a simulation at the simulated nodes.
 
 use super::Phase;
-use super::common::{rate_units, rate2_units};
 use super::expression_error::ExpressionProblem;
 use super::expression_error::nearest;
 use super::expressions::{PhaseExpr, is_name};
 use crate::error::DymosError;
 use crate::ode_system::{OdeSignature, OdeSystem};
+use crate::transcription::build::{rate_units, rate2_units};
 use dymos_expr::{DiagnosedExpr, ExprComponent, Program};
 use std::sync::Arc;
 

@@ -1,30 +1,35 @@
 //! A phase: time, states, controls and parameters of one continuous arc, its ODE, its grid
-//! and transcription, and its constraints and objective.
+//! and transcription, and its constraints and objective. The user's side (options,
+//! validation, the builder calls) lives here; how the phase becomes model systems is
+//! `crate::transcription`, one file per method.
+//!
+//! | file | concept |
+//! |---|---|
+//! | `state_options`, `control_options`, `time_options`, `parameter` | the options a user sets |
+//! | `polynomial` | polynomial controls: options and their interpolation systems |
+//! | `constraint`, `constraints` | bounds, boundary and path constraints, the objective |
+//! | `balance` | boundary balances (an event ends the phase) |
+//! | `expressions`, `expression_*` | quantities given as `name = expression` |
+//! | `states`, `controls` | state and control design values, as every transcription adds them |
+//! | `setters` | the chaining setters the state, control and polynomial-control options share |
+//! | `validate` | the checks before transcription |
+//! | `layout` | where a transcribed phase keeps its values (for guesses and timeseries) |
 
-mod analytic;
 mod balance;
-mod birkhoff;
-mod common;
 mod constraint;
 mod constraints;
 mod control_options;
-mod controls;
-mod explicit_shooting;
-mod explicit_shooting_controls;
+pub(crate) mod controls;
 mod expression_error;
-mod expression_nodes;
+pub(crate) mod expression_nodes;
 mod expression_program;
 mod expressions;
-mod gauss_lobatto;
-mod layout;
+pub(crate) mod layout;
 mod parameter;
-mod picard;
-mod polynomial;
-mod radau;
+pub(crate) mod polynomial;
 mod setters;
-mod solve_segments;
 mod state_options;
-mod states;
+pub(crate) mod states;
 mod time_options;
 mod validate;
 
@@ -43,9 +48,9 @@ pub use state_options::{ElementBounds, StateOptions};
 pub use time_options::TimeOptions;
 
 use crate::error::DymosError;
-use crate::grid::{GridSpec, Transcription};
+use crate::grid::GridSpec;
 use crate::ode_system::OdeSystem;
-use dymos_model::{Constraint, DesignVar, Group, Objective};
+pub(crate) use crate::transcription::Transcribed;
 
 /// One phase of a trajectory, with its ODE (an [`Ode`](crate::Ode) or an
 /// [`OdeModel`](crate::OdeModel)).
@@ -86,19 +91,6 @@ pub struct Phase<O: OdeSystem> {
     pub(crate) exprs: expressions::PhaseExprs,
     /// Boundary balances (`add_boundary_balance`), solved by Newton on the phase's group.
     pub(crate) balances: Vec<BoundaryBalance>,
-}
-
-/// What a transcribed phase contributes to the problem (names relative to the phase group).
-pub(crate) struct Transcribed {
-    /// What builds but is likely ill-posed (see `Phase::warnings`).
-    pub warnings: Vec<String>,
-    pub group: Group,
-    pub dvs: Vec<(String, DesignVar)>,
-    pub cons: Vec<(String, Constraint)>,
-    pub objective: Option<(String, Objective)>,
-    /// The objective as the user named it (for messages).
-    pub objective_label: Option<String>,
-    pub layout: PhaseLayout,
 }
 
 impl<O: OdeSystem> Phase<O> {
@@ -307,7 +299,6 @@ impl<O: OdeSystem> Phase<O> {
             || self.exprs.reads(name)
     }
 
-    /// Turn the phase into model systems, design variables and constraints.
     /// The sizes the memory estimate needs ([`crate::memory`]), from the grid and the
     /// ODE's signature only: nothing large is allocated.
     pub(crate) fn memory_size(&self) -> Result<crate::memory::PhaseSize, DymosError> {
@@ -347,6 +338,8 @@ impl<O: OdeSystem> Phase<O> {
         })
     }
 
+    /// Turn the phase into model systems, design variables and constraints, by the
+    /// method of its grid (`crate::transcription`).
     pub(crate) fn transcribe(&self) -> Result<Transcribed, DymosError> {
         self.ode
             .check_setup()
@@ -358,21 +351,12 @@ impl<O: OdeSystem> Phase<O> {
         self.validate(&sig)?;
         self.validate_polynomial_controls(&sig)?;
         self.check_guesses()?;
-        solve_segments::check(self)?;
+        crate::transcription::solve_segments::check(self)?;
         let grid = self.grid.build().map_err(|e| DymosError::Grid {
             phase: self.name.clone(),
             source: e,
         })?;
         self.check_balances(grid.transcription())?;
-        match grid.transcription() {
-            Transcription::Radau => radau::transcribe(self, &sig, grid),
-            Transcription::GaussLobatto => gauss_lobatto::transcribe(self, &sig, grid),
-            Transcription::Birkhoff(_) => birkhoff::transcribe(self, &sig, grid),
-            Transcription::ExplicitShooting(o) => {
-                explicit_shooting::transcribe(self, &sig, grid, o)
-            }
-            Transcription::Analytic => analytic::transcribe(self, &sig, grid),
-            Transcription::PicardShooting(o) => picard::transcribe(self, &sig, grid, o),
-        }
+        crate::transcription::transcribe(self, &sig, grid)
     }
 }

@@ -5,13 +5,13 @@
 //! is smooth), and it has far fewer design values than a control when the control is known
 //! to be smooth.
 
-use super::common::{Build, flat, rate_units};
 use super::setters::setters;
 use super::{Phase, PhaseLayout};
 use crate::error::DymosError;
 use crate::grid::lgl;
 use crate::ode_system::{OdeSignature, OdeSystem};
 use crate::paths;
+use crate::transcription::build::{Build, flat, rate_units};
 use crate::transcription::{PolySpec, PolynomialControlInterp};
 use dymos_model::{DesignVar, IndepVarComp};
 
@@ -100,7 +100,7 @@ impl PolynomialControlOptions {
 
 /// Which output of a polynomial control's component feeds the ODE input `inp`, if any:
 /// (model path relative to the phase, size per node).
-pub(super) fn ode_source<O: OdeSystem>(ph: &Phase<O>, inp: &str) -> Option<(String, usize)> {
+pub(crate) fn ode_source<O: OdeSystem>(ph: &Phase<O>, inp: &str) -> Option<(String, usize)> {
     let hit = |t: &Option<Vec<String>>, own: String| {
         t.as_ref()
             .map_or(own == inp, |t| t.iter().any(|x| x == inp))
@@ -119,7 +119,7 @@ pub(super) fn ode_source<O: OdeSystem>(ph: &Phase<O>, inp: &str) -> Option<(Stri
 
 /// Where a polynomial control (`<c>`, `<c>_rate`, `<c>_rate2`) lives: (path at every node,
 /// size per node).
-pub(super) fn locate<O: OdeSystem>(ph: &Phase<O>, name: &str) -> Option<(String, usize)> {
+pub(crate) fn locate<O: OdeSystem>(ph: &Phase<O>, name: &str) -> Option<(String, usize)> {
     ph.polynomial_controls.iter().find_map(|(c, o)| {
         let out = if name == c {
             "u"
@@ -136,7 +136,7 @@ pub(super) fn locate<O: OdeSystem>(ph: &Phase<O>, name: &str) -> Option<(String,
 
 /// The output holding a polynomial control's values at every node when it is the rate
 /// source `rs` of a state of `size` entries.
-pub(super) fn rate_source<O: OdeSystem>(ph: &Phase<O>, rs: &str, size: usize) -> Option<String> {
+pub(crate) fn rate_source<O: OdeSystem>(ph: &Phase<O>, rs: &str, size: usize) -> Option<String> {
     ph.polynomial_controls
         .iter()
         .any(|(c, o)| c == rs && o.size == size)
@@ -169,7 +169,7 @@ impl<O: OdeSystem> Phase<O> {
     }
 
     /// Check the polynomial controls' options and the ODE inputs they feed.
-    pub(super) fn validate_polynomial_controls(
+    pub(crate) fn validate_polynomial_controls(
         &self,
         sig: &OdeSignature,
     ) -> Result<(), DymosError> {
@@ -257,7 +257,7 @@ impl<O: OdeSystem> Build<'_, O> {
                 size: o.size,
                 units: o.units.clone(),
                 rate_units: rate_units(&o.units, tu),
-                rate2_units: super::common::rate2_units(&o.units, tu),
+                rate2_units: crate::transcription::build::rate2_units(&o.units, tu),
                 time_units: tu.clone(),
             };
             let comp = PolynomialControlInterp::new(spec).map_err(|e| self.grid_err(e))?;
@@ -297,7 +297,7 @@ pub(crate) struct PolyLayout {
 }
 
 /// The polynomial controls of a phase, for its layout.
-pub(super) fn layouts<O: OdeSystem>(ph: &Phase<O>) -> Vec<PolyLayout> {
+pub(crate) fn layouts<O: OdeSystem>(ph: &Phase<O>) -> Vec<PolyLayout> {
     ph.polynomial_controls
         .iter()
         .map(|(c, o)| PolyLayout {

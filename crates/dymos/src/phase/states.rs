@@ -3,11 +3,11 @@
 //! segment boundaries on an uncompressed grid.
 
 use super::StateOptions;
-use super::common::Build;
 use super::state_options::default_guess;
 use crate::ode_system::OdeSystem;
 use crate::paths;
 use crate::transcription::Difference;
+use crate::transcription::build::Build;
 use dymos_model::{Constraint, DesignVar};
 
 impl<O: OdeSystem> Build<'_, O> {
@@ -74,7 +74,7 @@ impl<O: OdeSystem> Build<'_, O> {
 
 /// The value of every state input before any guess is set: per element, 0 or the bound
 /// nearest to it (one value for all when the bounds are the same for every element).
-pub(super) fn state_default_values(o: &StateOptions, n_inputs: usize) -> Vec<f64> {
+pub(crate) fn state_default_values(o: &StateOptions, n_inputs: usize) -> Vec<f64> {
     if o.bounds_per_element.is_none() {
         return vec![o.default_guess()];
     }

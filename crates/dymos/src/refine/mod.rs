@@ -237,36 +237,12 @@ pub fn refine_with(
     opts: &RefineOptions,
 ) -> Result<RefineReport, DymosError> {
     check(opts)?;
-    // The Birkhoff grid is one segment whose refinement (more nodes, Dymos' scheme) is not
-    // implemented: refused by name rather than split into segments it cannot have.
-    if let Some((name, _)) = oc
-        .grids()
-        .into_iter()
-        .find(|(_, g)| matches!(g.transcription, crate::grid::Transcription::Birkhoff(_)))
-    {
-        return Err(DymosError::UnsupportedByTranscription {
-            phase: name,
-            option: "grid refinement (refine)".into(),
-            transcription: "Birkhoff",
-            fix: "give the Birkhoff grid more nodes (GridSpec::birkhoff(n)), or refine under Radau or Gauss-Lobatto".into(),
-        });
-    }
-    // Shooting (explicit or Picard) has no collocation error estimate to refine on:
-    // refused, not run.
-    if let Some((phase, g)) = oc.grids().into_iter().find(|(_, g)| {
-        matches!(
-            g.transcription,
-            crate::grid::Transcription::ExplicitShooting(_)
-                | crate::grid::Transcription::PicardShooting(_)
-                | crate::grid::Transcription::Analytic
-        )
-    }) {
-        return Err(DymosError::UnsupportedByTranscription {
-            phase,
-            option: "grid refinement".into(),
-            transcription: g.transcription.name(),
-            fix: "refine the shooting grid yourself (more segments, more nodes per Picard segment, or more steps per explicit-shooting segment with with_steps), or refine on a Radau or Gauss-Lobatto grid (an analytic phase is exact at its nodes: give it more nodes for a finer timeseries)".into(),
-        });
+    // Refinement needs a collocation error estimate and segments to split: a transcription
+    // without them (Birkhoff's one segment, shooting, analytic) is refused by name, not run.
+    for (phase, g) in oc.grids() {
+        if let Some(r) = g.transcription.refine_refusal() {
+            return Err(r.error(&phase, g.transcription.name()));
+        }
     }
     let mut passes = Vec::new();
     // (pass, error, problem (None: `oc` itself), errors) of the best solve so far.

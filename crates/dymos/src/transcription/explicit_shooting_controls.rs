@@ -7,17 +7,17 @@
 //! points (`cs_<c>`, which feed the integration). The states' design values are the
 //! initial values of the segments.
 
-use super::StateOptions;
-use super::common::{Build, rate_units, state_design_name};
+use super::build::{Build, rate_units, state_design_name};
 use crate::error::DymosError;
 use crate::grid::{GridData, Tableau, differentiation_matrix, interpolation_matrix, lgl};
 use crate::ode_system::OdeSystem;
 use crate::paths;
+use crate::phase::StateOptions;
 use crate::transcription::{ControlInterp, Difference, SegMap, SegmentMaps};
 use dymos_model::{Constraint, DesignVar};
 
 /// Where explicit shooting's controls are given and where they are evaluated.
-pub(super) struct ControlPlan {
+pub(crate) struct ControlPlan {
     /// Segment tau of each segment's control nodes.
     seg_nodes: Vec<Vec<f64>>,
     /// The design-value index of every control node (segments in order).
@@ -35,7 +35,7 @@ pub(super) struct ControlPlan {
 }
 
 /// The index of the stage point of step `j`, stage `k`, segment `seg`.
-pub(super) fn stage_point(j: usize, k: usize, seg: usize, stages: usize, segments: usize) -> usize {
+pub(crate) fn stage_point(j: usize, k: usize, seg: usize, stages: usize, segments: usize) -> usize {
     (j * stages + k) * segments + seg
 }
 
@@ -171,7 +171,8 @@ impl<O: OdeSystem> Build<'_, O> {
             }
             if o.opt {
                 let last = plan.n_inputs - 1;
-                if let Some(dv) = super::controls::control_design_var(o, plan.n_inputs, last) {
+                if let Some(dv) = crate::phase::controls::control_design_var(o, plan.n_inputs, last)
+                {
                     self.dvs.push((paths::control(c), dv));
                 }
             }

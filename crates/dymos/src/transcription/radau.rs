@@ -6,15 +6,42 @@
 //! every node (including segment ends, for boundary constraints), with value and rate
 //! continuity across segment boundaries.
 
-use super::common::{Build, flat, rate_units};
-use super::{Phase, Transcribed};
+use super::build::{Build, flat, rate_units};
+use super::{Method, Transcribed};
 use crate::error::DymosError;
 use crate::grid::GridData;
 use crate::ode_system::{OdeSignature, OdeSystem};
 use crate::paths;
+use crate::phase::Phase;
 use crate::transcription::{RadauDefects, SegmentMaps};
 
-pub(super) fn transcribe<O: OdeSystem>(
+/// The Radau pseudospectral method (Dymos' `Radau`).
+pub(crate) struct Radau;
+
+impl Method for Radau {
+    fn name(&self) -> &'static str {
+        "Radau"
+    }
+    fn key(&self) -> &'static str {
+        "radau"
+    }
+    fn transcribe<O: OdeSystem>(
+        &self,
+        ph: &Phase<O>,
+        sig: &OdeSignature,
+        grid: GridData,
+    ) -> Result<Transcribed, DymosError> {
+        transcribe(ph, sig, grid)
+    }
+    fn supports_solve_segments(&self) -> bool {
+        true
+    }
+    fn costate(&self, grid: &GridData, mu: &[f64]) -> Option<Result<Vec<f64>, crate::GridError>> {
+        Some(crate::costate::radau_costate(grid, mu))
+    }
+}
+
+fn transcribe<O: OdeSystem>(
     ph: &Phase<O>,
     sig: &OdeSignature,
     grid: GridData,
@@ -84,7 +111,7 @@ pub(super) fn transcribe<O: OdeSystem>(
                 &f,
                 flat(col.iter().copied(), o.size),
             );
-        } else if let Some(src) = super::polynomial::rate_source(ph, rs, o.size) {
+        } else if let Some(src) = crate::phase::polynomial::rate_source(ph, rs, o.size) {
             b.g.connect_indices(&src, &f, flat(col.iter().copied(), o.size));
         } else if ph.params.iter().any(|(m, _)| m == rs) {
             // A parameter rate: the same value at every collocation node.

@@ -20,13 +20,14 @@
 //! transcriptions), and `continuity_<s>` constrains the end of segment `i` to equal the
 //! initial value of segment `i + 1` (scaled by the state's `defect_ref`).
 
-use super::common::{Build, flat, rate_units};
+use super::build::{Build, flat, rate_units};
 use super::explicit_shooting_controls::{ControlPlan, stage_point};
-use super::{Phase, Transcribed};
+use super::{Method, Refusal, Transcribed, refuse};
 use crate::error::DymosError;
 use crate::grid::{GridData, ShootingOptions};
 use crate::ode_system::{OdeSignature, OdeSystem};
 use crate::paths;
+use crate::phase::Phase;
 use crate::transcription::{Difference, RkCombine, RkVar, StepGather, TimeComp};
 use dymos_model::Constraint;
 
@@ -53,28 +54,13 @@ fn stage_path(j: usize, k: usize, s: &str) -> String {
 
 /// The options of a phase that explicit shooting cannot honour yet: refused, never ignored.
 fn refuse_unsupported<O: OdeSystem>(ph: &Phase<O>, sig: &OdeSignature) -> Result<(), DymosError> {
-    let refuse = |option: String, fix: &str| DymosError::UnsupportedByTranscription {
-        phase: ph.name.clone(),
-        option,
-        transcription: NAME,
-        fix: fix.into(),
-    };
-    if let Some((c, _)) = ph.polynomial_controls.first() {
-        return Err(refuse(
-            format!("the polynomial control '{c}'"),
-            "use a control (add_control) with the segment order you need, or a Radau or Gauss-Lobatto grid",
-        ));
-    }
-    for (c, o) in &ph.controls {
-        let rate2 = format!("{c}_rate2");
-        if o.rate2_continuity || sig.inputs.iter().any(|v| v.name == rate2) || ph.refers_to(&rate2)
-        {
-            return Err(refuse(
-                format!("the second rate of control '{c}' ({rate2}, or rate2_continuity)"),
-                "use a Radau or Gauss-Lobatto grid, or make the second rate a state",
-            ));
-        }
-    }
+    let refuse = |option: String, fix: &str| refuse::refuse(ph, NAME, option, fix);
+    refuse::polynomial_controls_and_rate2(
+        ph,
+        sig,
+        NAME,
+        "use a control (add_control) with the segment order you need, or a Radau or Gauss-Lobatto grid",
+    )?;
     for (s, o) in &ph.states {
         let fix = "the final state is integrated, not a design value: constrain it with add_boundary_constraint(name, Loc::Final, Bound::equals(..)) (or Bound::new(lower, upper))";
         if (0..o.size).any(|e| o.final_fixed(e)) {
@@ -87,7 +73,37 @@ fn refuse_unsupported<O: OdeSystem>(ph: &Phase<O>, sig: &OdeSignature) -> Result
     Ok(())
 }
 
-pub(super) fn transcribe<O: OdeSystem>(
+/// Multiple explicit shooting (Dymos' `ExplicitShooting`) with its Runge-Kutta options.
+pub(crate) struct ExplicitShooting(pub ShootingOptions);
+
+impl Method for ExplicitShooting {
+    fn name(&self) -> &'static str {
+        NAME
+    }
+    fn key(&self) -> &'static str {
+        "explicit-shooting"
+    }
+    fn transcribe<O: OdeSystem>(
+        &self,
+        ph: &Phase<O>,
+        sig: &OdeSignature,
+        grid: GridData,
+    ) -> Result<Transcribed, DymosError> {
+        transcribe(ph, sig, grid, self.0)
+    }
+    /// The states are integrated from the balanced duration or parameter.
+    fn supports_boundary_balance(&self) -> bool {
+        true
+    }
+    fn costate_refusal(&self) -> Option<Refusal> {
+        Some(refuse::SHOOTING_COSTATES)
+    }
+    fn refine_refusal(&self) -> Option<Refusal> {
+        Some(refuse::SHOOTING_REFINE)
+    }
+}
+
+fn transcribe<O: OdeSystem>(
     ph: &Phase<O>,
     sig: &OdeSignature,
     grid: GridData,

@@ -1,21 +1,22 @@
-//! What both transcriptions build the same way: time and the independent variables,
-//! controls, ODE input connections, state design variables and continuity, time and
-//! parameter design variables, where a named quantity lives, and the layout (boundary and
-//! path constraints and the objective: `constraints.rs`).
+//! What every transcription builds the same way, so that a method file holds only what
+//! differs: time and the independent variables, controls, ODE input connections, state
+//! design variables and continuity (`phase/states.rs`), time and parameter design
+//! variables, and where a named quantity lives. Boundary and path constraints and the
+//! objective are in `phase/constraints.rs`, the layout in `finish.rs`.
 
-use super::controls::control_default_values;
-use super::states::state_default_values;
-use super::{Phase, PhaseLayout, StateOptions, Transcribed};
 use crate::error::DymosError;
 use crate::grid::GridData;
 use crate::ode_system::{OdeSignature, OdeSystem};
 use crate::paths;
+use crate::phase::controls::control_default_values;
+use crate::phase::states::state_default_values;
+use crate::phase::{Phase, StateOptions};
 use crate::transcription::{Passthrough, StateAssemble, TimeComp};
 use dymos_model::{Constraint, DesignVar, Group, IndepVarComp, VarSpec};
 
 /// Units of a rate: `units / time`. A unitless state takes its rate from any source
 /// without conversion.
-pub(super) fn rate_units(units: &Option<String>, time: &Option<String>) -> Option<String> {
+pub(crate) fn rate_units(units: &Option<String>, time: &Option<String>) -> Option<String> {
     match (units, time) {
         (Some(u), Some(t)) => Some(format!("({u})/({t})")),
         (None, _) => None,
@@ -24,7 +25,7 @@ pub(super) fn rate_units(units: &Option<String>, time: &Option<String>) -> Optio
 }
 
 /// Units of a second rate: `units / time**2`.
-pub(super) fn rate2_units(units: &Option<String>, time: &Option<String>) -> Option<String> {
+pub(crate) fn rate2_units(units: &Option<String>, time: &Option<String>) -> Option<String> {
     match (units, time) {
         (Some(u), Some(t)) => Some(format!("({u})/({t})**2")),
         (None, _) => None,
@@ -33,7 +34,7 @@ pub(super) fn rate2_units(units: &Option<String>, time: &Option<String>) -> Opti
 }
 
 /// Flat source indices of a `size`-sized variable at the given positions.
-pub(super) fn flat(pos: impl IntoIterator<Item = usize>, size: usize) -> Vec<usize> {
+pub(crate) fn flat(pos: impl IntoIterator<Item = usize>, size: usize) -> Vec<usize> {
     pos.into_iter()
         .flat_map(|p| (0..size).map(move |e| p * size + e))
         .collect()
@@ -56,7 +57,7 @@ fn with_units(v: &mut VarSpec, u: &Option<String>) {
 }
 
 /// A phase being transcribed: the shared data and what has been built so far.
-pub(super) struct Build<'a, O: OdeSystem> {
+pub(crate) struct Build<'a, O: OdeSystem> {
     pub ph: &'a Phase<O>,
     pub sig: &'a OdeSignature,
     pub grid: GridData,
@@ -253,7 +254,7 @@ impl<'a, O: OdeSystem> Build<'a, O> {
                     &tgt,
                     flat(nodes.iter().copied(), o.size),
                 );
-            } else if let Some((src, sz)) = super::polynomial::ode_source(ph, inp) {
+            } else if let Some((src, sz)) = crate::phase::polynomial::ode_source(ph, inp) {
                 self.g
                     .connect_indices(&src, &tgt, flat(nodes.iter().copied(), sz));
             } else if let Some((p, o)) = ph.params.iter().find(|(p, o)| feeds(p, &o.targets)) {
@@ -268,6 +269,32 @@ impl<'a, O: OdeSystem> Build<'a, O> {
             } else if inp == &ph.time.target {
                 self.g.connect_indices(paths::TIME, &tgt, nodes.to_vec());
             }
+        }
+    }
+
+    /// Connect a state's rate source `rs` (of `size`) at every node to `dst`: an ODE
+    /// output, another state (its every-node values at `state(rs)`), a control, a
+    /// parameter (the same value at every node) or time. For the transcriptions whose rates
+    /// are taken at every node in order (Birkhoff, Picard shooting).
+    pub fn connect_rate_at_every_node(
+        &mut self,
+        rs: &str,
+        size: usize,
+        state: impl Fn(&str) -> String,
+        dst: &str,
+    ) {
+        let ph = self.ph;
+        if self.sig.output(rs).is_some() {
+            self.g.connect(&paths::ode_output(rs), dst);
+        } else if ph.states.iter().any(|(m, _)| m == rs) {
+            self.g.connect(&state(rs), dst);
+        } else if ph.controls.iter().any(|(m, _)| m == rs) {
+            self.g.connect(&paths::control_value(rs), dst);
+        } else if ph.params.iter().any(|(m, _)| m == rs) {
+            let idx = (0..self.n).flat_map(|_| 0..size).collect();
+            self.g.connect_indices(&paths::parameter(rs), dst, idx);
+        } else {
+            self.g.connect(paths::TIME, dst);
         }
     }
 
@@ -339,7 +366,7 @@ impl<'a, O: OdeSystem> Build<'a, O> {
                 return Ok((format!("{prefix}{c}.{out}"), pick(o.size, node)?));
             }
         }
-        if let Some((path, size)) = super::polynomial::locate(ph, name) {
+        if let Some((path, size)) = crate::phase::polynomial::locate(ph, name) {
             return Ok((path, pick(size, node)?));
         }
         // A parameter is one value for the whole phase, whatever the node.
@@ -350,131 +377,9 @@ impl<'a, O: OdeSystem> Build<'a, O> {
             return Ok((paths::ode_output(&v.name), pick(v.size, node)?));
         }
         if ph.exprs.defines(name) {
-            let path = format!("{}.{name}", super::expression_nodes::COMPONENT);
+            let path = format!("{}.{name}", crate::phase::expression_nodes::COMPONENT);
             return Ok((path, pick(1, node)?));
         }
         Err(self.unknown_name(name))
-    }
-
-    /// The finished phase.
-    pub fn finish(self) -> Result<Transcribed, DymosError> {
-        let objective = self.objective()?;
-        let ph = self.ph;
-        let (cdisc, cmap) = (
-            self.grid.control_disc_indices(),
-            self.grid.control_input_map(),
-        );
-        // The first control node of each control input, in one pass over the map (a
-        // search per input was quadratic in the number of segments).
-        let mut first = vec![None; self.grid.num_control_inputs()];
-        for (p, &m) in cmap.iter().enumerate() {
-            if let Some(slot @ None) = first.get_mut(m) {
-                *slot = Some(cdisc[p]);
-            }
-        }
-        let control_input_node = first
-            .into_iter()
-            .collect::<Option<Vec<usize>>>()
-            .ok_or_else(|| self.err("controls", "a control input has no node".into()))?;
-        let control_input_ptau = control_input_node
-            .iter()
-            .map(|&k| self.grid.node_ptau()[k])
-            .collect();
-        let solved_states = ph
-            .states
-            .iter()
-            .filter(|(_, o)| self.solved(o).is_on())
-            .map(|(s, _)| s.clone())
-            .collect();
-        let mut state_input_node = vec![0usize; self.grid.num_state_inputs()];
-        for (node, &k) in self.input_of_node.iter().enumerate().rev() {
-            if let Some(slot) = state_input_node.get_mut(k) {
-                *slot = node;
-            }
-        }
-        let state_input_ptau = state_input_node
-            .iter()
-            .map(|&k| self.grid.node_ptau()[k])
-            .collect();
-        let layout = PhaseLayout {
-            control_input_ptau,
-            state_input_ptau,
-            integrated_states: self.integrated_states,
-            name: ph.name.clone(),
-            ptau: self.grid.node_ptau().to_vec(),
-            state_input_of_node: self.input_of_node,
-            n_state_inputs: self.grid.num_state_inputs(),
-            control_input_node,
-            states: ph
-                .states
-                .iter()
-                .map(|(s, o)| (s.clone(), o.size, o.units.clone()))
-                .collect(),
-            controls: ph
-                .controls
-                .iter()
-                .map(|(c, o)| (c.clone(), o.size, o.units.clone()))
-                .collect(),
-            outputs: self
-                .sig
-                .outputs
-                .iter()
-                .map(|v| (v.name.clone(), v.size, v.units.clone()))
-                .collect(),
-            params: ph
-                .params
-                .iter()
-                .map(|(p, o)| (p.clone(), o.val.len()))
-                .collect(),
-            polynomial_controls: super::polynomial::layouts(ph),
-            expressions: ph.exprs.quantities(),
-            guesses: ph.guesses.clone(),
-            time_guess: ph.time_guess,
-            param_details: ph
-                .params
-                .iter()
-                .map(|(p, o)| super::layout::ParamLayout {
-                    name: p.clone(),
-                    size: o.val.len(),
-                    units: o.units.clone(),
-                    free: o.opt || o.connected,
-                    in_timeseries: o.include_timeseries,
-                })
-                .collect(),
-            time_units: ph.time.units.clone(),
-            state_all: self.state_all,
-            fixed_states: ph
-                .states
-                .iter()
-                .map(|(s, o)| (s.clone(), o.all_fixed(true), o.all_fixed(false)))
-                .collect(),
-            fixed_time: (ph.time.fix_initial, ph.time.fix_duration),
-            node_segment: self.grid.node_segment().to_vec(),
-            ode_nodes: if self.state_all {
-                vec![
-                    (paths::RHS_DISC, self.grid.state_disc_indices().to_vec()),
-                    (paths::RHS_COL, self.grid.col_indices().to_vec()),
-                ]
-            } else {
-                Vec::new()
-            },
-            input_initial: ph
-                .states
-                .iter()
-                .filter(|(_, o)| o.input_initial)
-                .map(|(s, _)| s.clone())
-                .chain(ph.time.input_initial.then(|| "time".to_string()))
-                .collect(),
-            solved_states,
-        };
-        Ok(Transcribed {
-            warnings: ph.warnings(),
-            group: self.g,
-            dvs: self.dvs,
-            cons: self.cons,
-            objective,
-            objective_label: ph.objective.first().map(|o| o.describe()),
-            layout,
-        })
     }
 }

@@ -9,15 +9,42 @@
 //! segments, so only rate continuity is constrained. Linear interleaving components put every
 //! state (`state_all.<s>`) and every ODE output (`rhs.<o>`) at all nodes.
 
-use super::common::{Build, flat, rate_units};
-use super::{Phase, StateOptions, Transcribed};
+use super::build::{Build, flat, rate_units};
+use super::{Method, Transcribed};
 use crate::error::DymosError;
 use crate::grid::GridData;
 use crate::ode_system::{OdeSignature, OdeSystem};
 use crate::paths;
+use crate::phase::{Phase, StateOptions};
 use crate::transcription::{GlDefects, GlStateInterp, Interleave, gl_segments};
 
-pub(super) fn transcribe<O: OdeSystem>(
+/// Gauss-Lobatto collocation (Dymos' `GaussLobatto`).
+pub(crate) struct GaussLobatto;
+
+impl Method for GaussLobatto {
+    fn name(&self) -> &'static str {
+        "Gauss-Lobatto"
+    }
+    fn key(&self) -> &'static str {
+        "gauss-lobatto"
+    }
+    fn transcribe<O: OdeSystem>(
+        &self,
+        ph: &Phase<O>,
+        sig: &OdeSignature,
+        grid: GridData,
+    ) -> Result<Transcribed, DymosError> {
+        transcribe(ph, sig, grid)
+    }
+    fn supports_solve_segments(&self) -> bool {
+        true
+    }
+    fn costate(&self, grid: &GridData, mu: &[f64]) -> Option<Result<Vec<f64>, crate::GridError>> {
+        Some(crate::costate::gl_costate(grid, mu))
+    }
+}
+
+fn transcribe<O: OdeSystem>(
     ph: &Phase<O>,
     sig: &OdeSignature,
     grid: GridData,
@@ -67,7 +94,7 @@ pub(super) fn transcribe<O: OdeSystem>(
                 paths::control_value(rs),
                 flat(nodes.iter().copied(), o.size),
             )
-        } else if let Some(src) = super::polynomial::rate_source(ph, rs, o.size) {
+        } else if let Some(src) = crate::phase::polynomial::rate_source(ph, rs, o.size) {
             (src, flat(nodes.iter().copied(), o.size))
         } else if ph.params.iter().any(|(m, _)| m == rs) {
             // A parameter rate: the same value at every node.

@@ -17,13 +17,14 @@
 //! $X_{n-1}$): the same solution as Dymos, which puts them on $x_a$ and $x_b$. Controls are
 //! design values at every node. Options the transcription does not implement are refused.
 
-use super::common::{Build, flat, rate_units};
-use super::states::state_default_values;
-use super::{Phase, Transcribed};
+use super::build::{Build, flat, rate_units};
+use super::{Method, Refusal, Transcribed};
 use crate::error::DymosError;
 use crate::grid::{BirkhoffGrid, BirkhoffNodes, GridData, Transcription};
 use crate::ode_system::{OdeSignature, OdeSystem};
 use crate::paths;
+use crate::phase::Phase;
+use crate::phase::states::state_default_values;
 use crate::transcription::{BirkhoffRateDefects, BirkhoffStateDefects};
 use dymos_model::{Constraint, DesignVar, IndepVarComp, VarSpec};
 
@@ -43,7 +44,45 @@ fn refuse<O: OdeSystem>(ph: &Phase<O>, option: &str, fix: &str) -> DymosError {
     }
 }
 
-pub(super) fn transcribe<O: OdeSystem>(
+/// The Birkhoff pseudospectral method (Dymos' `Birkhoff`); its node family is read from
+/// the grid.
+pub(crate) struct Birkhoff;
+
+impl Method for Birkhoff {
+    fn name(&self) -> &'static str {
+        "Birkhoff"
+    }
+    fn key(&self) -> &'static str {
+        "birkhoff"
+    }
+    fn transcribe<O: OdeSystem>(
+        &self,
+        ph: &Phase<O>,
+        sig: &OdeSignature,
+        grid: GridData,
+    ) -> Result<Transcribed, DymosError> {
+        transcribe(ph, sig, grid)
+    }
+    /// Costates are estimated from collocation-defect multipliers; the Birkhoff defects
+    /// have other multipliers (not derived here yet), so the estimate is refused rather
+    /// than wrong.
+    fn costate_refusal(&self) -> Option<Refusal> {
+        Some(Refusal {
+            option: "costate estimates (costates)",
+            fix: "solve the phase under Radau or Gauss-Lobatto to estimate its costates",
+        })
+    }
+    /// The Birkhoff grid is one segment whose refinement (more nodes, Dymos' scheme) is not
+    /// implemented: refused by name rather than split into segments it cannot have.
+    fn refine_refusal(&self) -> Option<Refusal> {
+        Some(Refusal {
+            option: "grid refinement (refine)",
+            fix: "give the Birkhoff grid more nodes (GridSpec::birkhoff(n)), or refine under Radau or Gauss-Lobatto",
+        })
+    }
+}
+
+fn transcribe<O: OdeSystem>(
     ph: &Phase<O>,
     sig: &OdeSignature,
     grid: GridData,
@@ -125,21 +164,8 @@ pub(super) fn transcribe<O: OdeSystem>(
             &[],
         );
         b.g.connect(&format!("state_rates:{s}"), &format!("{name}.v"));
-        let rs = &o.rate_source;
         let f = format!("{name}.f");
-        if sig.output(rs).is_some() {
-            b.g.connect(&paths::ode_output(rs), &f);
-        } else if ph.states.iter().any(|(m, _)| m == rs) {
-            b.g.connect(&paths::state(rs), &f);
-        } else if ph.controls.iter().any(|(m, _)| m == rs) {
-            b.g.connect(&paths::control_value(rs), &f);
-        } else if ph.params.iter().any(|(m, _)| m == rs) {
-            // A parameter rate: the same value at every node.
-            let idx = all.iter().flat_map(|_| 0..o.size).collect();
-            b.g.connect_indices(&paths::parameter(rs), &f, idx);
-        } else {
-            b.g.connect(paths::TIME, &f);
-        }
+        b.connect_rate_at_every_node(&o.rate_source, o.size, paths::state, &f);
         b.g.connect(paths::DT_DSTAU, &format!("{name}.dt_dstau"));
         b.cons.push((
             format!("{name}.defect"),

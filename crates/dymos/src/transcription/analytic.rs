@@ -11,13 +11,14 @@
 //! they read the integrated states of explicit shooting. The states are no design values:
 //! the optimizer sees the time and the parameters only.
 
-use super::common::Build;
-use super::common::flat;
-use super::{Phase, Transcribed};
+use super::build::Build;
+use super::build::flat;
+use super::{Method, Refusal, Transcribed, refuse};
 use crate::error::DymosError;
 use crate::grid::GridData;
 use crate::ode_system::{OdeSignature, OdeSystem};
 use crate::paths;
+use crate::phase::Phase;
 use crate::transcription::StepGather;
 
 /// The transcription's name in messages.
@@ -25,12 +26,7 @@ const NAME: &str = "analytic";
 
 /// What an analytic phase cannot have: refused, never ignored.
 fn refuse_unsupported<O: OdeSystem>(ph: &Phase<O>, sig: &OdeSignature) -> Result<(), DymosError> {
-    let refuse = |option: String, fix: &str| DymosError::UnsupportedByTranscription {
-        phase: ph.name.clone(),
-        option,
-        transcription: NAME,
-        fix: fix.into(),
-    };
+    let refuse = |option: String, fix: &str| refuse::refuse(ph, NAME, option, fix);
     if let Some((c, _)) = ph.controls.first() {
         return Err(refuse(
             format!("the control '{c}'"),
@@ -77,7 +73,46 @@ fn refuse_unsupported<O: OdeSystem>(ph: &Phase<O>, sig: &OdeSignature) -> Result
     Ok(())
 }
 
-pub(super) fn transcribe<O: OdeSystem>(
+/// An analytic phase (Dymos' `AnalyticPhase`): the ODE is the closed-form solution.
+pub(crate) struct Analytic;
+
+impl Method for Analytic {
+    fn name(&self) -> &'static str {
+        NAME
+    }
+    fn key(&self) -> &'static str {
+        "analytic"
+    }
+    fn transcribe<O: OdeSystem>(
+        &self,
+        ph: &Phase<O>,
+        sig: &OdeSignature,
+        grid: GridData,
+    ) -> Result<Transcribed, DymosError> {
+        transcribe(ph, sig, grid)
+    }
+    /// The states are the solution's outputs of the balanced duration or parameter.
+    fn supports_boundary_balance(&self) -> bool {
+        true
+    }
+    fn costate_refusal(&self) -> Option<Refusal> {
+        Some(Refusal {
+            option: "costate estimation",
+            fix: "an analytic phase has no collocation defects whose multipliers estimate the costates; pose the ODE on a Radau or Gauss-Lobatto grid for them",
+        })
+    }
+    fn refine_refusal(&self) -> Option<Refusal> {
+        Some(refuse::SHOOTING_REFINE)
+    }
+    fn simulate_refusal(&self) -> Option<Refusal> {
+        Some(Refusal {
+            option: "simulation",
+            fix: "the states of an analytic phase are its closed-form solution already; there are no rates to integrate (Dymos gives an AnalyticPhase no simulate options)",
+        })
+    }
+}
+
+fn transcribe<O: OdeSystem>(
     ph: &Phase<O>,
     sig: &OdeSignature,
     grid: GridData,

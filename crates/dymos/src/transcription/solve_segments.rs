@@ -11,12 +11,12 @@
 //! refused, as Dymos refuses it; bounds at the solved nodes are not enforced (a warning
 //! says so, as Dymos warns).
 
-use super::common::Build;
-use super::{Phase, StateOptions};
+use super::build::Build;
 use crate::error::DymosError;
-use crate::grid::{SolveSegments, Transcription};
+use crate::grid::SolveSegments;
 use crate::ode_system::OdeSystem;
 use crate::paths;
+use crate::phase::{Phase, StateOptions};
 use crate::transcription::SolvedStates;
 use dymos_model::{Constraint, NewtonOptions, NonlinearSolver};
 
@@ -144,7 +144,7 @@ impl<O: OdeSystem> Build<'_, O> {
 /// Refuse `solve_segments` where it cannot be honoured: on transcriptions other than
 /// Radau and Gauss-Lobatto, and with a fixed, bounded or connected value at the solved end
 /// of a state (Dymos refuses the fixed and connected ends too).
-pub(super) fn check<O: OdeSystem>(ph: &Phase<O>) -> Result<(), DymosError> {
+pub(crate) fn check<O: OdeSystem>(ph: &Phase<O>) -> Result<(), DymosError> {
     let t = ph.grid.transcription;
     let refuse = |option: String, transcription: &'static str, fix: &str| {
         DymosError::UnsupportedByTranscription {
@@ -154,7 +154,7 @@ pub(super) fn check<O: OdeSystem>(ph: &Phase<O>) -> Result<(), DymosError> {
             fix: fix.into(),
         }
     };
-    let pseudospectral = matches!(t, Transcription::Radau | Transcription::GaussLobatto);
+    let pseudospectral = t.supports_solve_segments();
     if !pseudospectral && ph.grid.solve_segments.is_on() {
         return Err(refuse(
             format!("solve_segments {}", ph.grid.solve_segments.key()),
@@ -220,7 +220,7 @@ pub(super) fn check<O: OdeSystem>(ph: &Phase<O>) -> Result<(), DymosError> {
 
 /// Warnings for bounds that a solved state cannot honour at its solved nodes (the Newton
 /// solve does not see them; Dymos warns the same way).
-pub(super) fn warnings<O: OdeSystem>(ph: &Phase<O>) -> Vec<String> {
+pub(crate) fn warnings<O: OdeSystem>(ph: &Phase<O>) -> Vec<String> {
     ph.states
         .iter()
         .filter(|(_, o)| o.solve_segments.unwrap_or(ph.grid.solve_segments).is_on())

@@ -17,12 +17,13 @@
 //! solved group. A state's bounds bound its design value and, as path constraints, the
 //! solved states at the other nodes. Options the transcription cannot honour are refused.
 
-use super::common::{Build, rate_units};
-use super::{Phase, Transcribed};
+use super::build::{Build, rate_units};
+use super::{Method, Refusal, Transcribed, refuse};
 use crate::error::DymosError;
 use crate::grid::{BirkhoffGrid, GridData, Matrix, PicardDirection, PicardOptions, PicardSolver};
 use crate::ode_system::{OdeSignature, OdeSystem};
 use crate::paths;
+use crate::phase::Phase;
 use crate::transcription::{PicardUpdate, PicardVar, SegmentStarts};
 use dymos_model::{Constraint, DesignVar, Group, NewtonOptions, NlbgsOptions, NonlinearSolver};
 
@@ -35,28 +36,13 @@ fn refuse_unsupported<O: OdeSystem>(
     sig: &OdeSignature,
     opts: PicardOptions,
 ) -> Result<(), DymosError> {
-    let refuse = |option: String, fix: &str| DymosError::UnsupportedByTranscription {
-        phase: ph.name.clone(),
-        option,
-        transcription: NAME,
-        fix: fix.into(),
-    };
-    if let Some((c, _)) = ph.polynomial_controls.first() {
-        return Err(refuse(
-            format!("the polynomial control '{c}'"),
-            "declare it as a control (add_control), or use a Radau or Gauss-Lobatto grid",
-        ));
-    }
-    for (c, o) in &ph.controls {
-        let rate2 = format!("{c}_rate2");
-        if o.rate2_continuity || sig.inputs.iter().any(|v| v.name == rate2) || ph.refers_to(&rate2)
-        {
-            return Err(refuse(
-                format!("the second rate of control '{c}' ({rate2}, or rate2_continuity)"),
-                "use a Radau or Gauss-Lobatto grid, or make the second rate a state",
-            ));
-        }
-    }
+    let refuse = |option: String, fix: &str| refuse::refuse(ph, NAME, option, fix);
+    refuse::polynomial_controls_and_rate2(
+        ph,
+        sig,
+        NAME,
+        "declare it as a control (add_control), or use a Radau or Gauss-Lobatto grid",
+    )?;
     let forward = opts.direction == PicardDirection::Forward;
     let (solved, fix) = if forward {
         (
@@ -109,7 +95,33 @@ fn segment_matrix(opts: PicardOptions, m: usize) -> Result<Matrix, crate::GridEr
     Ok(a)
 }
 
-pub(super) fn transcribe<O: OdeSystem>(
+/// Picard shooting (Dymos' `PicardShooting`) with its node family, direction and solver.
+pub(crate) struct PicardShooting(pub PicardOptions);
+
+impl Method for PicardShooting {
+    fn name(&self) -> &'static str {
+        NAME
+    }
+    fn key(&self) -> &'static str {
+        "picard-shooting"
+    }
+    fn transcribe<O: OdeSystem>(
+        &self,
+        ph: &Phase<O>,
+        sig: &OdeSignature,
+        grid: GridData,
+    ) -> Result<Transcribed, DymosError> {
+        transcribe(ph, sig, grid, self.0)
+    }
+    fn costate_refusal(&self) -> Option<Refusal> {
+        Some(refuse::SHOOTING_COSTATES)
+    }
+    fn refine_refusal(&self) -> Option<Refusal> {
+        Some(refuse::SHOOTING_REFINE)
+    }
+}
+
+fn transcribe<O: OdeSystem>(
     ph: &Phase<O>,
     sig: &OdeSignature,
     grid: GridData,
@@ -213,19 +225,7 @@ pub(super) fn transcribe<O: OdeSystem>(
             &paths::state_all(&PicardUpdate::start_input(s)),
         );
         let f = paths::state_all(&PicardUpdate::rate_input(s));
-        let rs = &o.rate_source;
-        if sig.output(rs).is_some() {
-            b.g.connect(&paths::ode_output(rs), &f);
-        } else if ph.states.iter().any(|(m, _)| m == rs) {
-            b.g.connect(&paths::state_all(rs), &f);
-        } else if ph.controls.iter().any(|(m, _)| m == rs) {
-            b.g.connect(&paths::control_value(rs), &f);
-        } else if ph.params.iter().any(|(m, _)| m == rs) {
-            let idx = all.iter().flat_map(|_| 0..o.size).collect();
-            b.g.connect_indices(&paths::parameter(rs), &f, idx);
-        } else {
-            b.g.connect(paths::TIME, &f);
-        }
+        b.connect_rate_at_every_node(&o.rate_source, o.size, paths::state_all, &f);
     }
     // Path constraints (and state bounds) at every node once: a segment's first node equals
     // the previous segment's last.
@@ -250,7 +250,12 @@ pub(super) fn transcribe<O: OdeSystem>(
 
 /// A state's design variable: its one design value (the initial state forward, the final
 /// backward), unless fixed or connected, with the state's bounds (the end's bounds first).
-fn design_var<O: OdeSystem>(b: &mut Build<'_, O>, s: &str, o: &super::StateOptions, forward: bool) {
+fn design_var<O: OdeSystem>(
+    b: &mut Build<'_, O>,
+    s: &str,
+    o: &crate::phase::StateOptions,
+    forward: bool,
+) {
     let free = |e: usize| {
         if forward {
             !(o.input_initial || o.initial_fixed(e))
@@ -278,7 +283,7 @@ fn design_var<O: OdeSystem>(b: &mut Build<'_, O>, s: &str, o: &super::StateOptio
                 .collect(),
         );
     b.dvs
-        .push((super::common::state_design_name(s, o), dv.indices(entries)));
+        .push((super::build::state_design_name(s, o), dv.indices(entries)));
 }
 
 /// A state's bounds at the solved nodes (all but the design node): one path constraint per
@@ -286,7 +291,7 @@ fn design_var<O: OdeSystem>(b: &mut Build<'_, O>, s: &str, o: &super::StateOptio
 fn bound_solved_states<O: OdeSystem>(
     b: &mut Build<'_, O>,
     s: &str,
-    o: &super::StateOptions,
+    o: &crate::phase::StateOptions,
     nodes: &[usize],
     design_node: usize,
 ) {
