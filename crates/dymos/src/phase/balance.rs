@@ -14,12 +14,13 @@
 //! singular: refused at set-up, as are the combinations that are singular under every
 //! transcription (a duration balanced at the initial node).
 
-use super::common::Build;
 use super::{Loc, Phase};
 use crate::error::DymosError;
 use crate::grid::Transcription;
 use crate::ode_system::OdeSystem;
+use crate::paths;
 use crate::transcription::BalanceComp;
+use crate::transcription::build::Build;
 
 /// A boundary balance: `param` (`"t_duration"` or the name of one of the phase's own
 /// parameters) is found by Newton so that `name` (a state, control, parameter, ODE output,
@@ -278,7 +279,7 @@ impl<O: OdeSystem> Build<'_, O> {
                     .find(|(p, _)| p == &b.param)
                     .ok_or_else(|| self.err(&b.param, "no such parameter".into()))?;
                 (
-                    format!("parameters:{}", b.param),
+                    paths::parameter(&b.param),
                     o.units.clone(),
                     o.val[0],
                     o.bounds,

@@ -4,7 +4,7 @@
 //! group by one Newton solve, as Dymos puts one Newton solver on the phase when either is
 //! used; setting it twice would let the last caller's options win silently.
 
-use super::common::Build;
+use crate::transcription::build::Build;
 use crate::ode_system::OdeSystem;
 use dymos_model::{NewtonOptions, NonlinearSolver};
 

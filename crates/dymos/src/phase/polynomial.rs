@@ -5,12 +5,13 @@
 //! is smooth), and it has far fewer design values than a control when the control is known
 //! to be smooth.
 
-use super::common::{Build, flat, rate_units};
 use super::setters::setters;
 use super::{Phase, PhaseLayout};
 use crate::error::DymosError;
 use crate::grid::lgl;
 use crate::ode_system::{OdeSignature, OdeSystem};
+use crate::paths;
+use crate::transcription::build::{Build, flat, rate_units};
 use crate::transcription::{PolySpec, PolynomialControlInterp};
 use dymos_model::{DesignVar, IndepVarComp};
 
@@ -99,7 +100,7 @@ impl PolynomialControlOptions {
 
 /// Which output of a polynomial control's component feeds the ODE input `inp`, if any:
 /// (model path relative to the phase, size per node).
-pub(super) fn ode_source<O: OdeSystem>(ph: &Phase<O>, inp: &str) -> Option<(String, usize)> {
+pub(crate) fn ode_source<O: OdeSystem>(ph: &Phase<O>, inp: &str) -> Option<(String, usize)> {
     let hit = |t: &Option<Vec<String>>, own: String| {
         t.as_ref()
             .map_or(own == inp, |t| t.iter().any(|x| x == inp))
@@ -118,7 +119,7 @@ pub(super) fn ode_source<O: OdeSystem>(ph: &Phase<O>, inp: &str) -> Option<(Stri
 
 /// Where a polynomial control (`<c>`, `<c>_rate`, `<c>_rate2`) lives: (path at every node,
 /// size per node).
-pub(super) fn locate<O: OdeSystem>(ph: &Phase<O>, name: &str) -> Option<(String, usize)> {
+pub(crate) fn locate<O: OdeSystem>(ph: &Phase<O>, name: &str) -> Option<(String, usize)> {
     ph.polynomial_controls.iter().find_map(|(c, o)| {
         let out = if name == c {
             "u"
@@ -135,7 +136,7 @@ pub(super) fn locate<O: OdeSystem>(ph: &Phase<O>, name: &str) -> Option<(String,
 
 /// The output holding a polynomial control's values at every node when it is the rate
 /// source `rs` of a state of `size` entries.
-pub(super) fn rate_source<O: OdeSystem>(ph: &Phase<O>, rs: &str, size: usize) -> Option<String> {
+pub(crate) fn rate_source<O: OdeSystem>(ph: &Phase<O>, rs: &str, size: usize) -> Option<String> {
     ph.polynomial_controls
         .iter()
         .any(|(c, o)| c == rs && o.size == size)
@@ -168,7 +169,7 @@ impl<O: OdeSystem> Phase<O> {
     }
 
     /// Check the polynomial controls' options and the ODE inputs they feed.
-    pub(super) fn validate_polynomial_controls(
+    pub(crate) fn validate_polynomial_controls(
         &self,
         sig: &OdeSignature,
     ) -> Result<(), DymosError> {
@@ -242,7 +243,7 @@ impl<O: OdeSystem> Build<'_, O> {
         let mut ivc = IndepVarComp::new();
         for (c, o) in &ph.polynomial_controls {
             let v = ivc
-                .add_output(&format!("polynomial_controls:{c}"), (o.order + 1) * o.size)
+                .add_output(&paths::polynomial_control(c), (o.order + 1) * o.size)
                 .val(&[o.default_guess()]);
             if let Some(u) = &o.units {
                 v.units(u);
@@ -256,22 +257,23 @@ impl<O: OdeSystem> Build<'_, O> {
                 size: o.size,
                 units: o.units.clone(),
                 rate_units: rate_units(&o.units, tu),
-                rate2_units: super::common::rate2_units(&o.units, tu),
+                rate2_units: crate::transcription::build::rate2_units(&o.units, tu),
                 time_units: tu.clone(),
             };
             let comp = PolynomialControlInterp::new(spec).map_err(|e| self.grid_err(e))?;
             let name = format!("pc_{c}");
             self.g.add_explicit(&name, comp, &[]);
             self.g
-                .connect(&format!("polynomial_controls:{c}"), &format!("{name}.u_in"));
-            self.g.connect("t_duration", &format!("{name}.t_duration"));
+                .connect(&paths::polynomial_control(c), &format!("{name}.u_in"));
+            self.g
+                .connect(paths::T_DURATION, &format!("{name}.t_duration"));
             if o.opt {
                 let keep = (0..=o.order)
                     .filter(|&k| !((o.fix_initial && k == 0) || (o.fix_final && k == o.order)));
                 let idx = flat(keep, o.size);
                 if !idx.is_empty() {
                     self.dvs.push((
-                        format!("polynomial_controls:{c}"),
+                        paths::polynomial_control(c),
                         DesignVar::new()
                             .bounds(o.lower, o.upper)
                             .refs(o.ref0, o.ref_)
@@ -295,7 +297,7 @@ pub(crate) struct PolyLayout {
 }
 
 /// The polynomial controls of a phase, for its layout.
-pub(super) fn layouts<O: OdeSystem>(ph: &Phase<O>) -> Vec<PolyLayout> {
+pub(crate) fn layouts<O: OdeSystem>(ph: &Phase<O>) -> Vec<PolyLayout> {
     ph.polynomial_controls
         .iter()
         .map(|(c, o)| PolyLayout {

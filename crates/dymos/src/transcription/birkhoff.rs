@@ -23,12 +23,14 @@
 //! $X_{n-1}$): the same solution as Dymos, which puts them on $x_a$ and $x_b$. Controls are
 //! design values at every node. Options the transcription does not implement are refused.
 
-use super::common::{Build, flat, rate_units};
-use super::states::state_default_values;
-use super::{Phase, Transcribed};
+use super::build::{Build, flat, rate_units};
+use super::{Method, Refusal, Transcribed};
 use crate::error::DymosError;
 use crate::grid::{BirkhoffGrid, BirkhoffNodes, GridData, Transcription};
 use crate::ode_system::{OdeSignature, OdeSystem};
+use crate::paths;
+use crate::phase::Phase;
+use crate::phase::states::state_default_values;
 use crate::transcription::{BirkhoffRateDefects, BirkhoffSegment, BirkhoffStateDefects};
 use dymos_model::{Constraint, DesignVar, IndepVarComp, VarSpec};
 
@@ -48,7 +50,18 @@ fn refuse<O: OdeSystem>(ph: &Phase<O>, option: &str, fix: &str) -> DymosError {
     }
 }
 
-pub(super) fn transcribe<O: OdeSystem>(
+/// The Birkhoff pseudospectral method (Dymos' `Birkhoff`); its node family is read from
+/// the grid.
+pub(crate) struct Birkhoff;
+
+impl Method for Birkhoff {
+    fn name(&self) -> &'static str {
+        "Birkhoff"
+    }
+    fn key(&self) -> &'static str {
+        "birkhoff"
+    }
+    fn transcribe<O: OdeSystem>(
     ph: &Phase<O>,
     sig: &OdeSignature,
     grid: GridData,
@@ -108,10 +121,10 @@ pub(super) fn transcribe<O: OdeSystem>(
     b.controls(true)?;
 
     // The ODE at every node, fed by name.
-    ph.ode.add_instance(&mut b.g, "rhs", n);
+    ph.ode.add_instance(&mut b.g, paths::RHS, n);
     let ion = input_of_node.clone();
-    b.connect_ode_inputs("rhs", &all, |s, o| {
-        (format!("states:{s}"), flat(ion.iter().copied(), o.size))
+    b.connect_ode_inputs(paths::RHS, &all, |s, o| {
+        (paths::state(s), flat(ion.iter().copied(), o.size))
     });
 
     for (s, o) in &ph.states {
@@ -136,7 +149,7 @@ pub(super) fn transcribe<O: OdeSystem>(
             &[],
         );
         b.g.connect_indices(
-            &format!("states:{s}"),
+            &paths::state(s),
             &format!("{lin}.x"),
             flat(input_of_node.iter().copied(), o.size),
         );
@@ -150,7 +163,7 @@ pub(super) fn transcribe<O: OdeSystem>(
                 .linear(),
         ));
         // The nonlinear part: V - (dt/dtau) f at every node.
-        let name = format!("collocation_{s}");
+        let name = paths::collocation(s);
         b.g.add_explicit(
             &name,
             BirkhoffRateDefects {
@@ -165,23 +178,23 @@ pub(super) fn transcribe<O: OdeSystem>(
         let rs = &o.rate_source;
         let f = format!("{name}.f");
         if sig.output(rs).is_some() {
-            b.g.connect(&format!("rhs.{rs}"), &f);
+            b.g.connect(&paths::ode_output(rs), &f);
         } else if ph.states.iter().any(|(m, _)| m == rs) {
             b.g.connect_indices(
-                &format!("states:{rs}"),
+                &paths::state(rs),
                 &f,
                 flat(input_of_node.iter().copied(), o.size),
             );
         } else if ph.controls.iter().any(|(m, _)| m == rs) {
-            b.g.connect(&format!("ci_{rs}.u"), &f);
+            b.g.connect(&paths::control_value(rs), &f);
         } else if ph.params.iter().any(|(m, _)| m == rs) {
             // A parameter rate: the same value at every node.
             let idx = all.iter().flat_map(|_| 0..o.size).collect();
-            b.g.connect_indices(&format!("parameters:{rs}"), &f, idx);
+            b.g.connect_indices(&paths::parameter(rs), &f, idx);
         } else {
-            b.g.connect("t", &f);
+            b.g.connect(paths::TIME, &f);
         }
-        b.g.connect("dt_dstau", &format!("{name}.dt_dstau"));
+        b.g.connect(paths::DT_DSTAU, &format!("{name}.dt_dstau"));
         b.cons.push((
             format!("{name}.defect"),
             Constraint::equals(0.0).scaler(o.defect_multiplier(), 0.0),

@@ -17,11 +17,13 @@
 //! solved group. A state's bounds bound its design value and, as path constraints, the
 //! solved states at the other nodes. Options the transcription cannot honour are refused.
 
-use super::common::{Build, rate_units};
-use super::{Phase, Transcribed};
+use super::build::{Build, rate_units};
+use super::{Method, Refusal, Transcribed, refuse};
 use crate::error::DymosError;
 use crate::grid::{BirkhoffGrid, GridData, Matrix, PicardDirection, PicardOptions, PicardSolver};
 use crate::ode_system::{OdeSignature, OdeSystem};
+use crate::paths;
+use crate::phase::Phase;
 use crate::transcription::{PicardUpdate, PicardVar, SegmentStarts};
 use dymos_model::{Constraint, DesignVar, Group, NewtonOptions, NlbgsOptions, NonlinearSolver};
 
@@ -34,28 +36,13 @@ fn refuse_unsupported<O: OdeSystem>(
     sig: &OdeSignature,
     opts: PicardOptions,
 ) -> Result<(), DymosError> {
-    let refuse = |option: String, fix: &str| DymosError::UnsupportedByTranscription {
-        phase: ph.name.clone(),
-        option,
-        transcription: NAME,
-        fix: fix.into(),
-    };
-    if let Some((c, _)) = ph.polynomial_controls.first() {
-        return Err(refuse(
-            format!("the polynomial control '{c}'"),
-            "declare it as a control (add_control), or use a Radau or Gauss-Lobatto grid",
-        ));
-    }
-    for (c, o) in &ph.controls {
-        let rate2 = format!("{c}_rate2");
-        if o.rate2_continuity || sig.inputs.iter().any(|v| v.name == rate2) || ph.refers_to(&rate2)
-        {
-            return Err(refuse(
-                format!("the second rate of control '{c}' ({rate2}, or rate2_continuity)"),
-                "use a Radau or Gauss-Lobatto grid, or make the second rate a state",
-            ));
-        }
-    }
+    let refuse = |option: String, fix: &str| refuse::refuse(ph, NAME, option, fix);
+    refuse::polynomial_controls_and_rate2(
+        ph,
+        sig,
+        NAME,
+        "declare it as a control (add_control), or use a Radau or Gauss-Lobatto grid",
+    )?;
     let forward = opts.direction == PicardDirection::Forward;
     let (solved, fix) = if forward {
         (
@@ -108,7 +95,33 @@ fn segment_matrix(opts: PicardOptions, m: usize) -> Result<Matrix, crate::GridEr
     Ok(a)
 }
 
-pub(super) fn transcribe<O: OdeSystem>(
+/// Picard shooting (Dymos' `PicardShooting`) with its node family, direction and solver.
+pub(crate) struct PicardShooting(pub PicardOptions);
+
+impl Method for PicardShooting {
+    fn name(&self) -> &'static str {
+        NAME
+    }
+    fn key(&self) -> &'static str {
+        "picard-shooting"
+    }
+    fn transcribe<O: OdeSystem>(
+        &self,
+        ph: &Phase<O>,
+        sig: &OdeSignature,
+        grid: GridData,
+    ) -> Result<Transcribed, DymosError> {
+        transcribe(ph, sig, grid, self.0)
+    }
+    fn costate_refusal(&self) -> Option<Refusal> {
+        Some(refuse::SHOOTING_COSTATES)
+    }
+    fn refine_refusal(&self) -> Option<Refusal> {
+        Some(refuse::SHOOTING_REFINE)
+    }
+}
+
+fn transcribe<O: OdeSystem>(
     ph: &Phase<O>,
     sig: &OdeSignature,
     grid: GridData,
@@ -153,7 +166,7 @@ pub(super) fn transcribe<O: OdeSystem>(
             &[],
         );
     }
-    ph.ode.add_instance(&mut sub, "rhs", n);
+    ph.ode.add_instance(&mut sub, paths::RHS, n);
     if !ph.states.is_empty() {
         let vars = ph
             .states
@@ -166,7 +179,7 @@ pub(super) fn transcribe<O: OdeSystem>(
             })
             .collect();
         sub.add_explicit(
-            "state_all",
+            paths::STATE_ALL,
             PicardUpdate {
                 segments: segments.clone(),
                 mats,
@@ -190,41 +203,29 @@ pub(super) fn transcribe<O: OdeSystem>(
         });
     }
     b.g.add_group("picard", sub, &["*"]);
-    b.connect_ode_inputs("rhs", &all, |s, o| {
-        (format!("state_all.{s}"), (0..n * o.size).collect())
+    b.connect_ode_inputs(paths::RHS, &all, |s, o| {
+        (paths::state_all(s), (0..n * o.size).collect())
     });
     if !ph.states.is_empty() {
-        b.g.connect("dt_dstau", "state_all.dt_dstau");
+        b.g.connect(paths::DT_DSTAU, &paths::state_all(paths::DT_DSTAU));
     }
     for (s, o) in &ph.states {
         b.g.connect(
-            &format!("states:{s}"),
+            &paths::state(s),
             &format!("seg_x0.{}", SegmentStarts::design_input(s)),
         );
         if nseg > 1 {
             b.g.connect(
-                &format!("state_all.{s}"),
+                &paths::state_all(s),
                 &format!("seg_x0.{}", SegmentStarts::nodes_input(s)),
             );
         }
         b.g.connect(
             &format!("seg_x0.{s}"),
-            &format!("state_all.{}", PicardUpdate::start_input(s)),
+            &paths::state_all(&PicardUpdate::start_input(s)),
         );
-        let f = format!("state_all.{}", PicardUpdate::rate_input(s));
-        let rs = &o.rate_source;
-        if sig.output(rs).is_some() {
-            b.g.connect(&format!("rhs.{rs}"), &f);
-        } else if ph.states.iter().any(|(m, _)| m == rs) {
-            b.g.connect(&format!("state_all.{rs}"), &f);
-        } else if ph.controls.iter().any(|(m, _)| m == rs) {
-            b.g.connect(&format!("ci_{rs}.u"), &f);
-        } else if ph.params.iter().any(|(m, _)| m == rs) {
-            let idx = all.iter().flat_map(|_| 0..o.size).collect();
-            b.g.connect_indices(&format!("parameters:{rs}"), &f, idx);
-        } else {
-            b.g.connect("t", &f);
-        }
+        let f = paths::state_all(&PicardUpdate::rate_input(s));
+        b.connect_rate_at_every_node(&o.rate_source, o.size, paths::state_all, &f);
     }
     // Path constraints (and state bounds) at every node once: a segment's first node equals
     // the previous segment's last.
@@ -250,7 +251,12 @@ pub(super) fn transcribe<O: OdeSystem>(
 
 /// A state's design variable: its one design value (the initial state forward, the final
 /// backward), unless fixed or connected, with the state's bounds (the end's bounds first).
-fn design_var<O: OdeSystem>(b: &mut Build<'_, O>, s: &str, o: &super::StateOptions, forward: bool) {
+fn design_var<O: OdeSystem>(
+    b: &mut Build<'_, O>,
+    s: &str,
+    o: &crate::phase::StateOptions,
+    forward: bool,
+) {
     let free = |e: usize| {
         if forward {
             !(o.input_initial || o.initial_fixed(e))
@@ -278,7 +284,7 @@ fn design_var<O: OdeSystem>(b: &mut Build<'_, O>, s: &str, o: &super::StateOptio
                 .collect(),
         );
     b.dvs
-        .push((super::common::state_design_name(s, o), dv.indices(entries)));
+        .push((super::build::state_design_name(s, o), dv.indices(entries)));
 }
 
 /// A state's bounds at the solved nodes (all but the design node): one path constraint per
@@ -286,7 +292,7 @@ fn design_var<O: OdeSystem>(b: &mut Build<'_, O>, s: &str, o: &super::StateOptio
 fn bound_solved_states<O: OdeSystem>(
     b: &mut Build<'_, O>,
     s: &str,
-    o: &super::StateOptions,
+    o: &crate::phase::StateOptions,
     nodes: &[usize],
     design_node: usize,
 ) {
@@ -305,7 +311,7 @@ fn bound_solved_states<O: OdeSystem>(
             continue;
         }
         b.cons.push((
-            format!("state_all.{s}"),
+            paths::state_all(s),
             Constraint::new()
                 .lower(lo)
                 .upper(hi)

@@ -6,14 +6,42 @@
 //! every node (including segment ends, for boundary constraints), with value and rate
 //! continuity across segment boundaries.
 
-use super::common::{Build, flat, rate_units};
-use super::{Phase, Transcribed};
+use super::build::{Build, flat, rate_units};
+use super::{Method, Transcribed};
 use crate::error::DymosError;
 use crate::grid::GridData;
 use crate::ode_system::{OdeSignature, OdeSystem};
+use crate::paths;
+use crate::phase::Phase;
 use crate::transcription::{RadauDefects, SegmentMaps};
 
-pub(super) fn transcribe<O: OdeSystem>(
+/// The Radau pseudospectral method (Dymos' `Radau`).
+pub(crate) struct Radau;
+
+impl Method for Radau {
+    fn name(&self) -> &'static str {
+        "Radau"
+    }
+    fn key(&self) -> &'static str {
+        "radau"
+    }
+    fn transcribe<O: OdeSystem>(
+        &self,
+        ph: &Phase<O>,
+        sig: &OdeSignature,
+        grid: GridData,
+    ) -> Result<Transcribed, DymosError> {
+        transcribe(ph, sig, grid)
+    }
+    fn supports_solve_segments(&self) -> bool {
+        true
+    }
+    fn costate(&self, grid: &GridData, mu: &[f64]) -> Option<Result<Vec<f64>, crate::GridError>> {
+        Some(crate::costate::radau_costate(grid, mu))
+    }
+}
+
+fn transcribe<O: OdeSystem>(
     ph: &Phase<O>,
     sig: &OdeSignature,
     grid: GridData,
@@ -37,16 +65,16 @@ pub(super) fn transcribe<O: OdeSystem>(
     b.solved_states()?;
 
     // The ODE at every node, fed by name.
-    ph.ode.add_instance(&mut b.g, "rhs", n);
+    ph.ode.add_instance(&mut b.g, paths::RHS, n);
     let ion = input_of_node.clone();
-    b.connect_ode_inputs("rhs", &all, |s, o| {
-        (format!("states:{s}"), flat(ion.iter().copied(), o.size))
+    b.connect_ode_inputs(paths::RHS, &all, |s, o| {
+        (paths::state(s), flat(ion.iter().copied(), o.size))
     });
 
     // Defects per state, and state continuity when uncompressed.
     for (s, o) in &ph.states {
         let ru = rate_units(&o.units, &tu);
-        let name = format!("collocation_{s}");
+        let name = paths::collocation(s);
         let maps = SegmentMaps::new(&b.grid, &all, &col).map_err(|e| b.grid_err(e))?;
         let d = RadauDefects::new(
             maps,
@@ -59,32 +87,40 @@ pub(super) fn transcribe<O: OdeSystem>(
         );
         b.g.add_explicit(&name, d, &[]);
         b.g.connect_indices(
-            &format!("states:{s}"),
+            &paths::state(s),
             &format!("{name}.x"),
             flat(input_of_node.iter().copied(), o.size),
         );
         let rs = &o.rate_source;
         let f = format!("{name}.f");
         if sig.output(rs).is_some() {
-            b.g.connect_indices(&format!("rhs.{rs}"), &f, flat(col.iter().copied(), o.size));
+            b.g.connect_indices(
+                &paths::ode_output(rs),
+                &f,
+                flat(col.iter().copied(), o.size),
+            );
         } else if ph.states.iter().any(|(m, _)| m == rs) {
             b.g.connect_indices(
-                &format!("states:{rs}"),
+                &paths::state(rs),
                 &f,
                 flat(col.iter().map(|&k| input_of_node[k]), o.size),
             );
         } else if ph.controls.iter().any(|(m, _)| m == rs) {
-            b.g.connect_indices(&format!("ci_{rs}.u"), &f, flat(col.iter().copied(), o.size));
-        } else if let Some(src) = super::polynomial::rate_source(ph, rs, o.size) {
+            b.g.connect_indices(
+                &paths::control_value(rs),
+                &f,
+                flat(col.iter().copied(), o.size),
+            );
+        } else if let Some(src) = crate::phase::polynomial::rate_source(ph, rs, o.size) {
             b.g.connect_indices(&src, &f, flat(col.iter().copied(), o.size));
         } else if ph.params.iter().any(|(m, _)| m == rs) {
             // A parameter rate: the same value at every collocation node.
             let idx = col.iter().flat_map(|_| 0..o.size).collect();
-            b.g.connect_indices(&format!("parameters:{rs}"), &f, idx);
+            b.g.connect_indices(&paths::parameter(rs), &f, idx);
         } else {
-            b.g.connect_indices("t", &f, col.clone());
+            b.g.connect_indices(paths::TIME, &f, col.clone());
         }
-        b.g.connect_indices("dt_dstau", &format!("{name}.dt_dstau"), col.clone());
+        b.g.connect_indices(paths::DT_DSTAU, &format!("{name}.dt_dstau"), col.clone());
         b.defects(s, o, &format!("{name}.defect"));
         b.state_dvs_and_continuity(s, o);
     }

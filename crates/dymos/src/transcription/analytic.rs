@@ -11,12 +11,14 @@
 //! they read the integrated states of explicit shooting. The states are no design values:
 //! the optimizer sees the time and the parameters only.
 
-use super::common::Build;
-use super::common::flat;
-use super::{Phase, Transcribed};
+use super::build::Build;
+use super::build::flat;
+use super::{Method, Refusal, Transcribed, refuse};
 use crate::error::DymosError;
 use crate::grid::GridData;
 use crate::ode_system::{OdeSignature, OdeSystem};
+use crate::paths;
+use crate::phase::Phase;
 use crate::transcription::StepGather;
 
 /// The transcription's name in messages.
@@ -24,12 +26,7 @@ const NAME: &str = "analytic";
 
 /// What an analytic phase cannot have: refused, never ignored.
 fn refuse_unsupported<O: OdeSystem>(ph: &Phase<O>, sig: &OdeSignature) -> Result<(), DymosError> {
-    let refuse = |option: String, fix: &str| DymosError::UnsupportedByTranscription {
-        phase: ph.name.clone(),
-        option,
-        transcription: NAME,
-        fix: fix.into(),
-    };
+    let refuse = |option: String, fix: &str| refuse::refuse(ph, NAME, option, fix);
     if let Some((c, _)) = ph.controls.first() {
         return Err(refuse(
             format!("the control '{c}'"),
@@ -76,7 +73,42 @@ fn refuse_unsupported<O: OdeSystem>(ph: &Phase<O>, sig: &OdeSignature) -> Result
     Ok(())
 }
 
-pub(super) fn transcribe<O: OdeSystem>(
+/// An analytic phase (Dymos' `AnalyticPhase`): the ODE is the closed-form solution.
+pub(crate) struct Analytic;
+
+impl Method for Analytic {
+    fn name(&self) -> &'static str {
+        NAME
+    }
+    fn key(&self) -> &'static str {
+        "analytic"
+    }
+    fn transcribe<O: OdeSystem>(
+        &self,
+        ph: &Phase<O>,
+        sig: &OdeSignature,
+        grid: GridData,
+    ) -> Result<Transcribed, DymosError> {
+        transcribe(ph, sig, grid)
+    }
+    fn costate_refusal(&self) -> Option<Refusal> {
+        Some(Refusal {
+            option: "costate estimation",
+            fix: "an analytic phase has no collocation defects whose multipliers estimate the costates; pose the ODE on a Radau or Gauss-Lobatto grid for them",
+        })
+    }
+    fn refine_refusal(&self) -> Option<Refusal> {
+        Some(refuse::SHOOTING_REFINE)
+    }
+    fn simulate_refusal(&self) -> Option<Refusal> {
+        Some(Refusal {
+            option: "simulation",
+            fix: "the states of an analytic phase are its closed-form solution already; there are no rates to integrate (Dymos gives an AnalyticPhase no simulate options)",
+        })
+    }
+}
+
+fn transcribe<O: OdeSystem>(
     ph: &Phase<O>,
     sig: &OdeSignature,
     grid: GridData,
@@ -88,9 +120,9 @@ pub(super) fn transcribe<O: OdeSystem>(
     let mut b = Build::new(ph, sig, grid, input_of_node, true);
     b.integrated_states = true;
     b.indep_and_time();
-    ph.ode.add_instance(&mut b.g, "rhs", n);
-    b.connect_ode_inputs("rhs", &all, |s, o| {
-        (format!("state_all.{s}"), (0..n * o.size).collect())
+    ph.ode.add_instance(&mut b.g, paths::RHS, n);
+    b.connect_ode_inputs(paths::RHS, &all, |s, o| {
+        (paths::state_all(s), (0..n * o.size).collect())
     });
     if !ph.states.is_empty() {
         // Every node as a "step" of one segment: `state_all.<s>` node-major.
@@ -103,12 +135,12 @@ pub(super) fn transcribe<O: OdeSystem>(
                 .map(|(s, o)| (s.clone(), o.size, o.units.clone()))
                 .collect(),
         };
-        b.g.add_explicit("state_all", gather, &[]);
+        b.g.add_explicit(paths::STATE_ALL, gather, &[]);
         for (s, o) in &ph.states {
             for k in 0..n {
                 b.g.connect_indices(
-                    &format!("rhs.{}", o.rate_source),
-                    &format!("state_all.{}", StepGather::input(k, s)),
+                    &paths::ode_output(&o.rate_source),
+                    &paths::state_all(&StepGather::input(k, s)),
                     flat([k], o.size),
                 );
             }
@@ -120,6 +152,6 @@ pub(super) fn transcribe<O: OdeSystem>(
     b.path_constraints(&all, &all)?;
     b.boundary_balances()?;
     let mut t = b.finish()?;
-    t.layout.ode_nodes = vec![("rhs", all)];
+    t.layout.ode_nodes = vec![(paths::RHS, all)];
     Ok(t)
 }
