@@ -124,6 +124,7 @@
 //! `dymos` alone. A binary linking both pounce and ripopt needs
 //! `-Wl,--allow-multiple-definition` (see `dymos-nlp`'s crate docs).
 
+pub mod batch;
 mod builder;
 pub mod costate;
 pub mod error;
