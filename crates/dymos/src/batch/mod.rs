@@ -3,8 +3,7 @@
 //! threads, each result handed to one [`ResultSink`] as soon as it finishes.
 //!
 //! A [`Batch`] holds the cases ([`Case`]: named values) and how to run them: the number of
-//! threads ([`Batch::jobs`]), whether each case starts from the solved neighbour nearest
-//! to it in the table ([`Batch::warm_start`]), and the [`RunSettings`] every solve shares.
+//! threads ([`Batch::jobs`]) and the [`RunSettings`] every solve shares.
 //! [`Batch::run`] takes a closure that builds the problem of one case; [`Batch::run_with`]
 //! takes a closure that solves one case itself (what `dymos sweep` uses for its built-in
 //! problems and problem files).
@@ -13,9 +12,12 @@
 //! status, a problem that cannot be built with status `error` and the reason, a panic with
 //! status `panic`; the batch goes on. Each solve stays on its own thread, so the results
 //! do not depend on the number of threads (the same statuses and objectives bit for bit,
-//! for a deterministic backend), except under warm start, where the neighbour a case
-//! starts from is the nearest one *already solved*, which depends on the order the
-//! threads finish in (with one thread it is always the same).
+//! for a deterministic backend).
+//!
+//! Warm start from a solved neighbour is not offered yet: a restart through
+//! [`run_problem`](crate::run_problem) takes the neighbour's time span and end values too,
+//! which a case that fixes them (a fixed duration, a fixed final state) must keep; the
+//! `solve` closure of [`Batch::run_with`] is always given `None` for now.
 //!
 //! # Example
 //!
@@ -23,7 +25,7 @@
 //! far as it can: bang-bang with the switch at `T/2`, so `x(T) = T^2/4`, swept over `T`.
 //!
 //! ```
-//! use dymos::batch::{Batch, Case, CaseResult};
+//! use dymos::batch::{Batch, Case, CaseResult, SinkError};
 //! use dymos::prelude::*;
 //!
 //! #[derive(Clone, Default)]
@@ -61,10 +63,11 @@
 //!     .map(|(i, t)| Case::new(i, [("T", t)]))
 //!     .collect();
 //! let mut results: Vec<CaseResult> = Vec::new();
-//! let summary = Batch::new(cases).jobs(2).run(build, &mut |r: CaseResult| {
+//! let mut sink = |r: CaseResult| -> Result<(), SinkError> {
 //!     results.push(r);
 //!     Ok(())
-//! })?;
+//! };
+//! let summary = Batch::new(cases).jobs(2).run(build, &mut sink)?;
 //! assert_eq!((summary.succeeded, summary.failed), (3, 0));
 //! results.sort_by_key(|r| r.index);
 //! for (r, t) in results.iter().zip([1.0_f64, 2.0, 3.0]) {
@@ -182,16 +185,6 @@ impl Batch {
         self
     }
 
-    /// Start each case from the solution of the solved case nearest to it in the table
-    /// (distance over the numeric values, each name scaled by its range in the table; a
-    /// different text value counts as the whole range), when one is solved; otherwise from
-    /// the problem's own guess. Neighbours in a sweep have near solutions, so the solve
-    /// needs fewer iterations; [`CaseResult::warm_from`] names the neighbour.
-    pub fn warm_start(mut self, on: bool) -> Self {
-        self.warm_start = on;
-        self
-    }
-
     /// Hand each result's solved timeseries to the sink ([`CaseResult::timeseries`];
     /// default off, to keep a large batch's memory and results small).
     pub fn keep_timeseries(mut self, on: bool) -> Self {
@@ -199,8 +192,7 @@ impl Batch {
         self
     }
 
-    /// The settings every solve of [`run`](Self::run) shares (backend, tolerance, recovery;
-    /// a restart given here is replaced by the neighbour's solution under warm start).
+    /// The settings every solve of [`run`](Self::run) shares (backend, tolerance, recovery).
     pub fn settings(mut self, settings: RunSettings) -> Self {
         self.settings = settings;
         self
@@ -261,9 +253,9 @@ impl Batch {
         self.run_with(solve, sink)
     }
 
-    /// Solve each case with `solve` (given the case and, under warm start, the nearest
-    /// solved neighbour) and hand its result to `sink` on one thread as soon as it is
-    /// ready. A `solve` that panics is recorded with status `panic` and the batch goes
+    /// Solve each case with `solve` (given the case and the solved neighbour to start from,
+    /// for now always `None`, see the [module docs](self)) and hand its result to `sink` on
+    /// one thread as soon as it is ready. A `solve` that panics is recorded with status `panic` and the batch goes
     /// on; when `sink` fails no further case starts and its error is returned.
     pub fn run_with<S, K>(&self, solve: S, sink: &mut K) -> Result<BatchSummary, BatchError>
     where
