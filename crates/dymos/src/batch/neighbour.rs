@@ -97,8 +97,8 @@ mod tests {
             .collect();
         let mut s = Solved::new(&cases);
         assert!(s.nearest(&cases[3]).is_none());
-        for i in 0..3 {
-            s.add(&cases[i], RestartGuess::default());
+        for c in &cases[..3] {
+            s.add(c, RestartGuess::default());
         }
         // Case 3 (0.4, 0.3) scaled: to case 0 0.16 + 0.09, to 1 0.36 + 0.09, to 2 0.16 + 0.49.
         assert_eq!(s.nearest(&cases[3]).map(|(i, _)| i), Some(0));

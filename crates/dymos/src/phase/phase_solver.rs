@@ -4,8 +4,8 @@
 //! group by one Newton solve, as Dymos puts one Newton solver on the phase when either is
 //! used; setting it twice would let the last caller's options win silently.
 
-use crate::transcription::build::Build;
 use crate::ode_system::OdeSystem;
+use crate::transcription::build::Build;
 use dymos_model::{NewtonOptions, NonlinearSolver};
 
 /// The Newton iteration limit on a phase with solved segments (Dymos sets 100).

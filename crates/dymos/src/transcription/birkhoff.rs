@@ -62,6 +62,33 @@ impl Method for Birkhoff {
         "birkhoff"
     }
     fn transcribe<O: OdeSystem>(
+        &self,
+        ph: &Phase<O>,
+        sig: &OdeSignature,
+        grid: GridData,
+    ) -> Result<Transcribed, DymosError> {
+        transcribe(ph, sig, grid)
+    }
+    /// Costates are estimated from collocation-defect multipliers; the Birkhoff defects
+    /// have other multipliers (not derived here yet), so the estimate is refused rather
+    /// than wrong.
+    fn costate_refusal(&self) -> Option<Refusal> {
+        Some(Refusal {
+            option: "costate estimates (costates)",
+            fix: "solve the phase under Radau or Gauss-Lobatto to estimate its costates",
+        })
+    }
+    /// Refinement of a Birkhoff grid (more nodes, or more segments) is not implemented:
+    /// refused by name rather than done wrong.
+    fn refine_refusal(&self) -> Option<Refusal> {
+        Some(Refusal {
+            option: "grid refinement (refine)",
+            fix: "give the Birkhoff grid more nodes (GridSpec::birkhoff(n)), or refine under Radau or Gauss-Lobatto",
+        })
+    }
+}
+
+fn transcribe<O: OdeSystem>(
     ph: &Phase<O>,
     sig: &OdeSignature,
     grid: GridData,
