@@ -8,35 +8,14 @@
 
 use dymos::grid::GridSpec;
 use dymos::{
-    BoundaryBalance, DymosError, Loc, Ode, OptimalControlProblem, ParameterOptions, Phase,
-    StateOptions, TimeOptions, Trajectory,
+    BoundaryBalance, DymosError, Loc, OptimalControlProblem, ParameterOptions, Phase, StateOptions,
+    TimeOptions, Trajectory,
 };
-use dymos_model::{AdSetup, AdVals, AdValsMut, DerivMode, Scalar};
+use dymos_model::DerivMode;
 use dymos_nlp::{NlpSettings, Status, default_solver};
 
-const G: f64 = 9.80665;
-const V0: f64 = 100.0;
-const H0: f64 = 100.0;
-
-/// A drag-free projectile launched at speed `v0` and angle `theta` (parameters) at time 0:
-/// `x' = v0 cos(theta)`, `y' = v0 sin(theta) - g t`.
-#[derive(Clone, Default)]
-struct Lob;
-
-impl Ode for Lob {
-    fn setup(&mut self, s: &mut AdSetup) {
-        s.add_input("theta", 1);
-        s.add_input("v0", 1);
-        s.add_input("time", 1);
-        s.add_output("xdot", 1);
-        s.add_output("ydot", 1);
-    }
-    fn compute<D: Scalar>(&self, i: &AdVals<D>, o: &mut AdValsMut<D>) {
-        let (th, v, t) = (i.scalar("theta"), i.scalar("v0"), i.scalar("time"));
-        o.set("xdot", v * th.cos());
-        o.set("ydot", v * th.sin() - t * G);
-    }
-}
+mod lob;
+use lob::{G, H0, Lob, V0, flight_time, last};
 
 /// Three segments: their continuity is the optimizer's (multiple shooting).
 fn shooting() -> GridSpec {
@@ -82,17 +61,6 @@ fn lob_problem(ph: Phase<Lob>) -> Result<OptimalControlProblem, DymosError> {
     p.set_linear_guess("lob", "x", &[0.0], &[500.0])?;
     p.set_linear_guess("lob", "y", &[H0], &[H0])?;
     Ok(p)
-}
-
-fn last(p: &OptimalControlProblem, name: &str) -> f64 {
-    *p.timeseries("lob", name).unwrap().last().unwrap()
-}
-
-/// The time of flight of the closed form: the positive root of
-/// `H0 + v0 sin(theta) t - g t^2 / 2 = 0`.
-fn flight_time(theta: f64) -> f64 {
-    let vy = V0 * theta.sin();
-    (vy + (vy * vy + 2.0 * G * H0).sqrt()) / G
 }
 
 /// No optimizer: running the model converges the duration so that y = 0 at the end, the
