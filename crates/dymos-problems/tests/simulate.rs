@@ -134,3 +134,31 @@ fn a_failing_ode_returns_a_status_and_the_nodes_reached() {
     );
     assert!(sim.max_error().is_infinite());
 }
+
+/// A phase whose time runs backward (a negative duration, which Dymos allows when the
+/// duration's bounds do) is not simulated into the initial states held constant: the
+/// status says why, and the comparison with the solution does not pass.
+#[test]
+fn a_phase_running_backward_in_time_is_a_failed_simulation_not_constant_states() {
+    let mut ph = Phase::new("p", Blowup, GridSpec::new(Transcription::Radau, 4, 3));
+    ph.set_time_options(
+        TimeOptions::new()
+            .fix_duration(true)
+            .duration_bounds(-1.0, -0.1)
+            .duration(-0.5),
+    );
+    ph.add_state("x", StateOptions::new("xdot").fix_initial(true));
+    ph.add_objective("x", Loc::Final, 1.0);
+    let mut traj = Trajectory::new();
+    traj.add_phase(ph);
+    let mut p = OptimalControlProblem::new(traj, DerivMode::Auto).unwrap();
+    p.set_time("p", 0.0, -0.5).unwrap();
+    p.problem_mut().run_model().unwrap();
+    let sim = p.simulate(&SimulateOptions::default()).unwrap();
+    let s = &sim.phases[0];
+    match &s.status {
+        SimStatus::Failed(m) => assert!(m.contains("backward"), "{m}"),
+        other => panic!("a backward phase simulated as {other:?}"),
+    }
+    assert!(sim.max_error().is_infinite());
+}

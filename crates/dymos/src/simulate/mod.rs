@@ -343,6 +343,14 @@ pub(crate) fn simulate_phase(
                 continue;
             }
             let (t0, t1) = (data.time[k - 1], data.time[k]);
+            if t1 < t0 {
+                // A phase of negative duration: integrating "forward" from t0 to t1 would
+                // not move, and the states returned would be the initial ones, wrong.
+                status = SimStatus::Failed(format!(
+                    "the phase's time runs backward (t = {t0} then {t1}: a negative duration), and the simulation integrates forward in time only"
+                ));
+                break 'segments;
+            }
             if t1 > t0 {
                 let rhs = SegmentRhs {
                     model: &model,
