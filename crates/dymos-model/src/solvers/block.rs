@@ -198,17 +198,67 @@ impl BlockTriangular {
     }
 
     /// Solve `A X = B` in place for `k` right-hand sides (column-major).
+    ///
+    /// All right-hand sides go through the substitution together, block by block and
+    /// column by column of `A`, so the block structure and each column's off-block entries
+    /// are read once per solve rather than once per right-hand side. Each right-hand side
+    /// still sees exactly the operations of a solve of its own, in the same order (the
+    /// right-hand sides do not interact), so the result is bit-identical to `k` single
+    /// solves.
     pub fn solve(&self, rhs: &mut [f64], k: usize) -> Result<(), String> {
-        for c in 0..k {
-            self.solve_one(&mut rhs[c * self.n..(c + 1) * self.n]);
+        let n = self.n;
+        for b in 0..self.kind.len() {
+            let (s, e) = (self.starts[b], self.starts[b + 1]);
+            if self.active[b] {
+                for c in 0..k {
+                    self.solve_block(b, &mut rhs[c * n + s..c * n + e], false);
+                }
+            }
+            for j in s..e {
+                let (lo, hi) = (self.off_ptr[j], self.off_ptr[j + 1]);
+                if lo == hi {
+                    continue;
+                }
+                let (rows, vals) = (&self.off_row[lo..hi], &self.off_val[lo..hi]);
+                for x in rhs.chunks_exact_mut(n).take(k) {
+                    let xj = x[j];
+                    if xj == 0.0 {
+                        continue;
+                    }
+                    for (&r, &v) in rows.iter().zip(vals) {
+                        x[r] -= v * xj;
+                    }
+                }
+            }
         }
         finite(rhs)
     }
 
-    /// Solve `A^T X = B` in place.
+    /// Solve `A^T X = B` in place for `k` right-hand sides (column-major); all together, as
+    /// in [`Self::solve`], and bit-identical to `k` single solves.
     pub fn solve_transpose(&self, rhs: &mut [f64], k: usize) -> Result<(), String> {
-        for c in 0..k {
-            self.solve_one_t(&mut rhs[c * self.n..(c + 1) * self.n]);
+        let n = self.n;
+        for b in (0..self.kind.len()).rev() {
+            let (s, e) = (self.starts[b], self.starts[b + 1]);
+            for j in s..e {
+                let (lo, hi) = (self.off_ptr[j], self.off_ptr[j + 1]);
+                if lo == hi {
+                    continue;
+                }
+                let (rows, vals) = (&self.off_row[lo..hi], &self.off_val[lo..hi]);
+                for y in rhs.chunks_exact_mut(n).take(k) {
+                    let mut acc = y[j];
+                    for (&r, &v) in rows.iter().zip(vals) {
+                        acc -= v * y[r];
+                    }
+                    y[j] = acc;
+                }
+            }
+            if self.active[b] {
+                for c in 0..k {
+                    self.solve_block(b, &mut rhs[c * n + s..c * n + e], true);
+                }
+            }
         }
         finite(rhs)
     }
@@ -222,40 +272,6 @@ impl BlockTriangular {
             BlockKind::Dense(k) => {
                 let blk = &self.diag[k];
                 dense_solve(&blk.lu, &blk.piv, blk.len, x, transpose);
-            }
-        }
-    }
-
-    fn solve_one(&self, x: &mut [f64]) {
-        for b in 0..self.kind.len() {
-            let (s, e) = (self.starts[b], self.starts[b + 1]);
-            if self.active[b] {
-                self.solve_block(b, &mut x[s..e], false);
-            }
-            for j in s..e {
-                let xj = x[j];
-                if xj == 0.0 {
-                    continue;
-                }
-                for p in self.off_ptr[j]..self.off_ptr[j + 1] {
-                    x[self.off_row[p]] -= self.off_val[p] * xj;
-                }
-            }
-        }
-    }
-
-    fn solve_one_t(&self, y: &mut [f64]) {
-        for b in (0..self.kind.len()).rev() {
-            let (s, e) = (self.starts[b], self.starts[b + 1]);
-            for j in s..e {
-                let mut acc = y[j];
-                for p in self.off_ptr[j]..self.off_ptr[j + 1] {
-                    acc -= self.off_val[p] * y[self.off_row[p]];
-                }
-                y[j] = acc;
-            }
-            if self.active[b] {
-                self.solve_block(b, &mut y[s..e], true);
             }
         }
     }
@@ -420,6 +436,67 @@ mod tests {
         // A zero singleton diagonal is a singular matrix, named by its outputs.
         let e = bt.factor(&at(0.0, 1.0)).unwrap_err();
         assert!(e.contains("block of outputs 0..1"), "{e}");
+    }
+
+    /// `k` right-hand sides solved together give bit for bit the `k` single solves, with
+    /// and without transposition, on a matrix with unit and non-unit singletons, a coupled
+    /// block, columns without off-block entries and right-hand sides with zeros.
+    #[test]
+    fn several_right_hand_sides_equal_single_solves_bit_for_bit() {
+        // 6x6: rows 2 and 3 form a coupled block; columns 1 and 5 have no entry below.
+        let entries = [
+            (0, 0, 2.0),
+            (1, 1, 1.0),
+            (2, 0, 0.3),
+            (2, 2, 3.0),
+            (2, 3, 1.0),
+            (3, 2, -1.0),
+            (3, 3, 5.0),
+            (4, 0, 0.7),
+            (4, 3, -2.5),
+            (4, 4, 1.0),
+            (5, 2, 1.1),
+            (5, 4, 0.9),
+            (5, 5, 7.0),
+        ];
+        let p = Pattern::new(6, 6, entries.iter().map(|e| (e.0, e.1))).unwrap();
+        let mut vals = vec![0.0; p.nnz()];
+        for e in &entries {
+            vals[p.position(e.0, e.1).unwrap()] = e.2;
+        }
+        let mut bt = BlockTriangular::new(&p).unwrap();
+        bt.factor(&vals).unwrap();
+        let k = 4;
+        let b: Vec<f64> = (0..6 * k)
+            .map(|i| {
+                if i % 3 == 1 {
+                    0.0
+                } else {
+                    (i as f64 * 0.37).sin()
+                }
+            })
+            .collect();
+        for transpose in [false, true] {
+            let run = |x: &mut [f64], k: usize| {
+                if transpose {
+                    bt.solve_transpose(x, k).unwrap()
+                } else {
+                    bt.solve(x, k).unwrap()
+                }
+            };
+            let mut together = b.clone();
+            run(&mut together, k);
+            for c in 0..k {
+                let mut one = b[c * 6..(c + 1) * 6].to_vec();
+                run(&mut one, 1);
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(
+                    bits(&together[c * 6..(c + 1) * 6]),
+                    bits(&one),
+                    "{transpose} {c}"
+                );
+            }
+        }
     }
 
     #[test]

@@ -38,7 +38,18 @@ pub(crate) struct SideGraph {
     mine_ptr: Vec<usize>,
     mine_vert: Vec<usize>,
     active: Vec<bool>,
+    /// The distinct neighbours of each vertex, listed once in the order the implicit
+    /// enumeration first meets them (`adj_list[adj_ptr[v]..adj_ptr[v + 1]]`), when the graph
+    /// is small enough to store ([`ADJ_MAX_VISITS`]); empty otherwise. Every greedy pass,
+    /// degree count and ordering then walks each edge once instead of once per shared other.
+    adj_ptr: Vec<usize>,
+    adj_list: Vec<usize>,
 }
+
+/// Most neighbour visits of one implicit pass ([`SideGraph::work`]) for which the explicit
+/// adjacency is stored: it has at most that many entries (8 MB at this bound), while a
+/// dense line on a large pattern makes the conflict graph quadratic and stays implicit.
+const ADJ_MAX_VISITS: usize = 1 << 20;
 
 impl SideGraph {
     /// Builds the graph of `side` for the split `fwd` (per CSC entry: recovered forward).
@@ -89,7 +100,7 @@ impl SideGraph {
                 }
             }
         }
-        SideGraph {
+        let mut g = SideGraph {
             vert_ptr,
             vert_other,
             vert_mine,
@@ -98,6 +109,32 @@ impl SideGraph {
             mine_ptr,
             mine_vert,
             active,
+            adj_ptr: Vec::new(),
+            adj_list: Vec::new(),
+        };
+        if g.work() <= ADJ_MAX_VISITS {
+            let mut mark = vec![usize::MAX; n];
+            let (mut adj_ptr, mut adj_list) = (Vec::with_capacity(n + 1), Vec::new());
+            adj_ptr.push(0);
+            for v in 0..n {
+                if g.active[v] {
+                    g.implicit_distinct_neighbors(v, &mut mark, |u| adj_list.push(u));
+                }
+                adj_ptr.push(adj_list.len());
+            }
+            g.adj_ptr = adj_ptr;
+            g.adj_list = adj_list;
+        }
+        g
+    }
+
+    /// The stored distinct neighbours of `v`, if the adjacency is stored.
+    #[inline]
+    fn stored_neighbors(&self, v: usize) -> Option<&[usize]> {
+        if self.adj_ptr.is_empty() {
+            None
+        } else {
+            Some(&self.adj_list[self.adj_ptr[v]..self.adj_ptr[v + 1]])
         }
     }
 
@@ -113,6 +150,14 @@ impl SideGraph {
 
     /// Calls `f(u)` for every neighbour `u` of `v` (possibly more than once per neighbour).
     pub(crate) fn for_each_neighbor(&self, v: usize, mut f: impl FnMut(usize)) {
+        match self.stored_neighbors(v) {
+            Some(list) => list.iter().for_each(|&u| f(u)),
+            None => self.implicit_neighbors(v, f),
+        }
+    }
+
+    /// [`SideGraph::for_each_neighbor`] through the others `v` touches.
+    fn implicit_neighbors(&self, v: usize, mut f: impl FnMut(usize)) {
         for q in self.vert_ptr[v]..self.vert_ptr[v + 1] {
             let o = self.vert_other[q];
             let list = if self.vert_mine[q] {
@@ -128,16 +173,26 @@ impl SideGraph {
         }
     }
 
-    /// Calls `f(u)` exactly once for every neighbour `u` of `v`, using `mark` (length
-    /// `n_vertices()`, initialised to `usize::MAX`) as scratch: entries are set to `v`.
+    /// Calls `f(u)` exactly once for every neighbour `u` of `v`, in the order the implicit
+    /// enumeration first meets them, using `mark` (length `n_vertices()`, initialised to
+    /// `usize::MAX`, not read by the caller) as scratch.
     pub(crate) fn for_each_distinct_neighbor(
         &self,
         v: usize,
         mark: &mut [usize],
         mut f: impl FnMut(usize),
     ) {
+        match self.stored_neighbors(v) {
+            Some(list) => list.iter().for_each(|&u| f(u)),
+            None => self.implicit_distinct_neighbors(v, mark, f),
+        }
+    }
+
+    /// [`SideGraph::for_each_distinct_neighbor`] through the others `v` touches (entries of
+    /// `mark` are set to `v`).
+    fn implicit_distinct_neighbors(&self, v: usize, mark: &mut [usize], mut f: impl FnMut(usize)) {
         mark[v] = v;
-        self.for_each_neighbor(v, |u| {
+        self.implicit_neighbors(v, |u| {
             if mark[u] != v {
                 mark[u] = v;
                 f(u);
@@ -223,6 +278,52 @@ mod tests {
     use crate::Pattern;
     use crate::coloring::iterated::SplitMix;
     use crate::row_index::RowIndex;
+
+    /// The stored adjacency lists exactly the neighbours the implicit enumeration meets, each
+    /// once and in the order it first meets them (the orderings and greedy passes depend on
+    /// that order), on random patterns and splits; and the bound keeps a graph with a dense
+    /// line implicit.
+    #[test]
+    fn stored_adjacency_is_the_implicit_enumeration() {
+        let mut rng = SplitMix(29);
+        for case in 0..200 {
+            let (m, n) = (1 + rng.below(15), 1 + rng.below(15));
+            let density = 1 + rng.below(6);
+            let entries: Vec<(usize, usize)> = (0..m)
+                .flat_map(|i| (0..n).map(move |j| (i, j)))
+                .filter(|_| rng.below(8) < density)
+                .collect();
+            let p = Pattern::new(m, n, entries).unwrap();
+            let rows = RowIndex::new(&p);
+            let fwd: Vec<bool> = (0..p.nnz()).map(|_| rng.below(3) != 0).collect();
+            for side in [Side::Columns, Side::Rows] {
+                let g = SideGraph::new(&p, &rows, &fwd, side);
+                assert!(
+                    !g.adj_ptr.is_empty(),
+                    "case {case}: small graphs are stored"
+                );
+                let mut mark = vec![usize::MAX; g.n_vertices()];
+                for v in g.active_vertices() {
+                    let (mut stored, mut implicit, mut all) = (vec![], vec![], vec![]);
+                    g.for_each_distinct_neighbor(v, &mut [], |u| stored.push(u));
+                    g.implicit_distinct_neighbors(v, &mut mark, |u| implicit.push(u));
+                    g.implicit_neighbors(v, |u| all.push(u));
+                    assert_eq!(stored, implicit, "case {case}, {side:?}, vertex {v}");
+                    all.sort_unstable();
+                    all.dedup();
+                    let mut sorted = stored.clone();
+                    sorted.sort_unstable();
+                    assert_eq!(sorted, all, "case {case}, {side:?}, vertex {v}");
+                    assert!(!stored.contains(&v));
+                }
+            }
+        }
+        // A dense forward row over 2,000 columns: 4e6 visits per pass, kept implicit.
+        let n = 2000;
+        let p = Pattern::new(2, n, (0..n).flat_map(|j| [(0, j), (1, j)])).unwrap();
+        let g = SideGraph::new(&p, &RowIndex::new(&p), &vec![true; p.nnz()], Side::Columns);
+        assert!(g.work() > super::ADJ_MAX_VISITS && g.adj_ptr.is_empty());
+    }
 
     /// The bound from the pattern equals the built graph's on random patterns and random
     /// forward/reverse splits (both sides, empty sides included).

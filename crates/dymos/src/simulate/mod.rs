@@ -225,39 +225,40 @@ impl SegmentRhs<'_> {
 
     pub(crate) fn eval(&self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
         self.evaluations.set(self.evaluations.get() + 1);
-        let mut m = self.model.borrow_mut();
-        for k in 0..m.inputs.len() {
-            let (name, size, src) = m.inputs[k].clone();
-            let v = self.value(&src, size, t, y)?;
-            m.eval
-                .set_val(&format!("in.{name}"), &v)
-                .map_err(|e| e.to_string())?;
+        let mut guard = self.model.borrow_mut();
+        let m = &mut *guard;
+        for ((_, size, src), path) in m.inputs.iter().zip(&m.input_paths) {
+            let v = self.value(src, *size, t, y)?;
+            m.eval.set_val(path, &v).map_err(|e| e.to_string())?;
         }
         m.eval.run_model().map_err(|e| e.to_string())?;
-        for k in 0..m.states.len() {
-            let (_, size, off, rate) = m.states[k].clone();
+        for (&(_, size, off, ref rate), path) in m.states.iter().zip(&m.rate_paths) {
             let r = match rate {
-                Rate::Output(o, f) => m
-                    .eval
-                    .get_val(&paths::ode_output(&o))
-                    .map_err(|e| e.to_string())?
-                    .iter()
-                    .map(|v| v * f)
-                    .collect(),
-                Rate::State(src) => y[src..src + size].to_vec(),
+                Rate::Output(_, f) => {
+                    // Built with the rate, so never empty (an empty path would be an
+                    // unknown-variable error, not a panic).
+                    let path = path.as_deref().unwrap_or_default();
+                    m.eval
+                        .get_val(path)
+                        .map_err(|e| e.to_string())?
+                        .iter()
+                        .map(|v| v * f)
+                        .collect()
+                }
+                Rate::State(src) => y[*src..src + size].to_vec(),
                 Rate::Control(c) => {
-                    let sz = m.controls[c].1;
-                    self.control(c, 0, sz, t)?
+                    let sz = m.controls[*c].1;
+                    self.control(*c, 0, sz, t)?
                 }
                 Rate::Polynomial(c) => {
-                    let sz = m.polynomials[c].1;
-                    self.polynomial(c, 0, sz, t)?
+                    let sz = m.polynomials[*c].1;
+                    self.polynomial(*c, 0, sz, t)?
                 }
                 Rate::Parameter(p) => self
                     .data
                     .params
                     .iter()
-                    .find(|x| x.0 == p)
+                    .find(|x| &x.0 == p)
                     .map(|x| x.1.clone())
                     .ok_or_else(|| format!("parameter '{p}' has no value"))?,
                 Rate::Time => vec![1.0],

@@ -52,6 +52,11 @@ pub struct SimModel {
     pub(crate) polynomials: Vec<(String, usize)>,
     /// The phase's expression quantities, evaluated at the simulated nodes.
     pub(crate) quantities: Option<super::quantities::SimQuantities>,
+    /// Per entry of `inputs`: its path in `eval` (`in.<name>`), built once rather than at
+    /// every right-hand-side evaluation.
+    pub(crate) input_paths: Vec<String>,
+    /// Per entry of `states`: the path of the ODE output its rate is read from, if any.
+    pub(crate) rate_paths: Vec<Option<String>>,
 }
 
 impl<O: OdeSystem> Phase<O> {
@@ -167,9 +172,19 @@ impl<O: OdeSystem> Phase<O> {
             };
             states.push((s.clone(), o.size, offsets[k].1, rate));
         }
+        let input_paths = inputs.iter().map(|i| format!("in.{}", i.0)).collect();
+        let rate_paths = states
+            .iter()
+            .map(|s| match &s.3 {
+                Rate::Output(o, _) => Some(paths::ode_output(o)),
+                _ => None,
+            })
+            .collect();
         Ok(SimModel {
             eval,
             inputs,
+            input_paths,
+            rate_paths,
             quantities: self.sim_quantities(&offsets)?,
             states,
             controls: self
