@@ -6,7 +6,7 @@
 //!
 //! The ignored `explore_settings` prints status, iterations, t_f and theta_f for the
 //! barrier update x Hessian x recovery combinations (SOLVER_NOTES.md, finding 4):
-//! `cargo test --release --workspace --test shuttle_reentry explore_settings -- --ignored --nocapture`.
+//! `cargo test --release --workspace --test dymos_problems_suite shuttle_reentry::explore_settings -- --ignored --nocapture`.
 
 use dymos::grid::{GridSpec, Transcription};
 use dymos::run::{Recovery, RunSettings};

@@ -250,7 +250,7 @@ fn gauss_lobatto_brachistochrone_is_regridded_and_warm_started() {
 
 /// Issue 6's acceptance for the minimum-time climb: on the paper's grids the simulation
 /// differs from the collocation by the transcription's discretization error, amplified
-/// over 320 s (0.01-0.5%, tests/min_time_climb.rs); refined until every segment's error
+/// over 320 s (0.01-0.5%, tests/suite/min_time_climb.rs); refined until every segment's error
 /// estimate is below 1e-6, the explicit simulation (Dopri5, rtol = atol = 1e-10) lands on
 /// the solution at every node to the same order. Measured: 6 passes from Radau 50x3,
 /// largest state mismatch 1.9e-6 relative to each state's magnitude.

@@ -3,7 +3,7 @@
 //! and the warnings of a problem that builds but is likely ill-posed.
 //!
 //! Cases: 39 (refused options: 35, the table of `every_bad_option_is_refused_by_name`;
-//! warnings: 4). Part of the bad-input suite with `dymos/tests/bad_input_*.rs`.
+//! warnings: 4). Part of the bad-input suite with `dymos/tests/suite/bad_input_*.rs`.
 
 use dymos::grid::{GridSpec, Transcription};
 use dymos::{ControlOptions, OptimalControlProblem, Phase, StateOptions, TimeOptions, Trajectory};

@@ -20,7 +20,7 @@
 //!
 //! The ignored `explore_backends` prints status, iterations and deltav per backend,
 //! Hessian and barrier update without recovery (SOLVER_NOTES.md, finding 7):
-//! `cargo test --release --workspace --test two_burn_orbit_raise explore -- --ignored --nocapture`.
+//! `cargo test --release --workspace --test dymos_problems_suite two_burn_orbit_raise::explore -- --ignored --nocapture`.
 
 use dymos::prelude::*;
 use dymos::run::Recovery;

@@ -4,7 +4,7 @@
 //! simulation lands on the solution; options the transcription cannot honour are refused
 //! with a typed error.
 
-mod common;
+use crate::common;
 use common::move_to_random_point;
 use dymos::grid::{BirkhoffNodes, GridSpec, PicardDirection, PicardSolver};
 use dymos::refine::{RefineOptions, SolveInfo, refine};

@@ -1,4 +1,4 @@
-# Independent reference for tests/explicit_shooting.rs
+# Independent reference for tests/suite/explicit_shooting.rs
 # (halving_the_step_divides_the_error_by_two_to_the_order): each Butcher tableau applied
 # by hand to x' = x cos t, x(0) = 1, over [0, 2] (exact exp(sin 2)), with 40 and 80 steps.
 # Prints x(2) and the observed order log2(e_40 / e_80). Run: python3 explicit_shooting_order.py

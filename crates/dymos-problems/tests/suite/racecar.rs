@@ -13,7 +13,7 @@
 //!
 //! Studies (ignored): `explore_settings` (backends x Hessians x barrier updates, no
 //! recovery, no stall detection) and `probe_defaults` (one solve, its iterations), e.g.
-//! `cargo test --release --workspace --test racecar explore_settings -- --ignored --nocapture`.
+//! `cargo test --release --workspace --test dymos_problems_suite racecar::explore_settings -- --ignored --nocapture`.
 
 use dymos::grid::{GridSpec, Transcription};
 use dymos::run::{Recovery, RunSettings};

@@ -6,7 +6,7 @@
 //! the segment ends; the totals and Hessian through the Newton solve match finite
 //! differences; simulation confirms the solution; options it cannot honour are refused.
 
-mod common;
+use crate::common;
 use common::move_to_random_point;
 use dymos::grid::{GridSpec, SolveSegments, Transcription};
 use dymos::refine::{RefineOptions, RefineStatus, SolveInfo, refine};

@@ -14,7 +14,7 @@ use dymos::{
 use dymos_model::DerivMode;
 use dymos_nlp::{NlpSettings, Status, default_solver};
 
-mod lob;
+use crate::lob;
 use lob::{G, H0, Lob, V0, flight_time, last};
 
 /// Three segments: their continuity is the optimizer's (multiple shooting).

@@ -2,7 +2,7 @@
 //! by default, issue 14) passes on every built-in optimal-control problem solved with its
 //! defaults (the `dymos run <name>` path): their solutions are the ODE's, so no warning.
 //! The check's own failing case (a coarse grid the ODE does not follow, from a numpy and
-//! scipy calculation) is in crates/dymos/tests/consistency.rs.
+//! scipy calculation) is in crates/dymos/tests/suite/consistency.rs.
 //!
 //! The test prints each problem's largest simulation error and what the check cost
 //! against the whole run (BENCHMARKS.md, "the consistency check").

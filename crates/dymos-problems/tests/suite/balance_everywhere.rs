@@ -17,7 +17,7 @@ use dymos::{
 use dymos_model::DerivMode;
 use dymos_nlp::{NlpSettings, Status, default_solver};
 
-mod lob;
+use crate::lob;
 use lob::{G, H0, Lob, V0, flight_time, last};
 
 /// The lob from (0, H0) at angle `theta`, its duration balanced so that y = 0 at the end.
@@ -212,7 +212,7 @@ fn ranges(descent: fn() -> GridSpec, what: &str) -> (f64, f64) {
 /// h = 0 by a boundary balance reaches the range of the boundary-constraint formulation on
 /// the same grids within 1e-6 relative, both near the known answer.
 #[test]
-#[ignore = "open: from this library form's guesses the boundary-constraint formulation itself (no balance) ends in RestorationFailed at tol 1e-10 under compressed solve_segments (from the shipped problem file's guesses it reaches 3183.2806 m, and the balance form fails there: crates/dymos-file/tests/balance_solve_segments_file.rs)"]
+#[ignore = "open: from this library form's guesses the boundary-constraint formulation itself (no balance) ends in RestorationFailed at tol 1e-10 under compressed solve_segments (from the shipped problem file's guesses it reaches 3183.2806 m, and the balance form fails there: crates/dymos-file/tests/suite/balance_solve_segments_file.rs)"]
 fn cannonball_landing_balance_matches_the_constraint_under_solve_segments() {
     let (by_constraint, by_balance) = ranges(
         || GridSpec::radau(5, 3).with_solve_segments(SolveSegments::Forward),

@@ -4,7 +4,7 @@
 //! ODE, a control integrated exactly); the NLP's totals and Hessian match finite
 //! differences at a random point; unsupported options are refused with a typed error.
 
-mod common;
+use crate::common;
 use common::move_to_random_point;
 use dymos::grid::{GridSpec, RungeKutta, Transcription};
 use dymos::refine::{RefineOptions, SolveInfo, refine};
