@@ -82,7 +82,7 @@ pub const MAX_ORDER: usize = 100;
 ///
 /// The Birkhoff matrix is built from orthogonal expansions, not from barycentric weights, and
 /// keeps its identities to about `n` times the machine epsilon at 1,000 nodes (the tests of
-/// `tests/birkhoff_grid.rs`); the limit is its memory: a dense `n` by `n` matrix, and `n^2`
+/// `tests/suite/birkhoff_grid.rs`); the limit is its memory: a dense `n` by `n` matrix, and `n^2`
 /// Jacobian entries per state, 800 MB each at 10,000 nodes.
 pub const MAX_BIRKHOFF_NODES: usize = 10_000;
 

@@ -1,4 +1,4 @@
-"""Extended-precision reference values for the Birkhoff grids (crates/dymos/tests/birkhoff_grid.rs).
+"""Extended-precision reference values for the Birkhoff grids (crates/dymos/tests/suite/birkhoff_grid.rs).
 
 Run: python3 birkhoff_reference.py > birkhoff_reference.txt   (mpmath 1.3, about a minute)
 

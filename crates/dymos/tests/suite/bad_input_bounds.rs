@@ -3,12 +3,12 @@
 //! values, lower > upper, `ref == ref0`, zero scalers and a parameter optimized with no
 //! value are refused at set-up with a message naming the phase, the variable and the
 //! option. (The time, state and control options of the brachistochrone have their own table
-//! in `dymos-problems/tests/validation.rs`; these are the rest.)
+//! in `dymos-problems/tests/suite/validation.rs`; these are the rest.)
 //!
 //! Cases: 31 (constraints and objectives: 12; parameters: 7; linkages: 3; state and
 //! control scaling: 5; polynomial controls: 4).
 
-mod common;
+use crate::common;
 use common::bad::{Cart, cart, names, refused, traj};
 use dymos::prelude::*;
 

@@ -7,7 +7,7 @@
 //! Cases: 25 (phase guesses: 9; problem guesses: 11; restarts: 2; durations: 3, two
 //! refused and one solved to the closed form).
 
-mod common;
+use crate::common;
 use common::bad::{cart, message, names, refused, solve, traj};
 use dymos::prelude::*;
 use dymos::run::{RestartGuess, apply_restart};

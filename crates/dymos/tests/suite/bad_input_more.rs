@@ -3,7 +3,7 @@
 //!
 //! Cases: 9 (names: 3; linkages: 1; objectives: 1; bounds: 3; parameters: 1).
 
-mod common;
+use crate::common;
 use common::bad::{Cart, cart, names, planar, refused, traj};
 use dymos::prelude::*;
 

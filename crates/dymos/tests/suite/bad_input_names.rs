@@ -5,7 +5,7 @@
 //! Cases: 23 (unknown names: 10; duplicates: 6; indices and sizes: 4; linkages of
 //! incompatible units and shapes: 2; a second objective on time: 1).
 
-mod common;
+use crate::common;
 use common::bad::{Cart, cart, names, planar, refused, traj};
 use dymos::prelude::*;
 

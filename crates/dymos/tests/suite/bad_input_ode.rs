@@ -6,7 +6,7 @@
 //!
 //! Cases: 13 (grids: 9; faulty ODEs: 3; a healthy solve to the closed form: 1).
 
-mod common;
+use crate::common;
 use common::bad::{Cart, message, names, refused, traj};
 use dymos::prelude::*;
 

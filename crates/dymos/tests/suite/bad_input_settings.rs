@@ -5,7 +5,7 @@
 //!
 //! Cases: 7 (refused: 6; accepted: 1).
 
-mod common;
+use crate::common;
 use common::bad::{Cart, message, names, traj};
 use dymos::nlp::OptionValue;
 use dymos::prelude::*;

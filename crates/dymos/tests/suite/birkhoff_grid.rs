@@ -36,7 +36,7 @@ fn family(name: &str) -> BirkhoffNodes {
 }
 
 fn reference() -> Vec<(String, usize, String, usize, usize, f64)> {
-    let text = include_str!("data/birkhoff_reference.txt");
+    let text = include_str!("../data/birkhoff_reference.txt");
     text.lines()
         .filter(|l| !l.trim().is_empty())
         .map(|l| {

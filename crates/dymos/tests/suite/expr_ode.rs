@@ -4,7 +4,7 @@
 use dymos::grid::GridSpec;
 use dymos::prelude::*;
 
-mod common;
+use crate::common;
 
 /// The brachistochrone ODE as expressions, `g` a phase parameter.
 fn brachistochrone_ode() -> ExprOde {

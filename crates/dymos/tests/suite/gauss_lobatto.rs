@@ -6,7 +6,7 @@ use dymos::grid::{GridSpec, Transcription};
 use dymos_model::HessianSource;
 use dymos_nlp::{NlpSettings, Status};
 
-mod common;
+use crate::common;
 use common::brachistochrone::{self, BrachistochroneOde};
 
 fn problem(grid: GridSpec) -> OptimalControlProblem {

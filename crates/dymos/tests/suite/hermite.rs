@@ -1,6 +1,6 @@
 //! The Gauss-Lobatto Hermite matrices are exact for polynomials of degree <= 2m - 1.
 
-mod common;
+use crate::common;
 
 use common::{Lcg, poly};
 use dymos::GridError;

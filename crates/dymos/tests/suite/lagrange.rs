@@ -1,6 +1,6 @@
 //! Lagrange interpolation and differentiation matrices reproduce polynomials exactly.
 
-mod common;
+use crate::common;
 
 use common::{Lcg, poly};
 use dymos::GridError;

@@ -4,7 +4,7 @@
 use dymos::GridError;
 use dymos::grid::{lgl, lgr};
 
-#[path = "data/nodes.rs"]
+#[path = "../data/nodes.rs"]
 mod data;
 
 fn assert_close(a: &[f64], b: &[f64], tol: f64, what: &str) {

@@ -170,7 +170,7 @@ fn every_option_the_table_names_exists_and_a_phase_using_them_sets_up() {
 
 #[test]
 fn the_table_names_only_methods_called_here() {
-    let readme = include_str!("../../../README.md");
+    let readme = include_str!("../../../../README.md");
     let me = include_str!("readme_options.rs");
     let start = readme
         .find("## Dymos' phase and trajectory options and ours")

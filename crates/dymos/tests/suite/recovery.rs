@@ -11,7 +11,7 @@ use dymos::{
 use dymos_model::{AdSetup, AdVals, AdValsMut, DerivMode, Scalar};
 use dymos_nlp::{HessianMode, NlpSettings, Status};
 
-mod common;
+use crate::common;
 use common::brachistochrone::{self, BrachistochroneOde as Brachistochrone};
 
 /// From (0, 10) to (10, 5) in minimum time, duration in `[0.5, 10]`; `duration` fixes the
