@@ -10,7 +10,7 @@ use dymos_recorder::{CaseReader, CaseRecorder, RunInfo};
 use std::path::Path;
 use std::process::Output;
 
-mod common;
+use crate::common;
 use common::{dymos_in, scratch};
 
 /// Run `dymos args` in `cwd`, expect misuse (exit 1), and return stderr.

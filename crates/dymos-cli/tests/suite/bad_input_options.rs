@@ -6,7 +6,7 @@
 //! Cases: 36 (grids: 9; tolerances: 6; backend options: 7; conflicts and misuse: 10;
 //! `dymos cases`: 3; accepted: 1).
 
-mod common;
+use crate::common;
 use common::{dymos_in, refused_naming, scratch};
 
 type Case = (&'static [&'static str], &'static [&'static str]);

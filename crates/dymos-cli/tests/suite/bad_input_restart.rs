@@ -5,7 +5,7 @@
 //!
 //! Cases: 5 (refused: 4; accepted: 1).
 
-mod common;
+use crate::common;
 use common::{dymos_in, refused_naming, scratch};
 
 fn ok(dir: &std::path::Path, args: &[&str]) {

@@ -8,7 +8,7 @@
 use serde_json::Value;
 use std::path::Path;
 
-mod common;
+use crate::common;
 use common::{dymos_in, scratch};
 
 fn text(b: &[u8]) -> String {

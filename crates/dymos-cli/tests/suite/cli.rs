@@ -294,7 +294,7 @@ fn brachistochrone_takes_generic_problem_options() {
 
 #[test]
 fn refine_meets_the_tolerance_on_hyper_sensitive_and_brachistochrone() {
-    // The published optimum (the closed form of x'' = 2x; tests/refine.rs of
+    // The published optimum (the closed form of x'' = 2x; tests/suite/refine.rs of
     // dymos-problems derives it).
     let v = run_json(&["hyper-sensitive", "--refine", "--no-files"]);
     assert!((objective(&v) - 1.67309).abs() < 1e-4, "{v}");

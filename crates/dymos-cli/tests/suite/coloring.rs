@@ -3,7 +3,7 @@
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 
-mod common;
+use crate::common;
 use common::{dymos_in, scratch};
 
 const LCB: &str = "length-constrained-brachistochrone";

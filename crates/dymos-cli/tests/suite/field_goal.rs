@@ -17,7 +17,7 @@
 //! The command (minutes: the race car's recovery retries all stall):
 //!
 //! ```sh
-//! cargo test --release --workspace --test field_goal -- --ignored --nocapture
+//! cargo test --release --workspace --test dymos_cli_suite field_goal:: -- --ignored --nocapture
 //! ```
 //!
 //! `FIELD_ONLY=<substring>` solves only the problems whose name contains it.
@@ -78,7 +78,7 @@ macro_rules! field_file {
 }
 
 /// Every field problem with its known answer (the tolerances of the field tests,
-/// crates/dymos-file/tests/field_problems.rs, and of Dymos' tests).
+/// crates/dymos-file/tests/suite/field_problems.rs, and of Dymos' tests).
 fn fields() -> Vec<Field> {
     let r17 = 17f64.sqrt();
     vec![

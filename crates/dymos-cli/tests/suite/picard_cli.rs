@@ -5,7 +5,7 @@
 
 use serde_json::Value;
 
-mod common;
+use crate::common;
 use common::{dymos_in, refused_naming, scratch};
 
 fn solve(name: &str, extra: &[&str]) -> Value {

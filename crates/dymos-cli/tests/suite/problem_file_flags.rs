@@ -3,7 +3,7 @@
 //! known answer t_f = 1.8016 s (known-answers.md; 1.801603 at a tight tolerance) is
 //! reached under every flag, and each flag's file is written and parses.
 
-mod common;
+use crate::common;
 use common::{dymos_in, scratch};
 use serde_json::Value;
 use std::path::{Path, PathBuf};

@@ -3,7 +3,7 @@
 //! reach the posed problem, `check` sizes the NLP without solving, and a mistake in a file
 //! exits with code 1 and an error naming the file, the line and the key.
 
-mod common;
+use crate::common;
 use common::{dymos_in, scratch};
 use serde_json::Value;
 use std::path::PathBuf;

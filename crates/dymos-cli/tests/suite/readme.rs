@@ -2,15 +2,15 @@
 //! header), verbatim; it is compiled and run here, and its length is kept to the issue's
 //! bound (at most 45 lines of code, where Dymos' Python takes about 60).
 
-#[path = "../../dymos/examples/brachistochrone.rs"]
+#[path = "../../../dymos/examples/brachistochrone.rs"]
 mod example;
 
-#[path = "../examples/paraboloid.rs"]
+#[path = "../../examples/paraboloid.rs"]
 mod paraboloid;
 
 /// The example file's code: everything after its `//!` header.
 fn example_code() -> String {
-    include_str!("../../dymos/examples/brachistochrone.rs")
+    include_str!("../../../dymos/examples/brachistochrone.rs")
         .lines()
         .skip_while(|l| l.starts_with("//!") || l.is_empty())
         .map(|l| format!("{l}\n"))
@@ -30,7 +30,7 @@ fn paraboloid_example_runs() {
 
 #[test]
 fn readme_example_matches_the_example_file() {
-    let readme = include_str!("../../../README.md");
+    let readme = include_str!("../../../../README.md");
     let block = readme
         .split("```rust\n")
         .nth(1)
@@ -64,7 +64,7 @@ fn readme_example_is_short_and_uses_only_the_prelude() {
 /// section lists is a flag of `dymos run`.
 #[test]
 fn readme_quick_start_and_flags_match_the_cli() {
-    let readme = include_str!("../../../README.md");
+    let readme = include_str!("../../../../README.md");
     assert!(
         readme.contains("```sh\ncargo run --release -- run brachistochrone\ncargo test --workspace --release\n```"),
         "the quick start runs the brachistochrone and the tests"

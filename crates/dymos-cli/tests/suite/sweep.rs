@@ -24,7 +24,7 @@ use rusqlite::Connection;
 use std::path::Path;
 use std::process::Command;
 
-mod common;
+use crate::common;
 use common::{dymos_in, refused_naming, scratch};
 
 /// `(x_f, t_f)` of the cycloid (the script above).

@@ -13,7 +13,7 @@
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 
-mod common;
+use crate::common;
 use common::{dymos_in, refused_naming, scratch};
 
 /// Dymos' brachistochrone optimum (known-answers.md).
