@@ -5,7 +5,7 @@
 //! file ended by a final boundary constraint on h within 1e-6 relative (Dymos allows a
 //! balance with solved segments; one Newton solver on the phase converges both).
 
-mod common;
+use crate::common;
 use common::*;
 use dymos_file::ProblemFile;
 use dymos_model::DerivMode;

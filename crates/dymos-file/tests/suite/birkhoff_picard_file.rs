@@ -3,7 +3,7 @@
 //! `solve_segments`): the shipped brachistochrone reaches t_f = 1.801603 s
 //! (known-answers.md) under both; each key outside its transcription is refused at the key.
 
-mod common;
+use crate::common;
 use common::*;
 use dymos_file::ProblemFile;
 use dymos_model::DerivMode;

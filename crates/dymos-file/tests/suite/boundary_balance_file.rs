@@ -3,7 +3,7 @@
 //! range of the same file with a final boundary constraint on h (within 1e-6); a balance
 //! under a collocation transcription is refused.
 
-mod common;
+use crate::common;
 use common::*;
 use dymos_file::ProblemFile;
 use dymos_model::DerivMode;

@@ -4,7 +4,7 @@
 //! minimum-time climb 318-327 s (known-answers.md). Each file is posed and solved through
 //! the library with the file's own settings.
 
-mod common;
+use crate::common;
 use common::*;
 use dymos_file::ProblemFile;
 use dymos_model::DerivMode;

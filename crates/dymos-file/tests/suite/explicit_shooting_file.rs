@@ -3,7 +3,7 @@
 //! integrated, not a design value), reaches t_f = 1.801603 s (known-answers.md); the
 //! shooting keys on a collocation phase are refused at their key.
 
-mod common;
+use crate::common;
 use common::*;
 use dymos_file::ProblemFile;
 use dymos_model::DerivMode;

@@ -7,7 +7,7 @@
 //! s (the cycloid through (10, 5), by bisection); the objective `t2 = 2 * time` then has the
 //! value 2 t_f, and `q = 0.5 * v**2` equals half the square of the speed at every node.
 
-mod common;
+use crate::common;
 use common::*;
 use dymos_file::ProblemFile;
 use dymos_model::DerivMode;

@@ -2,7 +2,7 @@
 //! documentation alone, whose errors pointed at the wrong place or named internal paths:
 //! each now names the file, the line of the mistake and its key, with the fix.
 
-mod common;
+use crate::common;
 use common::*;
 
 /// Put `to` in place of `from` in field problem `name`; the error names the file, the

@@ -5,7 +5,7 @@
 //! within 1% (known-answers.md) with the phases joined; and mistakes in an expression are
 //! refused at `linkage[i].expr`, naming the phase or variable with the nearest names.
 
-mod common;
+use crate::common;
 use common::*;
 use dymos_file::ProblemFile;
 use dymos_model::DerivMode;

@@ -4,7 +4,7 @@
 //! mistake and the offending key, with the fix (the nearest valid key or choice) where
 //! there is one. 17 cases.
 
-mod common;
+use crate::common;
 use common::*;
 
 const B: &str = "brachistochrone.toml";

@@ -4,7 +4,7 @@
 //! declared twice, wrong guesses, bad overrides, ...), put into the shipped examples. Each
 //! error names the file, the line of the mistake and the offending key or name. 23 cases.
 
-mod common;
+use crate::common;
 use common::*;
 
 const B: &str = "brachistochrone.toml";

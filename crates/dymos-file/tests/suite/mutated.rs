@@ -3,7 +3,7 @@
 //! duplicated or replaced. Each mutant is parsed and, when it parses, posed (transcribed
 //! and set up, not solved); any outcome but a panic is fine.
 
-mod common;
+use crate::common;
 use common::*;
 use proptest::prelude::*;
 

@@ -4,7 +4,7 @@
 //! (known-answers.md) with fewer optimizer variables; a fixed final value under forward is
 //! refused naming the state and the option.
 
-mod common;
+use crate::common;
 use common::*;
 use dymos_file::ProblemFile;
 use dymos_model::DerivMode;
