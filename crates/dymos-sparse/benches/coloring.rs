@@ -3,7 +3,7 @@
 //!
 //! `cargo bench -p dymos-sparse --bench coloring [-- <extra pattern files>]`
 
-#[path = "../tests/common/fixture.rs"]
+#[path = "../tests/suite/common/fixture.rs"]
 mod fixture;
 
 use dymos_sparse::{Coloring, Pattern};

@@ -1,6 +1,6 @@
 //! Color counts on patterns whose optimum can be derived by hand.
 
-mod common;
+use crate::common;
 
 use common::{
     arrowhead, banded, block_diagonal, max_col_count, max_row_count, round_trip, tridiagonal,

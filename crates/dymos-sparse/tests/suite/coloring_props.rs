@@ -1,6 +1,6 @@
 //! Property tests: every mode recovers random Jacobians exactly on random patterns.
 
-mod common;
+use crate::common;
 
 use common::{max_col_count, max_row_count, round_trip, values_for};
 use dymos_sparse::{Coloring, ColoringMode, Pattern, compress};

@@ -4,7 +4,7 @@
 //! forward nor reverse coloring is cheap. The fixtures are our model's structure, written by
 //! `cargo run --release -p dymos-problems --example dump_pattern [-- 500 3 <file>]`.
 
-mod common;
+use crate::common;
 
 use common::fixture::load;
 use common::{max_col_count, max_row_count, round_trip, values_for};

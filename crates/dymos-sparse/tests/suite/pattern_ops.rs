@@ -1,6 +1,6 @@
 //! Pattern construction and algebra.
 
-mod common;
+use crate::common;
 
 use common::tridiagonal;
 use dymos_sparse::{Coo, Pattern, SparseError};

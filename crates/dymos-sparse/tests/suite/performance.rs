@@ -1,6 +1,6 @@
 //! Scaling sanity checks (correctness only, no timing assertions).
 
-mod common;
+use crate::common;
 
 use common::{arrowhead, banded, round_trip, values_for};
 use dymos_sparse::{Coloring, ColoringMode};

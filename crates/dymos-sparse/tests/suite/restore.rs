@@ -1,7 +1,7 @@
 //! A coloring rebuilt from its colors alone (how a cached coloring is trusted again):
 //! same counts and recovery for every mode, and colors that do not recover are refused.
 
-mod common;
+use crate::common;
 
 use common::{arrowhead, round_trip, tridiagonal, values_for};
 use dymos_sparse::{Coloring, ColoringMode, Pattern};
@@ -32,7 +32,7 @@ fn every_mode_restores_with_the_same_counts_and_recovers() {
 
 #[test]
 fn a_substitution_coloring_restores_with_substitution() {
-    // The pattern of tests/substitution.rs where 1 + 1 solves need substitution.
+    // The pattern of tests/suite/substitution.rs where 1 + 1 solves need substitution.
     let entries = [
         (3, 0),
         (0, 1),

@@ -1,6 +1,6 @@
 //! Substitution recovery: fewer solves than any direct bicoloring, recovered accurately.
 
-mod common;
+use crate::common;
 
 use common::{max_col_count, max_row_count, round_trip, values_for};
 use dymos_sparse::{Coloring, Pattern};
