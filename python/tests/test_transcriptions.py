@@ -3,7 +3,7 @@ from Python with Dymos 1.16's keyword names: t_f = 1.801603 s (the literature's 
 
 Tolerances: Birkhoff and Picard at 25 / 10x10 nodes converge spectrally (1e-6, as the
 Rust tests of the same grids); explicit shooting's 10 RK4 steps per segment leave a
-discretization error of about 1e-5 (1e-4, as Rust's tests/explicit_shooting.rs).
+discretization error of about 1e-5 (1e-4, as Rust's tests/suite/explicit_shooting.rs).
 """
 
 import pytest
