@@ -7,6 +7,8 @@
 //! built-in problems and problem files.
 
 pub mod cases;
+#[cfg(feature = "mpi")]
+mod mpi;
 pub mod store;
 
 use crate::cli::SweepArgs;
@@ -171,6 +173,11 @@ pub fn sweep(args: SweepArgs) -> Result<Outcome> {
     // a cache file.
     dymos_model::ColoringCache::set_enabled(true);
     dymos_model::ColoringCache::set_dir(None);
+    // Under `mpirun -n N` (N > 1) the cases go over the ranks instead (sweep/mpi.rs).
+    #[cfg(feature = "mpi")]
+    if let Some(world) = mpi::world()? {
+        return mpi::sweep(&world, &args, &table, &target);
+    }
     let settings = settings_text(&args);
     let key = store::BatchKey {
         problem: &args.problem,

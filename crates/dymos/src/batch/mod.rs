@@ -78,6 +78,8 @@
 //! ```
 
 mod case;
+#[cfg(feature = "mpi")]
+pub mod mpi;
 mod neighbour;
 
 pub use case::{Case, CaseResult, ResultSink, SinkError};
@@ -131,6 +133,12 @@ pub enum BatchError {
         name: String,
         /// The value as written.
         value: String,
+    },
+    /// The batch cannot run over MPI ranks as set up (cargo feature `mpi`).
+    #[error("running the batch over MPI ranks: {reason}")]
+    Mpi {
+        /// Why, and what to do instead.
+        reason: String,
     },
     /// Two cases have the same index (results are matched to cases by index).
     #[error("two cases have index {index}; give each case its own index (its row)")]
@@ -221,36 +229,43 @@ impl Batch {
         E: std::fmt::Display,
         K: ResultSink + ?Sized,
     {
-        let solve = |case: &Case, warm: Option<Neighbour>| -> CaseResult {
-            let t0 = Instant::now();
-            let mut settings = self.settings.clone();
-            if let Some(n) = &warm {
-                settings.restart = Some(n.solution.clone());
-            }
-            let solved = build(case).map_err(|e| e.to_string()).and_then(|mut oc| {
-                run_problem_since(&mut oc, &settings, t0).map_err(|e: DymosError| e.to_string())
-            });
-            match solved {
-                Ok(r) => CaseResult {
-                    index: case.index(),
-                    status: r.status.as_str().to_string(),
-                    success: r.is_success(),
-                    objective: Some(r.objective),
-                    iterations: Some(r.iterations),
-                    seconds: t0.elapsed().as_secs_f64(),
-                    message: r.message.clone(),
-                    outputs: r
-                        .timeseries
-                        .iter()
-                        .filter_map(|(n, v)| v.last().map(|x| (n.clone(), *x)))
-                        .collect(),
-                    timeseries: r.timeseries,
-                    warm_from: warm.map(|n| n.index),
-                },
-                Err(e) => CaseResult::failed(case.index(), "error", t0.elapsed().as_secs_f64(), e),
-            }
-        };
-        self.run_with(solve, sink)
+        self.run_with(|case, warm| self.solve_built(&build, case, warm), sink)
+    }
+
+    /// Build `case`'s problem with `build` and solve it (what [`run`](Self::run) does for
+    /// each case).
+    fn solve_built<B, E>(&self, build: &B, case: &Case, warm: Option<Neighbour>) -> CaseResult
+    where
+        B: Fn(&Case) -> Result<OptimalControlProblem, E>,
+        E: std::fmt::Display,
+    {
+        let t0 = Instant::now();
+        let mut settings = self.settings.clone();
+        if let Some(n) = &warm {
+            settings.restart = Some(n.solution.clone());
+        }
+        let solved = build(case).map_err(|e| e.to_string()).and_then(|mut oc| {
+            run_problem_since(&mut oc, &settings, t0).map_err(|e: DymosError| e.to_string())
+        });
+        match solved {
+            Ok(r) => CaseResult {
+                index: case.index(),
+                status: r.status.as_str().to_string(),
+                success: r.is_success(),
+                objective: Some(r.objective),
+                iterations: Some(r.iterations),
+                seconds: t0.elapsed().as_secs_f64(),
+                message: r.message.clone(),
+                outputs: r
+                    .timeseries
+                    .iter()
+                    .filter_map(|(n, v)| v.last().map(|x| (n.clone(), *x)))
+                    .collect(),
+                timeseries: r.timeseries,
+                warm_from: warm.map(|n| n.index),
+            },
+            Err(e) => CaseResult::failed(case.index(), "error", t0.elapsed().as_secs_f64(), e),
+        }
     }
 
     /// Solve each case with `solve` (given the case and the solved neighbour to start from,
