@@ -129,7 +129,9 @@ fn mpirun_gives_the_results_file_of_one_thread() {
         .map(|s| s.to_string())
         .collect()
     };
-    let strs = |v: &[String]| v.iter().map(String::as_str).collect::<Vec<_>>();
+    fn strs(v: &[String]) -> Vec<&str> {
+        v.iter().map(String::as_str).collect()
+    }
     let mut one = args("j1.db");
     one.extend(["--jobs".into(), "1".into()]);
     let o = dymos_in(&dir, &strs(&one));

@@ -24,7 +24,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         _ => Vec::new(),
     };
     let batch = Batch::new(cases).jobs(1);
-    let solve = |case: &Case, _| CaseResult {
+    let solve = |case: &Case, _: Option<dymos::batch::Neighbour>| CaseResult {
         index: case.index(),
         status: "optimal".into(),
         success: true,
