@@ -14,7 +14,8 @@ bin="${CARGO_TARGET_DIR:-$PWD/target}/release"
 n="${1:-1000}"
 dir=$(mktemp -d)
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-mpi="mpirun --oversubscribe"
+# No binding to cores: on a shared machine a bound rank cannot move off a busy core.
+mpi="mpirun --oversubscribe --bind-to none"
 load() { cut -d' ' -f1-3 /proc/loadavg; }
 # label, command...: prints cases per second from the sweep's own summary line.
 row() {
@@ -35,9 +36,10 @@ row "mpirun -n 2 (1 solving rank)" $mpi -n 2 "$bin/dymos" sweep brachistochrone 
 row "mpirun -n 3 (2 solving ranks)" $mpi -n 3 "$bin/dymos" sweep brachistochrone --grid "$grid" --out s.db -q
 row "--jobs 2" "$bin/dymos" sweep brachistochrone --grid "$grid" --out s.db --jobs 2 -q
 # Cases that fail at once: a transcription that does not exist.
-{ echo transcription; for _ in $(seq 2000); do echo nope; done; } > "$dir/bad-cases.csv"
-row "2000 failing cases, --jobs 1" "$bin/dymos" sweep brachistochrone --cases bad-cases.csv --out bad.db --jobs 1 -q
-row "2000 failing cases, mpirun -n 2" $mpi -n 2 "$bin/dymos" sweep brachistochrone --cases bad-cases.csv --out bad.db -q
+mkdir -p "$dir/in"
+{ echo transcription; for _ in $(seq 2000); do echo nope; done; } > "$dir/in/bad-cases.csv"
+row "2000 failing cases, --jobs 1" "$bin/dymos" sweep brachistochrone --cases in/bad-cases.csv --out bad.db --jobs 1 -q
+row "2000 failing cases, mpirun -n 2" $mpi -n 2 "$bin/dymos" sweep brachistochrone --cases in/bad-cases.csv --out bad.db -q
 echo
 for r in 1 2 3; do
     echo "$($mpi -n $r "$bin/examples/batch_mpi_overhead" 20000) (load $(load))"

@@ -238,7 +238,7 @@ impl Batch {
 
 /// Poll `probe` until a message is there: a few hundred quick polls first (a reply to a
 /// request usually comes within microseconds), then polls between sleeps growing from 20 us
-/// to 1 ms, so that a waiting rank leaves its core to the solving ranks (a blocking MPI
+/// to 200 us, so that a waiting rank leaves its core to the solving ranks (a blocking MPI
 /// receive spins at full speed, which on a shared or oversubscribed node slows the solves).
 fn wait(mut probe: impl FnMut() -> Option<Status>) -> Status {
     for _ in 0..256 {
@@ -253,6 +253,6 @@ fn wait(mut probe: impl FnMut() -> Option<Status>) -> Status {
             return s;
         }
         std::thread::sleep(pause);
-        pause = (pause * 2).min(Duration::from_millis(1));
+        pause = (pause * 2).min(Duration::from_micros(200));
     }
 }
