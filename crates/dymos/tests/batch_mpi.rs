@@ -10,6 +10,9 @@
 //!
 //! Needs `mpirun` on the PATH (or `$MPIRUN`); without it the test prints why it skips, and
 //! with `DYMOS_REQUIRE_MPI=1` (CI) it fails instead.
+//!
+//! Its own test binary, not a module of `dymos_suite` (tests/suite/): each MPI rank runs this
+//! binary, and a binary of one test keeps every rank's process to what the test needs.
 #![cfg(feature = "mpi")]
 
 use dymos::batch::mpi::rsmpi;

@@ -34,4 +34,5 @@ mod report;
 mod scaling;
 mod solve_segments_cli;
 mod sweep;
+mod sweep_mpi;
 mod transcriptions_everywhere;
