@@ -18,11 +18,15 @@
 //! # Ok::<(), dymos_plot::PlotError>(())
 //! ```
 
+mod batch;
 mod draw;
 mod figure;
 mod history;
 mod sparsity;
 
+pub use batch::{
+    BatchPlot, SweepPoint, batch_svg, histogram, histogram_svg, sweep_svg, write_batch_plot,
+};
 pub use figure::{ColumnLimits, Figure, LimitLine, Trace, add_limits, add_simulation, figures};
 pub use history::{HistorySeries, history_svg};
 pub use sparsity::{Recovered, SparsityPicture, group_color, write_sparsity};

@@ -31,6 +31,10 @@ pub struct RunOptions {
     /// Start an optimal-control solve from this recorded solution, interpolated onto the
     /// current grid, instead of the problem's own guess (see [`dymos::run::apply_restart`]).
     pub restart: Option<RestartGuess>,
+    /// Start an optimal-control solve from a neighbouring problem's solution as the initial
+    /// guess only, keeping every value this problem fixes (see
+    /// [`dymos::run::apply_warm_start`]; a sweep's warm start).
+    pub warm_start: Option<RestartGuess>,
     /// After an optimal-control solve, simulate the trajectory explicitly and report the
     /// worst state mismatch as `values.sim_max_err` (and the simulated states).
     pub simulate: bool,
@@ -67,6 +71,7 @@ impl Default for RunOptions {
             refine: None,
             on_iterate: None,
             restart: None,
+            warm_start: None,
             recovery: dymos::run::Recovery::Default,
             auto_scale: dymos::scaling::DEFAULT_AUTO_SCALE,
             scaling_report: false,
@@ -97,6 +102,7 @@ impl RunOptions {
             refine: self.refine.clone(),
             simulate: self.simulate.then(dymos::SimulateOptions::default),
             restart: self.restart.clone(),
+            warm_start: self.warm_start.clone(),
             setup_only: self.setup_only,
             on_iteration: self.on_iteration.clone(),
             on_iterate: self.on_iterate.clone(),
@@ -240,9 +246,9 @@ pub fn solve_and_summarize(
     t_start: Instant,
     values: impl Fn(&Problem) -> Result<Vec<(String, f64)>, ModelError>,
 ) -> Result<RunSummary, ProblemError> {
-    if opts.restart.is_some() {
+    if opts.restart.is_some() || opts.warm_start.is_some() {
         return Err(ProblemError::Dymos(format!(
-            "problem '{name}': a restart from a recording applies to optimal-control problems only; drop the restart"
+            "problem '{name}': a restart from a recording or a warm start applies to optimal-control problems only; drop it"
         )));
     }
     problem.set_deriv_mode(opts.deriv_mode)?;

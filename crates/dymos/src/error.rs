@@ -273,6 +273,12 @@ pub enum DymosError {
         /// The setting: `restart`, `refine` or `simulate`.
         setting: &'static str,
     },
+    /// Both a restart (Dymos' `restart`: the recording's values, fixed ones included) and a
+    /// warm start (a neighbour's solution as the guess only) were asked for one run.
+    #[error(
+        "a run was given both a restart and a warm start; give one: RunSettings::restart takes the recording's values (fixed ones included, as Dymos' restart does), RunSettings::warm_start takes a neighbouring solution as the initial guess only"
+    )]
+    RestartAndWarmStart,
     /// The user's ODE panicked while declaring its variables (`Ode::setup`).
     #[error(
         "phase '{phase}': the ODE's setup panicked: {message}; fix the ODE's setup (it must declare its inputs and outputs without panicking)"

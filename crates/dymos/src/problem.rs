@@ -188,7 +188,7 @@ impl OptimalControlProblem {
         Ok((&self.layouts[i], self.phases[i].grid_spec()))
     }
 
-    fn layout(&self, phase: &str) -> Result<&PhaseLayout, DymosError> {
+    pub(crate) fn layout(&self, phase: &str) -> Result<&PhaseLayout, DymosError> {
         self.layouts
             .iter()
             .find(|l| l.name == phase)
@@ -351,7 +351,7 @@ impl OptimalControlProblem {
 
     /// The design-value array of a state, control or polynomial control, the phase tau of
     /// each value, and its size.
-    fn guess_target(
+    pub(crate) fn guess_target(
         &self,
         l: &PhaseLayout,
         name: &str,

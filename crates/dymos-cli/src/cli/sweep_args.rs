@@ -20,9 +20,37 @@ pub struct SweepArgs {
     pub grid: Vec<String>,
 
     /// The cases as a CSV file: a header row of option names (as for `--grid`), then one
-    /// row of values per case.
-    #[arg(long, value_name = "FILE")]
-    pub cases: Option<PathBuf>,
+    /// row of values per case. With `--random`: the number of cases to draw.
+    #[arg(long, value_name = "FILE|N")]
+    pub cases: Option<String>,
+
+    /// Monte Carlo: draw an option of every case from a distribution,
+    /// `NAME=uniform(LO,HI)` or `NAME=normal(MEAN,SIGMA)`; repeatable (each drawn
+    /// independently), with `--cases N` draws and `--seed S`. The same seed gives the
+    /// same cases on any machine and any number of threads.
+    #[arg(
+        long,
+        value_name = "NAME=DIST(A,B)",
+        conflicts_with = "grid",
+        requires = "cases"
+    )]
+    pub random: Vec<String>,
+
+    /// The seed of the `--random` draws (default 0).
+    #[arg(long, value_name = "S")]
+    pub seed: Option<u64>,
+
+    /// Start each case from the solution of the solved case nearest to it in the table
+    /// (fewer iterations along a sweep; with several threads the neighbour is the nearest
+    /// one already solved, so iteration counts may differ from `--jobs 1`).
+    #[arg(long = "warm-start")]
+    pub warm_start: bool,
+
+    /// Draw the objective of every case against the swept option(s) to this SVG or PNG
+    /// file (one panel per swept option; failed cases as crosses); with `--random`, the
+    /// histogram of the converged cases' objectives.
+    #[arg(long, value_name = "FILE.svg|png")]
+    pub plot: Option<PathBuf>,
 
     /// The results file (SQLite); the CSV summary is written beside it (same name, `.csv`).
     #[arg(long, value_name = "FILE")]

@@ -2,110 +2,29 @@
 //! rayon threads, each result written to one SQLite file as it finishes by one writer
 //! thread (see [`store`]), then a CSV summary beside it.
 //!
-//! The batch runner [`run_batch`] knows nothing of problems: it takes a closure that
-//! solves one case and a closure that records one result, so the same runner serves
-//! built-in problems and problem files.
+//! The batch itself runs in the library ([`dymos::batch::Batch::run_with`]): it takes a
+//! closure that solves one case (here: a built-in problem or a problem file with the
+//! case's values) and a sink that records one result (here: the results file, the
+//! progress display), so the same runner serves Rust programs and this command.
 
 pub mod cases;
+mod plot;
+mod progress;
+pub mod random;
 pub mod store;
+
+pub use dymos::batch::CaseResult;
 
 use crate::cli::SweepArgs;
 use crate::run::Outcome;
 use anyhow::{Context, Result, bail};
 use cases::CaseTable;
+use dymos::batch::{Batch, BatchSummary, Case, Neighbour, ResultSink, SinkError};
 use dymos_nlp::NlpSettings;
 use dymos_problems::{BuiltinProblem, RunOptions};
-use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::path::Path;
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::mpsc;
 use std::time::Instant;
-
-/// The result of one case, as recorded.
-#[derive(Debug, Clone, PartialEq)]
-pub struct CaseResult {
-    /// The case's row in the table.
-    pub index: usize,
-    /// How it ended: the solver's status (`optimal`, `iteration_limit`, ...), or `error`
-    /// when the problem could not be built or solved, or `panic`.
-    pub status: String,
-    /// Whether the solve converged.
-    pub success: bool,
-    /// The objective at the end of the solve (`None` when there was no solve).
-    pub objective: Option<f64>,
-    /// Solver iterations (`None` when there was no solve).
-    pub iterations: Option<usize>,
-    /// Wall-clock seconds of the case.
-    pub seconds: f64,
-    /// The solver's message, or the error.
-    pub message: String,
-    /// The problem's named results (for example `t_f`).
-    pub outputs: Vec<(String, f64)>,
-}
-
-/// Solve the cases `pending` on `jobs` threads with `solve`, handing each result to
-/// `record` on one thread as soon as it is ready (so `record` is the only writer). A case
-/// whose `solve` panics is recorded with status `panic` and the batch goes on; when `record`
-/// fails no further case starts and the error is returned.
-pub fn run_batch<S, W>(pending: &[usize], jobs: usize, solve: S, record: W) -> Result<()>
-where
-    S: Fn(usize) -> CaseResult + Sync,
-    W: FnMut(CaseResult) -> Result<()> + Send,
-{
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs)
-        .thread_name(|i| format!("dymos-sweep-{i}"))
-        .build()
-        .context("starting the sweep's threads")?;
-    let stop = AtomicBool::new(false);
-    let (tx, rx) = mpsc::channel::<CaseResult>();
-    std::thread::scope(|scope| {
-        let stop = &stop;
-        let writer = scope.spawn(move || {
-            let mut record = record;
-            for r in rx {
-                if let Err(e) = record(r) {
-                    stop.store(true, Ordering::Relaxed);
-                    return Err(e);
-                }
-            }
-            Ok(())
-        });
-        pool.install(|| {
-            pending.par_iter().for_each_with(tx, |tx, &i| {
-                if stop.load(Ordering::Relaxed) {
-                    return;
-                }
-                let t0 = Instant::now();
-                let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| solve(i)))
-                    .unwrap_or_else(|p| CaseResult {
-                        index: i,
-                        status: "panic".into(),
-                        success: false,
-                        objective: None,
-                        iterations: None,
-                        seconds: t0.elapsed().as_secs_f64(),
-                        message: panic_text(&p),
-                        outputs: Vec::new(),
-                    });
-                // The writer only stops receiving after a failed write (then `stop` is set).
-                let _ = tx.send(r);
-            });
-        });
-        writer
-            .join()
-            .unwrap_or_else(|_| bail!("the sweep's writer thread panicked"))
-    })
-}
-
-/// The text of a panic's payload.
-fn panic_text(p: &Box<dyn std::any::Any + Send>) -> String {
-    p.downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| p.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "panic".into())
-}
 
 /// How one case is solved: a built-in problem, or a problem file loaded with the case's
 /// overrides.
@@ -116,14 +35,79 @@ enum Target {
 
 /// `dymos sweep`.
 pub fn sweep(args: SweepArgs) -> Result<Outcome> {
-    let table = match &args.cases {
-        Some(path) => CaseTable::from_csv(path)?,
-        None => CaseTable::from_grids(&args.grid)?,
+    let (table, target) = prepare(&args)?;
+    let (mut store, done) = open_store(&args, &table)?;
+    let pending: Vec<usize> = (0..table.rows.len())
+        .filter(|i| !done.contains(i))
+        .collect();
+    let jobs = args.jobs.unwrap_or_else(|| {
+        std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+    });
+    if !args.quiet {
+        eprintln!(
+            "{}: {} cases ({} already in {}), {} on {jobs} threads",
+            args.problem,
+            table.rows.len(),
+            done.len(),
+            args.out.display(),
+            pending.len()
+        );
+    }
+    let t0 = Instant::now();
+    let cases: Vec<Case> = pending
+        .iter()
+        .map(|&i| Case::new(i, table.case(i)))
+        .collect();
+    let batch = Batch::new(cases).jobs(jobs).warm_start(args.warm_start);
+    let solve = |case: &Case, warm: Option<Neighbour>| {
+        solve_case(&target, &args, &table, case.index(), warm)
     };
+    let mut sink = Recorder {
+        store: &mut store,
+        progress: progress::Progress::new(table.rows.len(), done.len(), args.quiet),
+        table: &table,
+    };
+    let summary = run_batch(&batch, solve, &mut sink)?;
+    sink.progress.finish();
+    finish(&args, &table, &store, &summary, t0)
+}
+
+/// Run the batch: the one place where a sweep's cases are solved (on this process's
+/// threads; an MPI build hands them out to ranks here, with `sink` on rank 0 only).
+fn run_batch<S, K>(batch: &Batch, solve: S, sink: &mut K) -> Result<BatchSummary>
+where
+    S: Fn(&Case, Option<Neighbour>) -> CaseResult + Sync,
+    K: ResultSink + ?Sized,
+{
+    Ok(batch.run_with(solve, sink)?)
+}
+
+/// Where each finished case goes: the results file (one SQLite transaction per case), then
+/// the progress display. One thread calls it, so the file has one writer.
+struct Recorder<'a> {
+    store: &'a mut store::Store,
+    progress: progress::Progress,
+    table: &'a CaseTable,
+}
+
+impl ResultSink for Recorder<'_> {
+    fn record(&mut self, r: CaseResult) -> Result<(), SinkError> {
+        self.store.write(&r)?;
+        self.progress.record(&r, &self.table.label(r.index));
+        Ok(())
+    }
+}
+
+/// The case table and the problem of a sweep, every input checked before anything runs.
+fn prepare(args: &SweepArgs) -> Result<(CaseTable, Target)> {
+    let table = case_table(args)?;
     if let Some(n) = table.names.iter().find(|n| args.extra.contains_key(*n)) {
         bail!("option '{n}' is both swept and given as --{n}; drop one");
     }
     dymos_nlp::solver_by_name(&args.solver)?;
+    if let Some(p) = &args.plot {
+        plot::check(p)?;
+    }
     if !(args.tol.is_finite() && args.tol > 0.0) {
         bail!("--tol must be a positive number, got {}", args.tol);
     }
@@ -163,7 +147,7 @@ pub fn sweep(args: SweepArgs) -> Result<Outcome> {
     // or a bad value is reported before anything runs.
     if let Target::File { path } = &target {
         for i in 0..table.rows.len() {
-            file_problem(path, &args, &table, i)
+            file_problem(path, args, &table, i)
                 .with_context(|| format!("case {i} ({})", table.label(i)))?;
         }
     }
@@ -171,72 +155,59 @@ pub fn sweep(args: SweepArgs) -> Result<Outcome> {
     // a cache file.
     dymos_model::ColoringCache::set_enabled(true);
     dymos_model::ColoringCache::set_dir(None);
-    let settings = settings_text(&args);
+    Ok((table, target))
+}
+
+/// The results file: a new one, or the one being resumed with the cases it holds.
+fn open_store(
+    args: &SweepArgs,
+    table: &CaseTable,
+) -> Result<(store::Store, std::collections::BTreeSet<usize>)> {
+    let settings = settings_text(args);
     let key = store::BatchKey {
         problem: &args.problem,
         settings: &settings,
-        table: &table,
+        table,
     };
-    let (mut store, done) = if args.resume {
-        store::Store::resume(&args.out, &key)?
+    if args.resume {
+        store::Store::resume(&args.out, &key)
     } else {
-        (store::Store::create(&args.out, &key)?, Default::default())
-    };
-    let pending: Vec<usize> = (0..table.rows.len())
-        .filter(|i| !done.contains(i))
-        .collect();
-    let jobs = args.jobs.unwrap_or_else(|| {
-        std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
-    });
-    if !args.quiet {
-        eprintln!(
-            "{}: {} cases ({} already in {}), {} on {jobs} threads",
-            args.problem,
-            table.rows.len(),
-            done.len(),
-            args.out.display(),
-            pending.len()
-        );
+        Ok((store::Store::create(&args.out, &key)?, Default::default()))
     }
-    let t0 = Instant::now();
-    let mut failed = 0usize;
-    let mut finished = done.len();
+}
+
+/// After the batch: the CSV summary, the plot, the final count.
+fn finish(
+    args: &SweepArgs,
+    table: &CaseTable,
+    store: &store::Store,
+    summary: &BatchSummary,
+    t0: Instant,
+) -> Result<Outcome> {
     let total = table.rows.len();
-    let solve = |i: usize| solve_case(&target, &args, &table, i);
-    run_batch(&pending, jobs, solve, |r| {
-        store.write(&r)?;
-        finished += 1;
-        if !r.success {
-            failed += 1;
-        }
-        if !args.quiet {
-            let obj = r.objective.map_or("-".to_string(), |o| format!("{o:.6}"));
-            eprintln!(
-                "[{finished}/{total}] case {} {}: {} objective {obj} ({} iterations, {:.2} s){}",
-                r.index,
-                table.label(r.index),
-                r.status,
-                r.iterations.map_or("-".to_string(), |n| n.to_string()),
-                r.seconds,
-                if r.success || r.message.is_empty() {
-                    String::new()
-                } else {
-                    format!(": {}", r.message)
-                }
-            );
-        }
-        Ok(())
-    })?;
     let csv = args.out.with_extension("csv");
-    let rows = store.write_csv(&table, &csv)?;
+    let rows = store.write_csv(table, &csv)?;
+    if let Some(p) = &args.plot {
+        let n = plot::write(
+            p,
+            &args.problem,
+            table,
+            &store.objectives()?,
+            !args.random.is_empty(),
+        )?;
+        if !args.quiet {
+            eprintln!("plot of {n} cases: {}", p.display());
+        }
+    }
     println!(
-        "{} cases solved in {:.2} s ({failed} not converged); results {} ({rows} rows), summary {}",
-        pending.len(),
+        "{} cases solved in {:.2} s ({} not converged); results {} ({rows} rows), summary {}",
+        summary.cases,
         t0.elapsed().as_secs_f64(),
+        summary.failed,
         args.out.display(),
         csv.display()
     );
-    Ok(if failed == 0 && rows == total {
+    Ok(if summary.failed == 0 && rows == total {
         Outcome::Success
     } else {
         Outcome::NotConverged
@@ -253,6 +224,9 @@ fn settings_text(args: &SweepArgs) -> String {
         format!("max-iter={}", args.max_iter),
         format!("recovery={:?}", args.recovery),
     ];
+    if args.warm_start {
+        parts.push("warm-start".into());
+    }
     parts.extend(args.extra.iter().map(|(k, v)| format!("--{k}={v}")));
     parts.extend(args.set.iter().map(|s| format!("--set {s}")));
     parts.join(" ")
@@ -291,18 +265,29 @@ fn file_problem(
 }
 
 /// Solve case `i` and summarize it (an error is a result with status `error`).
-fn solve_case(target: &Target, args: &SweepArgs, table: &CaseTable, i: usize) -> CaseResult {
+fn solve_case(
+    target: &Target,
+    args: &SweepArgs,
+    table: &CaseTable,
+    i: usize,
+    warm: Option<Neighbour>,
+) -> CaseResult {
     let t0 = Instant::now();
+    let options = |extra| {
+        let mut o = run_options(args, extra);
+        o.warm_start = warm.map(|n| n.solution.clone());
+        o
+    };
     let run = || -> Result<dymos_problems::RunSummary> {
         match target {
             Target::Builtin(p) => {
                 let mut extra = args.extra.clone();
                 extra.extend(table.case(i).map(|(n, v)| (n.to_string(), v.to_string())));
-                Ok(p.run(&run_options(args, extra))?)
+                Ok(p.run(&options(extra))?)
             }
             Target::File { path } => {
                 let f = file_problem(path, args, table, i)?;
-                Ok(f.run(&run_options(args, BTreeMap::new()))?)
+                Ok(f.run(&options(BTreeMap::new()))?)
             }
         }
     };
@@ -316,16 +301,36 @@ fn solve_case(target: &Target, args: &SweepArgs, table: &CaseTable, i: usize) ->
             seconds: t0.elapsed().as_secs_f64(),
             message: s.message.clone(),
             outputs: s.values.clone(),
+            // Kept for the neighbours' warm start only (the batch drops it after).
+            timeseries: match args.warm_start && s.status.is_success() {
+                true => s.timeseries.clone(),
+                false => Vec::new(),
+            },
+            warm_from: warm.map(|n| n.index),
         },
-        Err(e) => CaseResult {
-            index: i,
-            status: "error".into(),
-            success: false,
-            objective: None,
-            iterations: None,
-            seconds: t0.elapsed().as_secs_f64(),
-            message: crate::message(&e),
-            outputs: Vec::new(),
-        },
+        Err(e) => CaseResult::failed(i, "error", t0.elapsed().as_secs_f64(), crate::message(&e)),
+    }
+}
+
+/// The case table of the arguments: a CSV file, grids, or Monte Carlo draws.
+fn case_table(args: &SweepArgs) -> Result<CaseTable> {
+    if !args.random.is_empty() {
+        let Some(n) = &args.cases else {
+            bail!("--random needs --cases N, the number of draws (and --seed S)");
+        };
+        let n: usize = match n.trim().parse() {
+            Ok(n) if n >= 1 => n,
+            _ => bail!(
+                "--cases {n}: with --random, --cases is the number of cases to draw, a whole number 1 or more"
+            ),
+        };
+        return random::from_random(&args.random, n, args.seed);
+    }
+    if args.seed.is_some() {
+        bail!("--seed applies to --random draws; give --random NAME=uniform(LO,HI) or drop --seed");
+    }
+    match &args.cases {
+        Some(path) => CaseTable::from_csv(Path::new(path)),
+        None => CaseTable::from_grids(&args.grid),
     }
 }

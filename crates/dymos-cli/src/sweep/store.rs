@@ -3,7 +3,8 @@
 //!
 //! Tables: `sweep` (key/value: the problem, the settings every case shares, the format),
 //! `cases` (the case table: `case_index` and one column per swept option), `results`
-//! (`case_index`, `status`, `success`, `objective`, `iterations`, `seconds`, `message`) and
+//! (`case_index`, `status`, `success`, `objective`, `iterations`, `seconds`, `message`,
+//! `warm_from`: the case a warm start began from, or NULL) and
 //! `outputs` (`case_index`, `name`, `value`: the problem's named results such as `t_f`).
 
 use super::CaseResult;
@@ -14,7 +15,7 @@ use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
 /// The format written to the `sweep` table (a file of another format is not resumed).
-const FORMAT: &str = "dymos-sweep 1";
+const FORMAT: &str = "dymos-sweep 2";
 
 /// A row of `results` as the CSV summary reads it: case, status, objective, iterations,
 /// seconds.
@@ -77,7 +78,8 @@ impl Store {
              CREATE TABLE cases (case_index INTEGER PRIMARY KEY{columns});
              CREATE TABLE results (case_index INTEGER PRIMARY KEY REFERENCES cases,
                  status TEXT NOT NULL, success INTEGER NOT NULL, objective REAL,
-                 iterations INTEGER, seconds REAL NOT NULL, message TEXT NOT NULL);
+                 iterations INTEGER, seconds REAL NOT NULL, message TEXT NOT NULL,
+                 warm_from INTEGER);
              CREATE TABLE outputs (case_index INTEGER NOT NULL REFERENCES cases,
                  name TEXT NOT NULL, value REAL, PRIMARY KEY (case_index, name));"
         ))?;
@@ -170,7 +172,7 @@ impl Store {
     pub fn write(&mut self, r: &CaseResult) -> Result<()> {
         let tx = self.conn.transaction()?;
         tx.execute(
-            "INSERT INTO results VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
+            "INSERT INTO results VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)",
             params![
                 r.index as i64,
                 r.status,
@@ -178,7 +180,8 @@ impl Store {
                 r.objective,
                 r.iterations.map(|n| n as i64),
                 r.seconds,
-                r.message
+                r.message,
+                r.warm_from.map(|n| n as i64)
             ],
         )?;
         for (name, value) in &r.outputs {
@@ -189,6 +192,19 @@ impl Store {
         }
         tx.commit()
             .with_context(|| format!("writing {}", self.path.display()))
+    }
+
+    /// `(case, converged, objective)` of every finished case, in case order.
+    pub fn objectives(&self) -> Result<Vec<(usize, bool, Option<f64>)>> {
+        let mut st = self
+            .conn
+            .prepare("SELECT case_index, success, objective FROM results ORDER BY case_index")?;
+        let rows = st
+            .query_map([], |r| {
+                Ok((r.get::<_, i64>(0)? as usize, r.get(1)?, r.get(2)?))
+            })?
+            .collect::<Result<_, _>>()?;
+        Ok(rows)
     }
 
     /// Write the CSV summary of every finished case to `csv`: `case`, the swept options, then

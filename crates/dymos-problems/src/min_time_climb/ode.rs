@@ -19,6 +19,16 @@ pub struct MinTimeClimbOde {
     thrust: Arc<GridInterp>,
     atm: &'static UsAtmosphere1976,
     vars: Vars,
+    /// Multiplies the drag (1 by default): a dispersed aerodynamic model in a Monte Carlo.
+    drag_factor: f64,
+}
+
+impl MinTimeClimbOde {
+    /// The ODE with the drag multiplied by `factor` (Dymos' example has 1).
+    pub fn with_drag_factor(mut self, factor: f64) -> Self {
+        self.drag_factor = factor;
+        self
+    }
 }
 
 /// The handles of [`MinTimeClimbOde`]'s variables, set in its `setup`.
@@ -46,6 +56,7 @@ impl Default for MinTimeClimbOde {
             thrust: thrust_table(),
             atm: UsAtmosphere1976::standard(),
             vars: Vars::default(),
+            drag_factor: 1.0,
         }
     }
 }
@@ -82,6 +93,7 @@ impl Ode for MinTimeClimbOde {
         let atm = self.atm.eval(h);
         let mach = v / atm.sos;
         let (l, d) = lift_drag(mach, atm.rho, v, alpha);
+        let d = d * self.drag_factor;
         let t = max_thrust(&self.thrust, mach, h);
         let [r_dot, h_dot, v_dot, gam_dot] = flight_path_rates(t, d, l, m, v, gam, alpha);
         o[x.r_dot] = r_dot;

@@ -166,12 +166,36 @@ impl BuiltinProblem for MinTimeClimbProblem {
             ("segments", "number of segments (default 15)"),
             ("order", "order of each segment (default 3)"),
             ("compressed", "true|false (default true)"),
+            (
+                "m0",
+                "initial mass in kg (default 19030.468, Dymos' example)",
+            ),
+            ("drag-factor", "multiplies the drag (default 1)"),
         ]
     }
     fn run(&self, opts: &RunOptions) -> Result<RunSummary, ProblemError> {
         let t0 = std::time::Instant::now();
-        let oc = problem(grid_from(opts)?, opts.deriv_mode)
+        let positive = |key: &str, default: f64| -> Result<f64, ProblemError> {
+            match opts.get(key, default)? {
+                x if x.is_finite() && x > 0.0 => Ok(x),
+                _ => Err(ProblemError::BadOption {
+                    option: key.to_string(),
+                    value: format!(
+                        "{} (a positive number is needed)",
+                        opts.extra.get(key).cloned().unwrap_or_default()
+                    ),
+                }),
+            }
+        };
+        let (m0, drag) = (positive("m0", M0)?, positive("drag-factor", 1.0)?);
+        let ode = MinTimeClimbOde::default().with_drag_factor(drag);
+        let mut oc = problem_of(phase_with(ode, grid_from(opts)?), opts.deriv_mode)
             .map_err(|e| ProblemError::Dymos(e.to_string()))?;
+        if m0 != M0 {
+            // Dymos' guess of the final mass, shifted with the initial one.
+            oc.set_linear_guess("phase0", "m", &[m0], &[16_841.431 - M0 + m0])
+                .map_err(|e| ProblemError::Dymos(e.to_string()))?;
+        }
         crate::run::solve_oc(self.name(), oc, opts, t0, |p| {
             let f = |n: &str| p.final_value("phase0", n);
             Ok(vec![

@@ -14,10 +14,14 @@
 //! do not depend on the number of threads (the same statuses and objectives bit for bit,
 //! for a deterministic backend).
 //!
-//! Warm start from a solved neighbour is not offered yet: a restart through
-//! [`run_problem`](crate::run_problem) takes the neighbour's time span and end values too,
-//! which a case that fixes them (a fixed duration, a fixed final state) must keep; the
-//! `solve` closure of [`Batch::run_with`] is always given `None` for now.
+//! Warm start ([`Batch::warm_start`], off by default): a case starts from the solution of
+//! the nearest case solved so far (by the distance of their values, each name scaled by
+//! its range over the table) as the initial guess only; every value the case fixes (a
+//! fixed time, fixed initial or final states, parameters, bounds, the swept option) is the
+//! case's own (see [`apply_warm_start`](crate::run::apply_warm_start)). The answer is the
+//! cold start's within the solver's tolerance; on several threads the neighbour is the
+//! nearest one already solved, so iteration counts (not statuses) may differ from one
+//! thread's.
 //!
 //! # Example
 //!
@@ -185,6 +189,15 @@ impl Batch {
         self
     }
 
+    /// Start each case from the solution of the nearest case solved so far, as the
+    /// initial guess only (default off; see the [module docs](self)). The `solve` closure
+    /// of [`run_with`](Self::run_with) is then given that neighbour; [`run`](Self::run)
+    /// uses it through [`RunSettings::warm_start`].
+    pub fn warm_start(mut self, on: bool) -> Self {
+        self.warm_start = on;
+        self
+    }
+
     /// Hand each result's solved timeseries to the sink ([`CaseResult::timeseries`];
     /// default off, to keep a large batch's memory and results small).
     pub fn keep_timeseries(mut self, on: bool) -> Self {
@@ -225,7 +238,7 @@ impl Batch {
             let t0 = Instant::now();
             let mut settings = self.settings.clone();
             if let Some(n) = &warm {
-                settings.restart = Some(n.solution.clone());
+                settings.warm_start = Some(n.solution.clone());
             }
             let solved = build(case).map_err(|e| e.to_string()).and_then(|mut oc| {
                 run_problem_since(&mut oc, &settings, t0).map_err(|e: DymosError| e.to_string())
@@ -253,8 +266,8 @@ impl Batch {
         self.run_with(solve, sink)
     }
 
-    /// Solve each case with `solve` (given the case and the solved neighbour to start from,
-    /// for now always `None`, see the [module docs](self)) and hand its result to `sink` on
+    /// Solve each case with `solve` (given the case and, with [`warm_start`](Self::warm_start),
+    /// the solved neighbour to start from, else `None`) and hand its result to `sink` on
     /// one thread as soon as it is ready. A `solve` that panics is recorded with status `panic` and the batch goes
     /// on; when `sink` fails no further case starts and its error is returned.
     pub fn run_with<S, K>(&self, solve: S, sink: &mut K) -> Result<BatchSummary, BatchError>

@@ -64,6 +64,7 @@ mod restart;
 mod result;
 mod settings;
 mod stall;
+mod warm;
 
 pub use active::{ActiveConstraint, ActiveKind, Side, active_constraints};
 pub use consistency::{ConsistencyCheck, OdeConsistency, StateMismatch, check_consistency};
@@ -76,6 +77,7 @@ pub use restart::{RestartGuess, apply_restart, warm_start_settings};
 pub use result::{RunResult, Timings};
 pub use settings::{RunSettings, collocation_settings};
 pub use stall::StallDetection;
+pub use warm::apply_warm_start;
 
 use crate::error::DymosError;
 use crate::problem::OptimalControlProblem;
@@ -113,15 +115,22 @@ pub fn run_problem_since(
     t_start: Instant,
 ) -> Result<RunResult, DymosError> {
     let solver = dymos_nlp::solver_by_name(&settings.solver)?;
-    if let Some(guess) = &settings.restart {
-        apply_restart(oc, guess)?;
+    match (&settings.restart, &settings.warm_start) {
+        (Some(_), Some(_)) => return Err(DymosError::RestartAndWarmStart),
+        (Some(guess), None) => {
+            apply_restart(oc, guess)?;
+        }
+        (None, Some(guess)) => {
+            apply_warm_start(oc, guess)?;
+        }
+        (None, None) => {}
     }
     // A backend's settings: the user's, with the warm-start options of a restart and the
     // collocation defaults of that backend (recovery may switch backends).
     let settings_for = |backend: &str| {
-        let mut nlp = match &settings.restart {
-            Some(_) => warm_start_settings(backend, &settings.nlp),
-            None => settings.nlp.clone(),
+        let mut nlp = match settings.restart.is_some() || settings.warm_start.is_some() {
+            true => warm_start_settings(backend, &settings.nlp),
+            false => settings.nlp.clone(),
         };
         if settings.collocation_defaults {
             nlp = collocation_settings(backend, &nlp);
@@ -193,6 +202,7 @@ pub fn run_model(
 ) -> Result<RunResult, DymosError> {
     let refused = [
         (settings.restart.is_some(), "restart"),
+        (settings.warm_start.is_some(), "warm_start"),
         (settings.refine.is_some(), "refine"),
         (settings.simulate.is_some(), "simulate"),
     ];

@@ -46,6 +46,14 @@ pub struct RunSettings {
     /// the problem's own guess (Dymos' `restart`), with the warm-start options of
     /// [`warm_start_settings`](super::warm_start_settings).
     pub restart: Option<RestartGuess>,
+    /// Start from this solution of a neighbouring problem (another case of a sweep) as the
+    /// initial guess only: its time, states and controls interpolated onto the current
+    /// grid, while every value this problem fixes (a fixed initial time or duration, fixed
+    /// initial or final states, controls that are not optimized, parameters) stays this
+    /// problem's (see [`apply_warm_start`](super::apply_warm_start)). With the warm-start
+    /// options of [`warm_start_settings`](super::warm_start_settings), as a restart. Not
+    /// together with [`restart`](Self::restart).
+    pub warm_start: Option<RestartGuess>,
     /// Set up the problem (sparsity and coloring) but do not solve it: the result then has
     /// status `user_stop`, no iterations, and the total-Jacobian coloring in
     /// [`RunResult::coloring`](super::RunResult::coloring).
@@ -97,6 +105,7 @@ impl Default for RunSettings {
             refine: None,
             simulate: None,
             restart: None,
+            warm_start: None,
             setup_only: false,
             auto_scale: crate::scaling::DEFAULT_AUTO_SCALE,
             scaling_report: false,
@@ -149,6 +158,12 @@ impl RunSettings {
     /// Start from this recorded solution.
     pub fn restart(mut self, guess: RestartGuess) -> Self {
         self.restart = Some(guess);
+        self
+    }
+    /// Start from a neighbouring problem's solution as the initial guess only (see
+    /// [`warm_start`](Self::warm_start)).
+    pub fn warm_start(mut self, guess: RestartGuess) -> Self {
+        self.warm_start = Some(guess);
         self
     }
     /// Set up only, without solving.
