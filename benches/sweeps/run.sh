@@ -3,6 +3,8 @@
 #
 #   bash benches/sweeps/run.sh [CASES] [MC_CASES]      (defaults 1000 and 200)
 #
+# prints a markdown table and the derived figures; about 2 minutes on an idle 2-core machine.
+#
 # 1. CASES brachistochrone solves, x_f from 5 to 15 (`dymos sweep --grid x_f=5:15:CASES`):
 #    cold on 1 and 2 threads (cases per second, parallel efficiency = rate(2) / (2 rate(1))),
 #    and warm-started on 1 thread (iterations warm against cold).
@@ -17,8 +19,11 @@ cd "$(dirname "$0")/../.."
 N=${1:-1000}
 MC=${2:-200}
 export CARGO_TARGET_DIR=${CARGO_TARGET_DIR:-$PWD/target}
-cargo build --release --workspace --bin dymos >/dev/null
-DYMOS=$CARGO_TARGET_DIR/release/dymos
+# DYMOS=/path/to/dymos runs that binary instead of building one.
+if [ -z "${DYMOS:-}" ]; then
+  cargo build --release --workspace --bin dymos >/dev/null
+  DYMOS=$CARGO_TARGET_DIR/release/dymos
+fi
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
 load() { cut -d' ' -f1 /proc/loadavg; }

@@ -229,3 +229,38 @@ fn bad_random_input_is_refused() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The min-time climb's Monte Carlo options: `--m0` and `--drag-factor` at Dymos' values
+/// give the default run's objective bit for bit (the reference 324.0595946 s), and a value
+/// that is not a positive number is refused naming the option.
+#[test]
+fn the_climb_dispersion_options_keep_the_reference_and_refuse_bad_values() {
+    let dir = scratch("sweep-climb-options");
+    let objective = |extra: &[&str]| -> u64 {
+        let mut args = vec!["run", "min-time-climb", "--no-files", "-q", "--json", "-"];
+        args.extend(extra);
+        let o = dymos_in(&dir, &args);
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        v["objective"].as_f64().unwrap().to_bits()
+    };
+    let reference = objective(&[]);
+    assert!((f64::from_bits(reference) - 324.0595946).abs() < 5e-8);
+    assert_eq!(
+        objective(&["--m0", "19030.468", "--drag-factor", "1"]),
+        reference
+    );
+    for (flag, value) in [("--m0", "0"), ("--drag-factor", "0")] {
+        refused_naming(
+            &dir,
+            &["run", "min-time-climb", "--no-files", flag, value],
+            &[&flag[2..], "positive"],
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -159,6 +159,25 @@ mod tests {
         let m = mean(&g);
         let sd = (g.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt();
         assert!((sd - 2.0).abs() < 5.0 * 0.01, "{sd}");
+        // Kolmogorov-Smirnov on the uniform: sup |F_n - F| below 1.63 / sqrt(n), the
+        // asymptotic 1% critical value (0.0115 here).
+        let mut sorted = u.clone();
+        sorted.sort_by(f64::total_cmp);
+        let ks = sorted
+            .iter()
+            .enumerate()
+            .map(|(k, x)| {
+                let f = (x - 2.0) / 3.0;
+                (f - k as f64 / n as f64)
+                    .abs()
+                    .max(((k + 1) as f64 / n as f64 - f).abs())
+            })
+            .fold(0.0, f64::max);
+        assert!(ks < 1.63 / (n as f64).sqrt(), "KS {ks}");
+        // The normal's mass within one sigma is erf(1/sqrt 2) = 0.682689; the fraction's
+        // standard error is sqrt(p (1 - p) / n) = 0.0033, bound at 5 of them.
+        let inside = g.iter().filter(|x| (*x - 10.0).abs() < 2.0).count() as f64 / n as f64;
+        assert!((inside - 0.682689).abs() < 5.0 * 0.0033, "{inside}");
         // The text of each value reads back as the same number (cases run exactly as drawn).
         assert!(
             t.rows
