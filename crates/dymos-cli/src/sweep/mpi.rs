@@ -7,16 +7,17 @@
 //!
 //! Started without `mpirun`, or by `mpirun -n 1`, the sweep runs on threads as usual
 //! (`--jobs`). Under `mpirun` with more ranks, `--jobs` is refused: each rank is one solver,
-//! so the number of solvers is chosen with `mpirun -n`.
+//! so the number of solvers is chosen with `mpirun -n`; so is `--warm-start` (a rank does
+//! not see the solutions of the others).
 
 use super::cases::CaseTable;
-use super::{Target, settings_text, solve_case, store};
+use super::{Recorder, Target, finish, open_store, progress, solve_case};
 use crate::cli::SweepArgs;
 use crate::run::Outcome;
 use anyhow::{Result, anyhow, bail};
 use dymos::batch::mpi::rsmpi::environment::Universe;
 use dymos::batch::mpi::rsmpi::topology::{Communicator, SimpleCommunicator};
-use dymos::batch::{Batch, Case, SinkError};
+use dymos::batch::{Batch, Case, CaseResult, Neighbour, SinkError};
 use std::time::Instant;
 
 /// The MPI world of a process that `mpirun` started with more than one rank. MPI is
@@ -74,30 +75,28 @@ pub(super) fn sweep(
             size - 1
         );
     }
-    let solve = |case: &Case, _: Option<dymos::batch::Neighbour>| {
-        to_batch(solve_case(target, args, table, case.index()))
-    };
+    if args.warm_start {
+        if rank != 0 {
+            return Ok(Outcome::NotConverged);
+        }
+        bail!(
+            "--warm-start under mpirun ({size} ranks): a rank solves its cases without the \
+             other ranks' solutions; drop --warm-start, or run without mpirun to warm-start \
+             on threads"
+        );
+    }
+    let solve =
+        |case: &Case, _: Option<Neighbour>| solve_case(target, args, table, case.index(), None);
+    let mut no_sink = |_: CaseResult| -> Result<(), SinkError> { Ok(()) };
     if rank != 0 {
-        let mut no_sink = |_: dymos::batch::CaseResult| -> Result<(), SinkError> { Ok(()) };
         Batch::new(Vec::new()).run_mpi_with(world, solve, &mut no_sink)?;
         return Ok(Outcome::Success);
     }
-    let settings = settings_text(args);
-    let key = store::BatchKey {
-        problem: &args.problem,
-        settings: &settings,
-        table,
-    };
-    let opened = match args.resume {
-        true => store::Store::resume(&args.out, &key),
-        false => store::Store::create(&args.out, &key).map(|s| (s, Default::default())),
-    };
-    let (mut store, done) = match opened {
+    let (mut store, done) = match open_store(args, table) {
         Ok(s) => s,
         Err(e) => {
             // An empty batch sends every other rank home before the error is reported.
-            let mut none = |_: dymos::batch::CaseResult| -> Result<(), SinkError> { Ok(()) };
-            Batch::new(Vec::new()).run_mpi_with(world, solve, &mut none)?;
+            Batch::new(Vec::new()).run_mpi_with(world, solve, &mut no_sink)?;
             return Err(e);
         }
     };
@@ -105,81 +104,24 @@ pub(super) fn sweep(
         .filter(|i| !done.contains(i))
         .map(|i| Case::new(i, table.case(i)))
         .collect();
-    let pending = cases.len();
     if !args.quiet {
         eprintln!(
-            "{}: {} cases ({} already in {}), {pending} on {size} MPI ranks (rank 0 hands out the cases and writes the results, {} solve)",
+            "{}: {} cases ({} already in {}), {} on {size} MPI ranks (rank 0 hands out the cases and writes the results, {} solve)",
             args.problem,
             table.rows.len(),
             done.len(),
             args.out.display(),
+            cases.len(),
             size - 1
         );
     }
     let t0 = Instant::now();
-    let total = table.rows.len();
-    let (mut failed, mut finished) = (0usize, done.len());
-    let mut sink = |r: dymos::batch::CaseResult| -> Result<(), SinkError> {
-        let r = from_batch(r);
-        store.write(&r).map_err(|e| -> SinkError { e.into() })?;
-        finished += 1;
-        if !r.success {
-            failed += 1;
-        }
-        if !args.quiet {
-            let obj = r.objective.map_or("-".to_string(), |o| format!("{o:.6}"));
-            eprintln!(
-                "[{finished}/{total}] case {} {}: {} objective {obj}",
-                r.index,
-                table.label(r.index),
-                r.status
-            );
-        }
-        Ok(())
+    let mut sink = Recorder {
+        store: &mut store,
+        progress: progress::Progress::new(table.rows.len(), done.len(), args.quiet),
+        table,
     };
-    Batch::new(cases).run_mpi_with(world, solve, &mut sink)?;
-    let csv = args.out.with_extension("csv");
-    let rows = store.write_csv(table, &csv)?;
-    println!(
-        "{pending} cases solved in {:.2} s on {size} MPI ranks (1 dispatching, {} solving; {failed} not converged); results {} ({rows} rows), summary {}",
-        t0.elapsed().as_secs_f64(),
-        size - 1,
-        args.out.display(),
-        csv.display()
-    );
-    Ok(if failed == 0 && rows == total {
-        Outcome::Success
-    } else {
-        Outcome::NotConverged
-    })
-}
-
-/// The sweep's result as the library's (the same fields; the sweep keeps no timeseries).
-fn to_batch(r: super::CaseResult) -> dymos::batch::CaseResult {
-    dymos::batch::CaseResult {
-        index: r.index,
-        status: r.status,
-        success: r.success,
-        objective: r.objective,
-        iterations: r.iterations,
-        seconds: r.seconds,
-        message: r.message,
-        outputs: r.outputs,
-        timeseries: Vec::new(),
-        warm_from: None,
-    }
-}
-
-/// The library's result as the sweep's store records it.
-fn from_batch(r: dymos::batch::CaseResult) -> super::CaseResult {
-    super::CaseResult {
-        index: r.index,
-        status: r.status,
-        success: r.success,
-        objective: r.objective,
-        iterations: r.iterations,
-        seconds: r.seconds,
-        message: r.message,
-        outputs: r.outputs,
-    }
+    let summary = Batch::new(cases).run_mpi_with(world, solve, &mut sink)?;
+    sink.progress.finish();
+    finish(args, table, &store, &summary, t0, Some(size))
 }

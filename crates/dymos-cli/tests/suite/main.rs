@@ -34,5 +34,6 @@ mod report;
 mod scaling;
 mod solve_segments_cli;
 mod sweep;
+mod sweep_more;
 mod sweep_mpi;
 mod transcriptions_everywhere;

@@ -23,6 +23,7 @@ mod bad_input_names;
 mod bad_input_ode;
 mod bad_input_settings;
 mod batch;
+mod batch_warm;
 mod birkhoff_grid;
 mod consistency;
 mod expr_ode;
