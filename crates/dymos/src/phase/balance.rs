@@ -130,7 +130,17 @@ impl<O: OdeSystem> Phase<O> {
             reason,
         };
         for (k, b) in self.balances.iter().enumerate() {
-            self.check_balance_transcription(b, tr)?;
+            // Where the transcription makes the boundary value a design value, independent
+            // of the balanced variable, the method refuses (the Newton matrix would be
+            // singular).
+            if let Some(fix) = tr.balance_refusal(self, b) {
+                return Err(DymosError::UnsupportedByTranscription {
+                    phase: self.name.clone(),
+                    option: format!("the boundary balance of '{}' on '{}'", b.param, b.name),
+                    transcription: tr.method_name(),
+                    fix,
+                });
+            }
             if self.balances[..k].iter().any(|a| a.param == b.param) {
                 return Err(err(
                     b,
@@ -198,55 +208,6 @@ impl<O: OdeSystem> Phase<O> {
                     ),
                 ));
             }
-        }
-        Ok(())
-    }
-}
-
-impl<O: OdeSystem> Phase<O> {
-    /// Refuse a balance where the transcription makes its boundary value a design value,
-    /// independent of the balanced variable (the Newton matrix would be singular): every
-    /// state under Birkhoff, the unsolved states under Radau and Gauss-Lobatto (with
-    /// `solve_segments` they are solved from the segment's start or end, as in Dymos), and
-    /// under backward integration (Picard shooting or `solve_segments` backward) the final
-    /// states, which are then the design values.
-    fn check_balance_transcription(
-        &self,
-        b: &BoundaryBalance,
-        tr: Transcription,
-    ) -> Result<(), DymosError> {
-        let refuse = |fix: String| DymosError::UnsupportedByTranscription {
-            phase: self.name.clone(),
-            option: format!("the boundary balance of '{}' on '{}'", b.param, b.name),
-            transcription: tr.name(),
-            fix,
-        };
-        let solve = |o: &super::StateOptions| o.solve_segments.unwrap_or(self.grid.solve_segments);
-        let backward = match tr {
-            Transcription::ExplicitShooting(_) | Transcription::Analytic => false,
-            Transcription::PicardShooting(p) => {
-                p.direction == crate::grid::PicardDirection::Backward
-            }
-            Transcription::Radau | Transcription::GaussLobatto => {
-                if let Some((s, _)) = self.states.iter().find(|(_, o)| !solve(o).is_on()) {
-                    return Err(refuse(format!(
-                        "the state '{s}' is a design value at every node, independent of the balanced variable (the Newton matrix is singular): solve the states by Newton (GridSpec::with_solve_segments(SolveSegments::Forward), Dymos' solve_segments='forward'), use explicit or Picard shooting (GridSpec::explicit_shooting, GridSpec::picard_shooting), or use a boundary constraint (add_boundary_constraint) with the variable free"
-                    )));
-                }
-                self.states
-                    .iter()
-                    .any(|(_, o)| solve(o) == crate::grid::SolveSegments::Backward)
-            }
-            Transcription::Birkhoff(_) => {
-                return Err(refuse("the states are design values there, independent of the balanced variable (the Newton matrix is singular): use explicit or Picard shooting (GridSpec::explicit_shooting, GridSpec::picard_shooting), Radau or Gauss-Lobatto with solve_segments, an analytic grid, or a boundary constraint (add_boundary_constraint) with the variable free".into()));
-            }
-        };
-        let is_state = self.states.iter().any(|(s, _)| s == &b.name);
-        if backward && b.loc == Loc::Final && is_state {
-            return Err(refuse(format!(
-                "integrating backward, the final value of the state '{}' is a design value, independent of the balanced variable (the Newton matrix is singular): integrate forward (PicardDirection::Forward, SolveSegments::Forward), or use a boundary constraint",
-                b.name
-            )));
         }
         Ok(())
     }

@@ -97,6 +97,14 @@ impl Method for Analytic {
             fix: "an analytic phase has no collocation defects whose multipliers estimate the costates; pose the ODE on a Radau or Gauss-Lobatto grid for them",
         })
     }
+    /// The states are the closed form's outputs, functions of time and the parameters: every balance is solvable.
+    fn balance_refusal<O: OdeSystem>(
+        &self,
+        _ph: &Phase<O>,
+        _b: &crate::phase::BoundaryBalance,
+    ) -> Option<String> {
+        None
+    }
     fn refine_refusal(&self) -> Option<Refusal> {
         Some(refuse::SHOOTING_REFINE)
     }

@@ -94,6 +94,14 @@ impl Method for ExplicitShooting {
     fn costate_refusal(&self) -> Option<Refusal> {
         Some(refuse::SHOOTING_COSTATES)
     }
+    /// The states are integrated forward inside the model: every balance is solvable.
+    fn balance_refusal<O: OdeSystem>(
+        &self,
+        _ph: &Phase<O>,
+        _b: &crate::phase::BoundaryBalance,
+    ) -> Option<String> {
+        None
+    }
     fn refine_refusal(&self) -> Option<Refusal> {
         Some(refuse::SHOOTING_REFINE)
     }

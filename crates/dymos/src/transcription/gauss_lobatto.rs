@@ -39,6 +39,15 @@ impl Method for GaussLobatto {
     fn supports_solve_segments(&self) -> bool {
         true
     }
+    /// A balance needs every state solved by `solve_segments` (and forward for a final
+    /// state's balance).
+    fn balance_refusal<O: OdeSystem>(
+        &self,
+        ph: &Phase<O>,
+        b: &crate::phase::BoundaryBalance,
+    ) -> Option<String> {
+        super::solve_segments::balance_refusal(ph, b)
+    }
     fn costate(&self, grid: &GridData, mu: &[f64]) -> Option<Result<Vec<f64>, crate::GridError>> {
         Some(crate::costate::gl_costate(grid, mu))
     }

@@ -39,7 +39,7 @@ pub use components::{LinkageExpression, LinkageProblem};
 use crate::error::DymosError;
 use crate::grid::{GridData, Transcription};
 use crate::ode_system::{OdeSignature, OdeSystem};
-use crate::phase::{Phase, PhaseLayout};
+use crate::phase::{BoundaryBalance, Phase, PhaseLayout};
 use dymos_model::{Constraint, DesignVar, Group, Objective};
 
 /// What a transcribed phase contributes to the problem (names relative to the phase group).
@@ -130,6 +130,22 @@ pub(crate) trait Method {
     fn simulate_refusal(&self) -> Option<Refusal> {
         None
     }
+
+    /// Why the boundary balance `b` of phase `ph` cannot be solved under this method, if
+    /// it cannot: the fix of the refusal (the caller names the balance and the method).
+    ///
+    /// A balance needs its boundary value to depend on the balanced variable inside the
+    /// model. The default is a collocation method's answer: the states are design values
+    /// at every node, independent of the duration or a parameter (the Newton matrix would
+    /// be singular), so every balance is refused. Methods that integrate or solve the
+    /// states inside the model override it.
+    fn balance_refusal<O: OdeSystem>(
+        &self,
+        _ph: &Phase<O>,
+        _b: &BoundaryBalance,
+    ) -> Option<String> {
+        Some(refuse::BALANCE_ON_DESIGN_STATES.into())
+    }
 }
 
 /// Bind `$m` to the [`Method`] of the transcription `$t` and evaluate `$body`: the one
@@ -203,6 +219,14 @@ impl Transcription {
     /// Why simulation does not apply, if it does not.
     pub(crate) fn simulate_refusal(self) -> Option<Refusal> {
         dispatch!(self, m => m.simulate_refusal())
+    }
+    /// Why the boundary balance `b` of `ph` cannot be solved here, if it cannot (the fix).
+    pub(crate) fn balance_refusal<O: OdeSystem>(
+        self,
+        ph: &Phase<O>,
+        b: &BoundaryBalance,
+    ) -> Option<String> {
+        dispatch!(self, m => m.balance_refusal(ph, b))
     }
     /// The human-readable name used in error messages.
     pub(crate) fn method_name(self) -> &'static str {

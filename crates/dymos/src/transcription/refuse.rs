@@ -4,7 +4,7 @@
 use super::Refusal;
 use crate::error::DymosError;
 use crate::ode_system::{OdeSignature, OdeSystem};
-use crate::phase::Phase;
+use crate::phase::{BoundaryBalance, Loc, Phase};
 
 /// Why shooting and analytic phases are not refined: no collocation error estimate.
 pub(crate) const SHOOTING_REFINE: Refusal = Refusal {
@@ -17,6 +17,23 @@ pub(crate) const SHOOTING_COSTATES: Refusal = Refusal {
     option: "costate estimation",
     fix: "explicit shooting has no collocation defects whose multipliers estimate the costates; solve on a Radau or Gauss-Lobatto grid for them",
 };
+
+/// Why a balance is refused where every state is a design value (Birkhoff, Radau and
+/// Gauss-Lobatto without `solve_segments`): the fix.
+pub(crate) const BALANCE_ON_DESIGN_STATES: &str = "the states are design values there, independent of the balanced variable (the Newton matrix is singular): use explicit or Picard shooting (GridSpec::explicit_shooting, GridSpec::picard_shooting), Radau or Gauss-Lobatto with solve_segments, an analytic grid, or a boundary constraint (add_boundary_constraint) with the variable free";
+
+/// Refuse a balance on the final value of a state that a backward integration makes a
+/// design value (Picard shooting or `solve_segments` backward): the fix, or `None`.
+pub(crate) fn balance_on_backward_final_state<O: OdeSystem>(
+    ph: &Phase<O>,
+    b: &BoundaryBalance,
+) -> Option<String> {
+    let is_state = ph.states.iter().any(|(s, _)| s == &b.name);
+    (b.loc == Loc::Final && is_state).then(|| format!(
+        "integrating backward, the final value of the state '{}' is a design value, independent of the balanced variable (the Newton matrix is singular): integrate forward (PicardDirection::Forward, SolveSegments::Forward), or use a boundary constraint",
+        b.name
+    ))
+}
 
 /// The refusal of `option` on phase `ph` under the transcription `name`, with the fix.
 pub(crate) fn refuse<O: OdeSystem>(

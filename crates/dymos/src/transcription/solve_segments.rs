@@ -16,7 +16,7 @@ use crate::error::DymosError;
 use crate::grid::SolveSegments;
 use crate::ode_system::OdeSystem;
 use crate::paths;
-use crate::phase::{Phase, StateOptions};
+use crate::phase::{BoundaryBalance, Phase, StateOptions};
 use crate::transcription::SolvedStates;
 use dymos_model::Constraint;
 
@@ -125,6 +125,27 @@ impl<O: OdeSystem> Build<'_, O> {
 /// Refuse `solve_segments` where it cannot be honoured: on transcriptions other than
 /// Radau and Gauss-Lobatto, and with a fixed, bounded or connected value at the solved end
 /// of a state (Dymos refuses the fixed and connected ends too).
+/// Radau's and Gauss-Lobatto's refusal of a boundary balance (see
+/// [`Method::balance_refusal`](super::Method::balance_refusal)): every state must be solved
+/// by `solve_segments` (an unsolved state is a design value at every node, independent of
+/// the balanced variable), and solved backward a final state is a design value.
+pub(crate) fn balance_refusal<O: OdeSystem>(ph: &Phase<O>, b: &BoundaryBalance) -> Option<String> {
+    let solve = |o: &StateOptions| o.solve_segments.unwrap_or(ph.grid.solve_segments);
+    if let Some((s, _)) = ph.states.iter().find(|(_, o)| !solve(o).is_on()) {
+        return Some(format!(
+            "the state '{s}' is a design value at every node, independent of the balanced variable (the Newton matrix is singular): solve the states by Newton (GridSpec::with_solve_segments(SolveSegments::Forward), Dymos' solve_segments='forward'), use explicit or Picard shooting (GridSpec::explicit_shooting, GridSpec::picard_shooting), or use a boundary constraint (add_boundary_constraint) with the variable free"
+        ));
+    }
+    if ph
+        .states
+        .iter()
+        .any(|(_, o)| solve(o) == SolveSegments::Backward)
+    {
+        return super::refuse::balance_on_backward_final_state(ph, b);
+    }
+    None
+}
+
 pub(crate) fn check<O: OdeSystem>(ph: &Phase<O>) -> Result<(), DymosError> {
     let t = ph.grid.transcription;
     let refuse = |option: String, transcription: &'static str, fix: &str| {
