@@ -29,6 +29,14 @@ pub struct NewtonOptions {
     pub err_on_non_converge: bool,
     /// Print residual norms per iteration.
     pub iprint: bool,
+    /// When the line search finds no step that reduces the residual, run the group's
+    /// children once in order (one block Gauss-Seidel sweep, as OpenMDAO's
+    /// `solve_subsystems`) and keep the result if it reduces the residual, instead of
+    /// taking the smallest step regardless. For a group of explicit components closed by a
+    /// cycle (a fixed point `u = G(u)`, such as Picard iteration) the sweep is one
+    /// fixed-point iteration: it contracts where Newton's model of the residual is poor
+    /// (far from the solution), and Newton converges from where it leads. Default false.
+    pub sweep_on_failed_line_search: bool,
 }
 
 impl Default for NewtonOptions {
@@ -42,6 +50,7 @@ impl Default for NewtonOptions {
             initial_run: true,
             err_on_non_converge: true,
             iprint: false,
+            sweep_on_failed_line_search: false,
         }
     }
 }

@@ -84,6 +84,29 @@ fn iterate(
             }
             alpha *= 0.5;
         }
+        if !accepted && o.sweep_on_failed_line_search {
+            // A fixed-point sweep from the last iterate, kept if it reduces the residual.
+            model.u[range.clone()].copy_from_slice(&u_old);
+            let swept = run_children(model, g).is_ok();
+            let new_norm = match (swept, group_residual(model, g, &mut r)) {
+                (true, Ok(())) => norm(&r),
+                _ => f64::INFINITY,
+            };
+            if new_norm.is_finite() && new_norm < fnorm {
+                if o.iprint {
+                    eprintln!(
+                        "Newton '{path}' iter {it}: line search failed; a sweep reduced |R| to {new_norm:.3e}"
+                    );
+                }
+                fnorm = new_norm;
+                continue;
+            }
+            // Back to the smallest step tried (`alpha` was halved once more after it).
+            for k in 0..n {
+                let (lo, hi) = bounds[k];
+                model.u[range.start + k] = (u_old[k] + 2.0 * alpha * du[k]).clamp(lo, hi);
+            }
+        }
         if !accepted {
             // Take the smallest step anyway if it is finite, else stop.
             match group_residual(model, g, &mut r) {

@@ -38,6 +38,10 @@ impl<O: OdeSystem> Build<'_, O> {
         }
         let mut o = NewtonOptions {
             max_iter: BALANCE_MAX_ITER,
+            // Where a step fails, a sweep re-runs the children: a nested solved group
+            // (Picard's segments) converges for the current balanced value, as OpenMDAO's
+            // `solve_subsystems` does under Dymos' phase Newton.
+            sweep_on_failed_line_search: true,
             ..NewtonOptions::default()
         };
         if !solved.is_empty() {

@@ -119,6 +119,18 @@ impl Method for PicardShooting {
     fn refine_refusal(&self) -> Option<Refusal> {
         Some(refuse::SHOOTING_REFINE)
     }
+    /// The states are integrated inside the model, so a balance is solvable, except on a
+    /// final state integrated backward (then the final state is the design value).
+    fn balance_refusal<O: OdeSystem>(
+        &self,
+        ph: &Phase<O>,
+        b: &crate::phase::BoundaryBalance,
+    ) -> Option<String> {
+        match self.0.direction {
+            PicardDirection::Forward => None,
+            PicardDirection::Backward => refuse::balance_on_backward_final_state(ph, b),
+        }
+    }
 }
 
 fn transcribe<O: OdeSystem>(
@@ -190,6 +202,7 @@ fn transcribe<O: OdeSystem>(
         sub.nonlinear_solver(match opts.solver {
             PicardSolver::Newton => NonlinearSolver::Newton(NewtonOptions {
                 max_iter: 50,
+                sweep_on_failed_line_search: true,
                 ..NewtonOptions::default()
             }),
             // Tighter than the solver's default: the change of one sweep understates the
