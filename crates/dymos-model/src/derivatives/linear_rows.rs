@@ -23,10 +23,15 @@ pub(crate) struct LinearRows {
     pub nl_pos: Vec<usize>,
     /// The `u` index of each linear row.
     pub lin_u: Vec<usize>,
-    /// The (uncolored, reverse) seeding of the linear rows' sub-pattern.
+    /// The reverse seeding of the linear rows' sub-pattern: a reverse coloring where one is
+    /// cheap to find ([`reverse_coloring_is_cheap`]), else one row per solve.
     pub lin_coloring: Coloring,
     /// For each entry of the linear sub-pattern (CSC order), its position in the full pattern.
     pub lin_pos: Vec<usize>,
+    /// Per linear row, its entries as (column, position in the linear sub-pattern's CSC
+    /// order): each reverse product is scattered into the values as soon as it is solved,
+    /// so only one batch of products is ever held (not one `ncols` vector per row).
+    pub lin_row_entries: Vec<Vec<(usize, usize)>>,
     /// The linear rows' values, once computed.
     pub lin_values: Option<Vec<f64>>,
     /// The nonlinear rows' values of the last evaluation (a buffer kept between them).
@@ -64,6 +69,20 @@ fn linear_in_fact(model: &Model, dr_du: &Pattern, of_u: &[usize], declared: &[bo
         .zip(declared)
         .map(|(&u, &d)| d && !tainted[u])
         .collect()
+}
+
+/// The largest mean column count for which the linear rows are colored: a greedy reverse
+/// coloring costs `O(sum over columns of nnz(col)^2)` per pass, so this bounds it by a
+/// constant times the pattern's size.
+const MAX_MEAN_COLUMN_COUNT_COLORED: usize = 64;
+
+/// Whether a reverse coloring of `p` costs at most a constant times its size: the sum over
+/// columns of the squared column counts is at most `MAX_MEAN_COLUMN_COUNT_COLORED` times
+/// the number of nonzeros (true for block-diagonal blocks of bounded size, false for one
+/// dense block of a hundred rows or more).
+fn reverse_coloring_is_cheap(p: &Pattern) -> bool {
+    let work: usize = (0..p.ncols()).map(|j| p.col(j).len().pow(2)).sum();
+    work <= MAX_MEAN_COLUMN_COUNT_COLORED * p.nnz().max(1)
 }
 
 /// The sub-pattern of `rows` of `full`, and the full position of each of its entries.
@@ -105,15 +124,29 @@ impl LinearRows {
         let (lin_rows, nl_rows): (Vec<usize>, Vec<usize>) = (0..of_u.len()).partition(|&r| lin[r]);
         let (nl_pattern, nl_pos) = sub_pattern(full, &nl_rows);
         let (lin_pattern, lin_pos) = sub_pattern(full, &lin_rows);
+        let mut lin_row_entries = vec![Vec::new(); lin_pattern.nrows()];
+        for (k, (r, c)) in lin_pattern.entries().enumerate() {
+            lin_row_entries[r].push((c, k));
+        }
+        // Rows that share no column share a reverse solve. Each segment's block of a
+        // segmented pseudospectral defect touches only its own columns, so its rows color
+        // in a number of colors independent of the number of segments (the solves, once,
+        // are then linear in the nodes, not quadratic). A single dense block needs a color
+        // per row whatever the coloring, and coloring it would cost more than the solves it
+        // saves: seeded one row per solve.
+        let lin_coloring = if reverse_coloring_is_cheap(&lin_pattern) {
+            Coloring::compute(&lin_pattern, ColoringMode::Reverse)
+        } else {
+            Coloring::compute(&lin_pattern, ColoringMode::ReverseUncolored)
+        };
         Some(LinearRows {
             nl_u: nl_rows.iter().map(|&r| of_u[r]).collect(),
             nl_pattern,
             nl_pos,
             lin_u: lin_rows.iter().map(|&r| of_u[r]).collect(),
-            // One transposed solve per linear row, once: a coloring of a dense constant block
-            // would cost more than the solves it saves (it needs about a color per row).
-            lin_coloring: Coloring::compute(&lin_pattern, ColoringMode::ReverseUncolored),
+            lin_coloring,
             lin_pos,
+            lin_row_entries,
             lin_values: None,
             nl_values: Vec::new(),
         })

@@ -235,7 +235,7 @@ impl TotalJac {
         let mut solves = 0;
         if lin.lin_values.is_none() {
             let mut v = vec![0.0; lin.lin_pos.len()];
-            solves += self.colored(sc, &lin.lin_coloring, &lin.lin_u, &mut v)?;
+            solves += self.reverse_scattered(sc, lin, &mut v)?;
             lin.lin_values = Some(v);
         }
         let mut v = std::mem::take(&mut lin.nl_values);
@@ -253,6 +253,37 @@ impl TotalJac {
         }
         self.n_solves = solves;
         Ok(())
+    }
+
+    /// The linear rows' entries into `values` (the linear sub-pattern's CSC order) by their
+    /// reverse coloring, one batch of transposed solves at a time, each batch scattered at
+    /// once: the memory is one batch of products (`BATCH x n`), whatever the number of
+    /// rows; the number of linear solves.
+    fn reverse_scattered(
+        &self,
+        sc: &mut SolveScratch,
+        lin: &LinearRows,
+        values: &mut [f64],
+    ) -> Result<usize, String> {
+        let n = self.asm.u_range.len();
+        let groups = lin.lin_coloring.rev_groups();
+        for chunk in groups.chunks(BATCH) {
+            let rhs = sc.rhs(n, chunk.len());
+            for (c, g) in chunk.iter().enumerate() {
+                for &i in g {
+                    rhs[c * n + lin.lin_u[i]] += 1.0;
+                }
+            }
+            self.lu.solve_transpose(rhs, chunk.len())?;
+            for (c, g) in chunk.iter().enumerate() {
+                for &i in g {
+                    for &(j, k) in &lin.lin_row_entries[i] {
+                        values[k] = sc.rhs[c * n + self.wrt_u[j]];
+                    }
+                }
+            }
+        }
+        Ok(groups.len())
     }
 
     /// The entries of a colored pattern whose rows are the outputs `rows_u`, into `values`
