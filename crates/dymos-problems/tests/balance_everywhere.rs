@@ -159,7 +159,7 @@ fn totals_through_the_balance_match_finite_differences() {
 /// The optimizer maximizes the range over the launch angle while Newton ends each arc at
 /// y = 0: the closed-form maximum range from height H0 is `(v0 / g) sqrt(v0^2 + 2 g H0)`.
 #[test]
-#[ignore = "open: under Picard shooting and solve_segments (not under explicit shooting) the optimizer ends in RestorationFailed, the last evaluation at the negative root of y(T) = 0 (x_f = -230.8 m, T = -2.42 s) although the totals and the Hessian match finite differences (test above) and run_model lands on the positive root"]
+#[ignore = "open: under Picard shooting and solve_segments the optimizer ends in RestorationFailed, its first evaluation already failed (objective NaN). Cause found: from a duration left of the height's maximum (run_model from T = 1.5 or 0.5) the phase Newton heads for the negative root of y(T) = 0; the balance's bound clamps T at 1, so Newton stalls (|R| = 6.7 after 50 iterations) with the time outputs, unknowns of the same Newton, at the negative root (the reported T = -2.42 s); from T = 10 run_model converges (8.44 s). A failed Newton restarting once from its last converged outputs made this test pass on both grids (0.02 s) but made boundary_balance's explicit-shooting cannonball fail (243 s), so it was not kept"]
 fn maximum_range_with_the_landing_balanced_matches_the_closed_form() {
     let range = V0 / G * (V0 * V0 + 2.0 * G * H0).sqrt();
     for (name, grid) in solved_grids().into_iter().rev() {
@@ -228,7 +228,7 @@ fn cannonball_landing_balance_matches_the_constraint_under_solve_segments() {
 
 /// The same under Picard shooting.
 #[test]
-#[ignore = "the Picard descent fails without any balance: from Dymos' guess (10 s) the model fails at the initial point, and from a 3 s guess the boundary-constraint formulation ends 'optimal' at a spurious root of the Picard equations (range 3580.6 m, v_f = -1765 m/s, explicit shooting: 3183.28 m); the balance itself is checked under Picard against the closed form above"]
+#[ignore = "open: the boundary-constraint formulation now converges under Picard (tests/picard_cannonball.rs); the balance form still ends in RestorationFailed (not diagnosed; the lob's balance under Picard is optimized to the closed form above)"]
 fn cannonball_landing_balance_matches_the_constraint_under_picard() {
     let (by_constraint, by_balance) = ranges(|| GridSpec::picard_shooting(4, 6).into(), "picard");
     assert!(
