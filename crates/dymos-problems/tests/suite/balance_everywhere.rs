@@ -228,7 +228,7 @@ fn cannonball_landing_balance_matches_the_constraint_under_solve_segments() {
 
 /// The same under Picard shooting.
 #[test]
-#[ignore = "open: the boundary-constraint formulation now converges under Picard (tests/picard_cannonball.rs); the balance form still ends in RestorationFailed (not diagnosed; the lob's balance under Picard is optimized to the closed form above)"]
+#[ignore = "open: the boundary-constraint formulation now converges under Picard (tests/suite/picard_cannonball.rs); the balance form still ends in RestorationFailed (not diagnosed; the lob's balance under Picard is optimized to the closed form above)"]
 fn cannonball_landing_balance_matches_the_constraint_under_picard() {
     let (by_constraint, by_balance) = ranges(|| GridSpec::picard_shooting(4, 6).into(), "picard");
     assert!(

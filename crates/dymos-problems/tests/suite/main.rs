@@ -42,6 +42,7 @@ mod parameters;
 mod phase_guesses;
 mod phase_options;
 mod picard;
+mod picard_cannonball;
 mod polynomial_controls;
 mod problems;
 mod racecar;
