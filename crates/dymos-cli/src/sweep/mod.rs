@@ -118,6 +118,7 @@ fn prepare(args: &SweepArgs) -> Result<(CaseTable, Target)> {
     if !(args.tol.is_finite() && args.tol > 0.0) {
         bail!("--tol must be a positive number, got {}", args.tol);
     }
+    check_paths(args)?;
     let target = if crate::problem_file::is_problem_file(&args.problem) {
         if !Path::new(&args.problem).is_file() {
             bail!("problem file '{}' does not exist", args.problem);
@@ -163,6 +164,54 @@ fn prepare(args: &SweepArgs) -> Result<(CaseTable, Target)> {
     dymos_model::ColoringCache::set_enabled(true);
     dymos_model::ColoringCache::set_dir(None);
     Ok((table, target))
+}
+
+/// The files a sweep writes must not be one another or its case table: the CSV summary
+/// is `--out` with the extension `.csv`, so `--out s.csv` or `--cases s.csv --out s.db`
+/// would overwrite the results file or the user's cases with the summary.
+fn check_paths(args: &SweepArgs) -> Result<()> {
+    let same = |a: &Path, b: &Path| match (a.canonicalize(), b.canonicalize()) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => a == b,
+    };
+    let summary = args.out.with_extension("csv");
+    if same(&summary, &args.out) {
+        bail!(
+            "--out {}: the CSV summary is written beside the results file as the same name with .csv, \
+             which here is the results file itself; give --out a name ending in .db",
+            args.out.display()
+        );
+    }
+    if args.random.is_empty()
+        && let Some(cases) = &args.cases
+        && same(Path::new(cases), &summary)
+    {
+        bail!(
+            "--cases {cases} --out {}: the CSV summary ({}) would overwrite the case table; \
+             give --out another name (e.g. {})",
+            args.out.display(),
+            summary.display(),
+            args.out
+                .with_file_name(format!(
+                    "{}-results.db",
+                    args.out
+                        .file_stem()
+                        .map_or("sweep".into(), |s| s.to_string_lossy())
+                ))
+                .display()
+        );
+    }
+    if let Some(plot) = &args.plot
+        && (same(plot, &args.out) || same(plot, &summary))
+    {
+        bail!(
+            "--plot {}: the same file as the results ({}) or their CSV summary ({}); give the plot another name",
+            plot.display(),
+            args.out.display(),
+            summary.display()
+        );
+    }
+    Ok(())
 }
 
 /// The results file: a new one, or the one being resumed with the cases it holds.

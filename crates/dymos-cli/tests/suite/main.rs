@@ -36,4 +36,5 @@ mod solve_segments_cli;
 mod sweep;
 mod sweep_more;
 mod sweep_mpi;
+mod sweep_paths;
 mod transcriptions_everywhere;
