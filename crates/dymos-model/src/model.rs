@@ -110,6 +110,9 @@ pub(crate) struct Model {
             crate::solvers::linear::SparseLu,
         ),
     >,
+    /// Per Newton group with `restore_on_failure`: its outputs after the last
+    /// converged solve.
+    pub newton_last_good: HashMap<usize, Vec<f64>>,
 }
 
 impl Model {

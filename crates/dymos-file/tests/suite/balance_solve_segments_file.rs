@@ -41,7 +41,8 @@ fn range(text: &str) -> f64 {
 }
 
 #[test]
-#[ignore = "open: the boundary-constraint form reaches 3183.2806 m, the balance form ends in RestorationFailed (the same failure as balance_everywhere.rs' maximum-range check under solve_segments and Picard: totals and Hessian match finite differences, the optimizer's evaluations reach a wrong root)"]
+// Failed (RestorationFailed, the balance form) until the phase Newton restored its last
+// solution on a failed solve (NewtonOptions::restore_on_failure).
 fn cannonball_landing_by_balance_under_solve_segments_matches_the_constraint() {
     let by_constraint = range(&solved_descent(
         "[[phase.boundary_constraints]]\nname = \"h\"\nloc = \"final\"\nequals = 0.0\nref = 1000.0",

@@ -628,6 +628,7 @@ fn build_model(
         out_names,
         in_names,
         newton_cache: HashMap::new(),
+        newton_last_good: HashMap::new(),
     })
 }
 

@@ -37,6 +37,16 @@ pub struct NewtonOptions {
     /// fixed-point iteration: it contracts where Newton's model of the residual is poor
     /// (far from the solution), and Newton converges from where it leads. Default false.
     pub sweep_on_failed_line_search: bool,
+    /// Keep the group's outputs after each converged solve, and put them back when a
+    /// later solve fails (the error is still returned), so that the next solve starts from
+    /// the last solution rather than from where the failed one stopped. An optimizer whose
+    /// trial point failed steps back towards its last good point, where the kept solution
+    /// is a good start; without this, a Newton that stalled at an output's bound on its way
+    /// to another root (a balanced duration heading for the negative root of h(T) = 0)
+    /// leaves every later solve to start from there, and they fail too. OpenMDAO's
+    /// `restart_from_successful` keeps the same cache (and re-solves from it at once);
+    /// here the cost of a failure is unchanged. Default false.
+    pub restore_on_failure: bool,
 }
 
 impl Default for NewtonOptions {
@@ -51,6 +61,7 @@ impl Default for NewtonOptions {
             err_on_non_converge: true,
             iprint: false,
             sweep_on_failed_line_search: false,
+            restore_on_failure: false,
         }
     }
 }

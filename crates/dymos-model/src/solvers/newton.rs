@@ -25,6 +25,19 @@ pub(crate) fn solve(model: &mut Model, g: usize, o: &NewtonOptions) -> Result<()
     };
     let result = iterate(model, g, o, &mut asm, &mut lu);
     model.newton_cache.insert(g, (asm, lu));
+    if o.restore_on_failure {
+        match (&result, model.newton_last_good.get(&g)) {
+            (Ok(()), _) => {
+                model.newton_last_good.insert(g, model.u[range].to_vec());
+            }
+            // Back to the last solution: the next solve starts there, not from where this
+            // one stopped (at an output bound, on its way to another root).
+            (Err(_), Some(good)) if good.len() == n => {
+                model.u[range].copy_from_slice(good);
+            }
+            (Err(_), _) => {}
+        }
+    }
     result
 }
 

@@ -16,5 +16,6 @@ mod ad_handles;
 mod errors;
 mod implicit;
 mod modes;
+mod newton_restore;
 mod paraboloid;
 mod sellar;

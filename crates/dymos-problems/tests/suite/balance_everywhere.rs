@@ -159,7 +159,10 @@ fn totals_through_the_balance_match_finite_differences() {
 /// The optimizer maximizes the range over the launch angle while Newton ends each arc at
 /// y = 0: the closed-form maximum range from height H0 is `(v0 / g) sqrt(v0^2 + 2 g H0)`.
 #[test]
-#[ignore = "open: under Picard shooting and solve_segments the optimizer ends in RestorationFailed, its first evaluation already failed (objective NaN). Cause found: from a duration left of the height's maximum (run_model from T = 1.5 or 0.5) the phase Newton heads for the negative root of y(T) = 0; the balance's bound clamps T at 1, so Newton stalls (|R| = 6.7 after 50 iterations) with the time outputs, unknowns of the same Newton, at the negative root (the reported T = -2.42 s); from T = 10 run_model converges (8.44 s). A failed Newton restarting once from its last converged outputs made this test pass on both grids (0.02 s) but made boundary_balance's explicit-shooting cannonball fail (243 s), so it was not kept"]
+// Failed (RestorationFailed) until the phase Newton restored its last solution on a
+// failed solve (NewtonOptions::restore_on_failure): a trial point's Newton stalled at the
+// duration's lower bound on its way to the negative root of y(T) = 0, and every later solve
+// started from there.
 fn maximum_range_with_the_landing_balanced_matches_the_closed_form() {
     let range = V0 / G * (V0 * V0 + 2.0 * G * H0).sqrt();
     for (name, grid) in solved_grids().into_iter().rev() {
@@ -212,7 +215,7 @@ fn ranges(descent: fn() -> GridSpec, what: &str) -> (f64, f64) {
 /// h = 0 by a boundary balance reaches the range of the boundary-constraint formulation on
 /// the same grids within 1e-6 relative, both near the known answer.
 #[test]
-#[ignore = "open: from this library form's guesses the boundary-constraint formulation itself (no balance) ends in RestorationFailed at tol 1e-10 under compressed solve_segments (from the shipped problem file's guesses it reaches 3183.2806 m, and the balance form fails there: crates/dymos-file/tests/suite/balance_solve_segments_file.rs)"]
+// Failed (RestorationFailed, the balance form) until NewtonOptions::restore_on_failure.
 fn cannonball_landing_balance_matches_the_constraint_under_solve_segments() {
     let (by_constraint, by_balance) = ranges(
         || GridSpec::radau(5, 3).with_solve_segments(SolveSegments::Forward),
@@ -228,7 +231,7 @@ fn cannonball_landing_balance_matches_the_constraint_under_solve_segments() {
 
 /// The same under Picard shooting.
 #[test]
-#[ignore = "open: the boundary-constraint formulation now converges under Picard (tests/suite/picard_cannonball.rs); the balance form still ends in RestorationFailed (not diagnosed; the lob's balance under Picard is optimized to the closed form above)"]
+#[ignore = "open: under Picard the balance form still ends in RestorationFailed (about 23 s): the phase Newton fails at 113 of the optimizer's 526 trial points, not at the duration's bound but crawling (|R| 6.2e2 to 4.9e2 in its 50 iterations, tiny accepted steps). Restoring the last solution on failure (NewtonOptions::restore_on_failure, which fixed the lob and the solve_segments cannonball) is not enough here, nor one retry from it (14 s, 47 of 145 fail), nor a step scaled back into the bounds (26 s). The boundary-constraint form converges (tests/suite/picard_cannonball.rs)"]
 fn cannonball_landing_balance_matches_the_constraint_under_picard() {
     let (by_constraint, by_balance) = ranges(|| GridSpec::picard_shooting(4, 6).into(), "picard");
     assert!(

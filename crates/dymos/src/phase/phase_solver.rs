@@ -42,6 +42,11 @@ impl<O: OdeSystem> Build<'_, O> {
             // (Picard's segments) converges for the current balanced value, as OpenMDAO's
             // `solve_subsystems` does under Dymos' phase Newton.
             sweep_on_failed_line_search: true,
+            // A failed solve (an optimizer's trial point too far: the balanced duration
+            // stalled at its bound on its way to the wrong root) leaves the phase at its
+            // last solution, so the next trial, closer to the last good point, starts
+            // from there. The failure still reaches the optimizer as an evaluation error.
+            restore_on_failure: true,
             ..NewtonOptions::default()
         };
         if !solved.is_empty() {
