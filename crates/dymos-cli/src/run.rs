@@ -122,6 +122,8 @@ pub fn run(mut args: RunArgs) -> Result<Outcome> {
         auto_scale: args.auto_scale,
         // Only what prints it pays for the scaling report.
         scaling_report: args.verbose || args.scaling_report || args.report.is_some(),
+        parallelism: dymos_model::Parallelism::new()
+            .threads(dymos_model::Threads::from_count(args.threads)),
         ..RunOptions::default()
     };
     crate::coloring::configure_cache(

@@ -28,6 +28,7 @@ mod derivatives;
 mod error;
 mod graph;
 mod model;
+pub mod parallel;
 mod problem;
 mod solvers;
 pub mod units;
@@ -43,6 +44,7 @@ pub use dymos_nlp::EvalError;
 pub use dymos_sparse::{Coloring, ColoringMode, Direction, Pattern};
 pub use error::ModelError;
 pub use graph::{Group, System};
+pub use parallel::{DEFAULT_MIN_NODES, Parallelism, Threads};
 pub use problem::{
     AutoScale, LARGE_JACOBIAN, LARGE_VALUE, SMALL_JACOBIAN, ScaleKind, ScaleSource, ScalingFlag,
     ScalingGroup, ScalingReport,

@@ -164,6 +164,13 @@ pub struct RunArgs {
     #[arg(long = "scaling-report")]
     pub scaling_report: bool,
 
+    /// Threads inside this solve: `0` (default) automatic, which splits only large phases
+    /// (the ODE of a phase of 2,000 nodes or more, its derivatives and the colored solves
+    /// of the totals) over all cores; `1` serial; `N` that many. The answer is
+    /// bit-identical whatever is chosen.
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    pub threads: usize,
+
     /// Print only a one-line result (no iteration log, no table).
     #[arg(short, long, conflicts_with = "verbose")]
     pub quiet: bool,

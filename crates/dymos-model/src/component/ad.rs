@@ -18,6 +18,7 @@ use std::ops::{Index, IndexMut};
 mod fault;
 mod handles;
 mod node;
+mod par;
 
 pub use fault::{FaultKind, FaultVar, NodeFault};
 pub use handles::{In, InArray, Out, OutArray};
@@ -187,7 +188,11 @@ fn unknown_name(layout: &VarLayout, name: &str, kind: &str) -> ! {
 /// When the component is set up, `compute` runs once with `f64` at the declared default
 /// values, so a name that `setup` does not declare fails there (a panic the model turns into
 /// [`ModelError::ComponentSetup`](crate::ModelError::ComponentSetup)), not in a solve.
-pub trait AdFunction: Send + 'static {
+///
+/// `Sync` because a large component's nodes are evaluated on several threads at once
+/// (see [`Parallelism`](crate::Parallelism)); `compute` takes `&self`, so a function with
+/// no interior mutability is `Sync` already.
+pub trait AdFunction: Send + Sync + 'static {
     /// Declare the nodes and per-node variables.
     fn setup(&mut self, s: &mut AdSetup);
     /// Compute one node's outputs from its inputs.
@@ -397,6 +402,11 @@ impl<F: AdFunction> ExplicitComponent for AdComponent<F> {
         let mut y = vec![0.0f64; n_out];
         let flat_in = inputs.as_slice();
         let flat_out = outputs.as_mut_slice();
+        if let Some(split) = crate::parallel::split_nodes(self.n_nodes) {
+            return self
+                .compute_split(&split, flat_in, flat_out)
+                .map_err(|f| EvalError::new(f.to_string()));
+        }
         let at = Cell::new(0);
         fault::catch_node(&at, || {
             for k in 0..self.n_nodes {
@@ -423,6 +433,11 @@ impl<F: AdFunction> ExplicitComponent for AdComponent<F> {
     ) -> Result<(), EvalError> {
         let (n_in, n_out) = (self.in_node.size(), self.out_node.size());
         let flat_in = inputs.as_slice();
+        if let Some(split) = crate::parallel::split_nodes(self.n_nodes) {
+            return self
+                .partials_split(&split, flat_in, partials)
+                .map_err(|f| EvalError::new(f.to_string()));
+        }
         // jac[i * n_in + j] for the current node.
         let mut jac = vec![0.0; n_out * n_in];
         let n = self.n_nodes;
@@ -476,6 +491,11 @@ impl<F: AdFunction> ExplicitComponent for AdComponent<F> {
         let (n_in, n_out) = (self.in_node.size(), self.out_node.size());
         let flat_in = inputs.as_slice();
         let w = weights.as_slice();
+        if let Some(split) = crate::parallel::split_nodes(self.n_nodes) {
+            return self
+                .hessian_split(&split, flat_in, w, hess)
+                .map_err(|f| EvalError::new(f.to_string()));
+        }
         let mut p = 0;
         let tri = n_in * (n_in + 1) / 2;
         let mut xr = vec![0.0f64; n_in];

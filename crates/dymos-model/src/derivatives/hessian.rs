@@ -190,7 +190,7 @@ impl HessianPlan {
                     rhs[c * n + tj.wrt_u[j]] += 1.0;
                 }
             }
-            tj.lu.solve(rhs, chunk.len())?;
+            tj.lu.solve_columns(rhs, chunk.len(), false)?;
             for c in 0..chunk.len() {
                 let y = self.support.iter().map(|&u| sc.rhs[c * n + u]);
                 keep(&mut sc.fwd, b * 32 + c, y);

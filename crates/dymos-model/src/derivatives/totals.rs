@@ -274,7 +274,7 @@ impl TotalJac {
                     rhs[c * n + lin.lin_u[i]] += 1.0;
                 }
             }
-            self.lu.solve_transpose(rhs, chunk.len())?;
+            self.lu.solve_columns(rhs, chunk.len(), true)?;
             for (c, g) in chunk.iter().enumerate() {
                 for &i in g {
                     for &(j, k) in &lin.lin_row_entries[i] {
@@ -305,7 +305,7 @@ impl TotalJac {
                     rhs[c * n + self.wrt_u[j]] += 1.0;
                 }
             }
-            self.lu.solve(rhs, chunk.len())?;
+            self.lu.solve_columns(rhs, chunk.len(), false)?;
             for c in 0..chunk.len() {
                 let y = rows_u.iter().map(|&u| sc.rhs[c * n + u]);
                 keep(&mut sc.fwd, b * BATCH + c, y);
@@ -320,7 +320,7 @@ impl TotalJac {
                     rhs[c * n + rows_u[i]] += 1.0;
                 }
             }
-            self.lu.solve_transpose(rhs, chunk.len())?;
+            self.lu.solve_columns(rhs, chunk.len(), true)?;
             for c in 0..chunk.len() {
                 let z = self.wrt_u.iter().map(|&u| sc.rhs[c * n + u]);
                 keep(&mut sc.rev, b * BATCH + c, z);

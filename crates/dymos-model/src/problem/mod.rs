@@ -62,6 +62,8 @@ pub struct Problem {
     setup_time_s: f64,
     /// The scaled constraint multipliers of the last solve.
     last_lambda: Option<Vec<f64>>,
+    /// Where a solve's model evaluations may split over threads.
+    pub(crate) parallelism: crate::Parallelism,
 }
 
 impl Problem {
@@ -77,7 +79,23 @@ impl Problem {
             layout: None,
             setup_time_s: 0.0,
             last_lambda: None,
+            parallelism: crate::Parallelism::default(),
         }
+    }
+
+    /// Where the evaluations of a solve (the model runs, partials, totals and Hessian the
+    /// solver asks for) may split over threads; default automatic (see [`Parallelism`]).
+    /// The answer is bit-identical whatever is set: only the time changes.
+    ///
+    /// [`Parallelism`]: crate::Parallelism
+    pub fn set_parallelism(&mut self, p: crate::Parallelism) -> &mut Self {
+        self.parallelism = p;
+        self
+    }
+
+    /// The parallelism set by [`Problem::set_parallelism`].
+    pub fn parallelism(&self) -> crate::Parallelism {
+        self.parallelism
     }
 
     /// Add a design variable (an independent output or a promoted input name).

@@ -13,16 +13,20 @@ pub(crate) struct ProblemNlp<'a, 'c, 'f> {
     pub layout: &'a mut Layout,
     pub history: Vec<IterationStats>,
     pub callback: Option<&'c mut super::driver::ObserverFn<'f>>,
+    /// Where the model's evaluations may split over threads.
+    pub parallelism: crate::Parallelism,
 }
 
 impl<'a, 'c, 'f> ProblemNlp<'a, 'c, 'f> {
     pub fn new(p: &'a mut Problem) -> Result<Self, crate::ModelError> {
+        let parallelism = p.parallelism;
         let (model, layout) = p.parts()?;
         Ok(ProblemNlp {
             model,
             layout,
             history: Vec::new(),
             callback: None,
+            parallelism,
         })
     }
 
@@ -32,7 +36,9 @@ impl<'a, 'c, 'f> ProblemNlp<'a, 'c, 'f> {
             for (j, &u) in self.layout.x_u.iter().enumerate() {
                 self.model.u[u] = self.layout.x_scale[j].invert(x[j]);
             }
-            self.layout.run_result = crate::solvers::run_group(self.model, 0);
+            let model = &mut *self.model;
+            self.layout.run_result =
+                crate::parallel::scope(&self.parallelism, || crate::solvers::run_group(model, 0));
             self.layout.last_run.set(x);
             self.layout.last_lin.clear();
             self.layout.last_z.clear();
@@ -46,7 +52,10 @@ impl<'a, 'c, 'f> ProblemNlp<'a, 'c, 'f> {
         if !self.layout.last_lin.is_at(x) {
             let t0 = Instant::now();
             let tj = &mut self.layout.tj;
-            self.layout.lin_result = tj.linearize(self.model).and_then(|_| tj.compute());
+            let model = &mut *self.model;
+            self.layout.lin_result = crate::parallel::scope(&self.parallelism, || {
+                tj.linearize(model).and_then(|_| tj.compute())
+            });
             self.layout.last_lin.set(x);
             self.layout.n_totals += 1;
             self.layout.totals_time_s += t0.elapsed().as_secs_f64();
@@ -130,7 +139,8 @@ impl Nlp for ProblemNlp<'_, '_, '_> {
             return Err(EvalError::new("no exact Hessian for this model"));
         };
         if !l.last_z.is_at(x) {
-            plan.compute_z(&l.tj).map_err(EvalError::new)?;
+            crate::parallel::scope(&self.parallelism, || plan.compute_z(&l.tj))
+                .map_err(EvalError::new)?;
             l.last_z.set(x);
         }
         let c = &mut l.hess_c;
@@ -140,7 +150,9 @@ impl Nlp for ProblemNlp<'_, '_, '_> {
         for (i, &u) in l.g_u.iter().enumerate() {
             c[u] += lambda[i] * l.g_scale[i].scaler;
         }
-        plan.compute(self.model, &l.tj, c).map_err(EvalError::new)?;
+        let model = &mut *self.model;
+        crate::parallel::scope(&self.parallelism, || plan.compute(model, &l.tj, c))
+            .map_err(EvalError::new)?;
         for (k, &(a, b)) in plan.structure.iter().enumerate() {
             values[k] = plan.values[k] / (l.x_scale[a].scaler * l.x_scale[b].scaler);
         }

@@ -127,3 +127,35 @@ impl LinearSolver {
         }
     }
 }
+
+impl LinearSolver {
+    /// [`solve`](Self::solve) (or [`solve_transpose`](Self::solve_transpose)) of `k`
+    /// right-hand sides, split into groups of columns over threads when the system is
+    /// large (see [`crate::parallel`]): every column sees the operations of its serial
+    /// solve, so the result is bit-identical; the error is the first group's.
+    pub fn solve_columns(&self, rhs: &mut [f64], k: usize, transpose: bool) -> Result<(), String> {
+        let run = |x: &mut [f64], k: usize| {
+            if transpose {
+                self.solve_transpose(x, k)
+            } else {
+                self.solve(x, k)
+            }
+        };
+        let n = if k == 0 { 0 } else { rhs.len() / k };
+        let Some(split) = crate::parallel::split_columns(n, k) else {
+            return run(rhs, k);
+        };
+        let errors: std::sync::Mutex<Vec<(usize, String)>> = Default::default();
+        split.for_each_mut(rhs, n, |cols, x| {
+            if let Err(e) = run(x, cols.len()) {
+                errors
+                    .lock()
+                    .expect("no panic holds it")
+                    .push((cols.start, e));
+            }
+        });
+        let mut errors = errors.into_inner().expect("no panic holds it");
+        errors.sort_by_key(|(c, _)| *c);
+        errors.into_iter().next().map_or(Ok(()), |(_, e)| Err(e))
+    }
+}

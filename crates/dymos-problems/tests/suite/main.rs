@@ -56,6 +56,7 @@ mod simulate_stiff;
 mod solve_segments;
 mod stall_detection;
 mod state_options;
+mod threads;
 mod trajectory;
 mod transcription_derivatives;
 mod two_burn_orbit_raise;

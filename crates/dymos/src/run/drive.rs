@@ -87,6 +87,7 @@ pub(super) fn drive_point(
         ..st.clone()
     };
     let mut stall = run.stall_detection.map(StallDetector::new);
+    problem.set_parallelism(run.parallelism);
     let mut r: DriverResult =
         if run.on_iteration.is_some() || run.on_iterate.is_some() || stall.is_some() {
             let mut f = |st: &IterationStats, at: &Iterate<'_>| {

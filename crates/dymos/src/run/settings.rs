@@ -8,7 +8,7 @@ use super::restart::RestartGuess;
 use super::stall::StallDetection;
 use crate::refine::RefineOptions;
 use crate::simulate::SimulateOptions;
-use dymos_model::AutoScale;
+use dymos_model::{AutoScale, Parallelism};
 use dymos_nlp::{NlpSettings, OptionValue};
 
 /// How [`run_problem`](super::run_problem) runs a problem: Dymos' `run_problem` arguments
@@ -94,6 +94,12 @@ pub struct RunSettings {
     /// naming the phase and state. It runs after the solve and never changes it, so
     /// answers and iteration counts are the same with and without it.
     pub consistency_check: Option<ConsistencyCheck>,
+    /// Where one solve's own evaluations (the ODE at every node, its derivatives, the
+    /// colored solves of the totals and the Hessian) split over threads: automatic by
+    /// default, which splits only large phases (see [`Parallelism`]) and stays serial
+    /// inside a batch; [`Parallelism::serial`] forces one thread. The answer is
+    /// bit-identical whatever is set.
+    pub parallelism: Parallelism,
 }
 
 impl Default for RunSettings {
@@ -116,6 +122,7 @@ impl Default for RunSettings {
             recovery: Recovery::Default,
             stall_detection: Some(StallDetection::default()),
             consistency_check: Some(ConsistencyCheck::default()),
+            parallelism: Parallelism::default(),
         }
     }
 }
@@ -210,6 +217,12 @@ impl RunSettings {
     /// check; see [`consistency_check`](Self::consistency_check)).
     pub fn consistency_check(mut self, opts: Option<ConsistencyCheck>) -> Self {
         self.consistency_check = opts;
+        self
+    }
+    /// Split one solve's own evaluations over threads as `p` says (see
+    /// [`parallelism`](Self::parallelism)).
+    pub fn parallelism(mut self, p: Parallelism) -> Self {
+        self.parallelism = p;
         self
     }
     /// Retry failed solves as `recovery` says (see [`Recovery`]).
