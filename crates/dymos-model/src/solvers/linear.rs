@@ -141,7 +141,7 @@ impl LinearSolver {
                 self.solve(x, k)
             }
         };
-        let n = if k == 0 { 0 } else { rhs.len() / k };
+        let n = rhs.len().checked_div(k).unwrap_or(0);
         let Some(split) = crate::parallel::split_columns(n, k) else {
             return run(rhs, k);
         };
