@@ -55,6 +55,8 @@ pub struct RunOptions {
     pub scaling_report: bool,
     /// Called when each solve of the run starts (the first and every recovery retry).
     pub on_attempt: Option<dymos::run::AttemptCallback>,
+    /// Extra starts, the best kept ([`RunSettings::multi_start`]; default none).
+    pub multi_start: dymos::run::MultiStart,
 }
 
 impl Default for RunOptions {
@@ -76,6 +78,7 @@ impl Default for RunOptions {
             auto_scale: dymos::scaling::DEFAULT_AUTO_SCALE,
             scaling_report: false,
             on_attempt: None,
+            multi_start: dymos::run::MultiStart::off(),
         }
     }
 }
@@ -111,6 +114,7 @@ impl RunOptions {
             auto_scale: self.auto_scale,
             scaling_report: self.scaling_report,
             on_attempt: self.on_attempt.clone(),
+            multi_start: self.multi_start,
             ..RunSettings::default()
         }
     }

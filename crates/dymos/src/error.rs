@@ -279,6 +279,12 @@ pub enum DymosError {
         "a run was given both a restart and a warm start; give one: RunSettings::restart takes the recording's values (fixed ones included, as Dymos' restart does), RunSettings::warm_start takes a neighbouring solution as the initial guess only"
     )]
     RestartAndWarmStart,
+    /// A multi-start and a grid refinement were asked for one run: the starts would each
+    /// need their own refinement passes.
+    #[error(
+        "a run was given both a multi-start and a grid refinement; give one: solve with RunSettings::multi_start (dymos run --multi-start K) on the grid you chose, then refine from the best solution in a second run (RunSettings::restart with its timeseries, or dymos run --restart FILE --refine)"
+    )]
+    MultiStartAndRefine,
     /// The user's ODE panicked while declaring its variables (`Ode::setup`).
     #[error(
         "phase '{phase}': the ODE's setup panicked: {message}; fix the ODE's setup (it must declare its inputs and outputs without panicking)"

@@ -58,6 +58,18 @@ pub struct RunArgs {
     #[arg(long, value_name = "off|default|LIST", default_value = "default", value_parser = parse_recovery)]
     pub recovery: dymos::run::Recovery,
 
+    /// Solve from K more starts after the problem's guess, each the guess with its free
+    /// parts (durations, free state end values, controls, parameters) redrawn within the
+    /// bounds, and keep the best solution that passes the consistency check: for problems
+    /// with several local optima, which end `optimal` where recovery cannot see them.
+    /// Costs about K + 1 solves; 0 (the default) solves the guess alone.
+    #[arg(long = "multi-start", value_name = "K", default_value_t = 0)]
+    pub multi_start: usize,
+
+    /// The seed of the `--multi-start` draws (the same seed gives the same starts).
+    #[arg(long, value_name = "S", default_value_t = 0)]
+    pub seed: u64,
+
     /// Also write the summary as JSON to this file (`-` for stdout; everything else then
     /// goes to stderr).
     #[arg(long, value_name = "FILE|-")]

@@ -4,7 +4,8 @@
 //!
 //! Run with `cargo bench --workspace --bench convergence -- [--runs N] [--problem P]
 //! [--backend B] [--hessian exact|lbfgs] [--barrier default|monotone|adaptive]
-//! [--recovery off|default|LIST] [--seed S] [--only K] [--print-level L] [--json FILE]`
+//! [--recovery off|default|LIST] [--multi-start K] [--seed S] [--only K] [--print-level L]
+//! [--json FILE]`
 //! (`--problem`, `--backend`, `--hessian` and `--barrier` take comma lists; the default is
 //! every problem, every compiled backend, both Hessians, the library's own barrier update
 //! (`default`), default recovery, N = 50, seed 14). `--barrier monotone|adaptive` sets the
@@ -20,7 +21,9 @@
 //! K segments of the same order and then the case's grid restarted from that solution
 //! (`RunSettings::restart`, the timeseries interpolated onto the fine grid with the
 //! warm-start options, as `dymos run --restart` does): the coarse-grid-first strategy of
-//! Dymos users, for single-phase cases.
+//! Dymos users, for single-phase cases. `--multi-start K` solves every run with K extra
+//! starts (`RunSettings::multi_start`, the library's own draw around the run's guess, the
+//! best verified success kept; default 0); its verdict is that of the kept start.
 //!
 //! **Problems**, each posed with the public API exactly as its built-in poses it (the
 //! dymos-problems constructors, grids and options): the brachistochrone (Radau 10x3) with
@@ -67,11 +70,13 @@
 
 mod cases;
 mod diagnose;
+mod json;
 
 use cases::{Case, Rng};
-use dymos::run::{Recovery, RestartGuess, RunSettings};
+use dymos::run::{MultiStart, Recovery, RestartGuess, RunSettings};
 use dymos_nlp::{HessianMode, OptionValue};
 use dymos_problems::{RunOptions, by_name};
+use json::{json_num, json_str, write_json};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -81,8 +86,10 @@ use std::time::Instant;
 const TOL: f64 = 1e-3;
 
 /// The command line.
-struct Args {
+pub struct Args {
     runs: usize,
+    /// Extra starts of every solve (`--multi-start K`, [`dymos::run::MultiStart`]).
+    multi_start: usize,
     problems: Option<Vec<String>>,
     backends: Vec<String>,
     hessians: Vec<&'static str>,
@@ -92,7 +99,7 @@ struct Args {
     seed: u64,
     only: Option<usize>,
     print_level: i32,
-    json: Option<String>,
+    pub json: Option<String>,
     diagnose: bool,
 }
 
@@ -100,6 +107,7 @@ fn parse_args() -> Result<Args, String> {
     let argv: Vec<String> = std::env::args().skip(1).collect();
     let mut a = Args {
         runs: 50,
+        multi_start: 0,
         problems: None,
         backends: dymos_nlp::available_solvers()
             .iter()
@@ -130,6 +138,7 @@ fn parse_args() -> Result<Args, String> {
         let num = |what: &str| format!("{flag} {val}: {what}");
         match flag.as_str() {
             "--runs" => a.runs = val.parse().map_err(|_| num("not a count"))?,
+            "--multi-start" => a.multi_start = val.parse().map_err(|_| num("not a count"))?,
             "--problem" => a.problems = Some(list(val)),
             "--backend" => a.backends = list(val),
             "--hessian" => {
@@ -208,7 +217,8 @@ fn solve(case: &Case, rng: Option<Rng>, c: &Config, a: &Args, re: f64) -> Run {
     let t0 = Instant::now();
     let mut settings = RunSettings::new()
         .solver(c.backend)
-        .recovery(a.recovery.clone());
+        .recovery(a.recovery.clone())
+        .multi_start(MultiStart::new(a.multi_start));
     settings.nlp.hessian = match c.hessian {
         "lbfgs" => HessianMode::LimitedMemory,
         _ => HessianMode::Exact,
@@ -317,30 +327,6 @@ fn load() -> String {
         .unwrap_or_else(|_| "?".into())
 }
 
-fn json_str(s: &str) -> String {
-    let mut o = String::from("\"");
-    for c in s.chars() {
-        match c {
-            '"' => o.push_str("\\\""),
-            '\\' => o.push_str("\\\\"),
-            c if (c as u32) < 0x20 => {
-                let _ = write!(o, "\\u{:04x}", c as u32);
-            }
-            c => o.push(c),
-        }
-    }
-    o.push('"');
-    o
-}
-
-fn json_num(x: f64) -> String {
-    if x.is_finite() {
-        format!("{x}")
-    } else {
-        "null".into()
-    }
-}
-
 fn main() {
     let a = match parse_args() {
         Ok(a) => a,
@@ -371,9 +357,10 @@ fn main() {
     };
     let start = Instant::now();
     println!(
-        "convergence from random guesses: {} draws per configuration, seed {}, tolerance {TOL:e} relative; load average at start {}",
+        "convergence from random guesses: {} draws per configuration, seed {}, {} extra starts per solve, tolerance {TOL:e} relative; load average at start {}",
         draws.len(),
         a.seed,
+        a.multi_start,
         load()
     );
     let mut table = String::new();
@@ -533,7 +520,7 @@ fn main() {
                 }
                 for r in std::iter::once(&d).chain(&runs) {
                     json.push(format!(
-                        "{{\"problem\": {}, \"backend\": {}, \"hessian\": {}, \"barrier\": {}, \"draw\": {}, \"guess\": {}, \"status\": {}, \"objective\": {}, \"reference\": {}, \"verdict\": {}, \"iterations\": {}, \"seconds\": {}, \"first_status\": {}, \"first_objective\": {}, \"first_iterations\": {}, \"attempts\": {}, \"total_iterations\": {}}}",
+                        "{{\"problem\": {}, \"backend\": {}, \"hessian\": {}, \"barrier\": {}, \"draw\": {}, \"guess\": {}, \"status\": {}, \"objective\": {}, \"reference\": {}, \"verdict\": {}, \"iterations\": {}, \"seconds\": {}, \"first_status\": {}, \"first_objective\": {}, \"first_iterations\": {}, \"attempts\": {}, \"total_iterations\": {}, \"multi_start\": {}}}",
                         json_str(case.name),
                         json_str(backend),
                         json_str(hessian),
@@ -555,7 +542,8 @@ fn main() {
                         json_num(r.first.1),
                         r.first.2,
                         r.attempts,
-                        r.total_iterations
+                        r.total_iterations,
+                        a.multi_start
                     ));
                 }
                 write_json(&a, &json);
@@ -583,16 +571,4 @@ fn main() {
         load()
     );
     write_json(&a, &json);
-}
-
-/// Write every run so far to `--json FILE` (after each configuration, so a long run that is
-/// stopped keeps what it did).
-fn write_json(a: &Args, json: &[String]) {
-    if let Some(path) = &a.json {
-        let body = format!("[\n{}\n]\n", json.join(",\n"));
-        if let Err(e) = std::fs::write(path, body) {
-            eprintln!("convergence: cannot write {path}: {e}");
-            std::process::exit(1);
-        }
-    }
 }

@@ -58,6 +58,7 @@ mod active;
 mod consistency;
 mod drive;
 mod fault;
+mod multistart;
 mod observe;
 mod recover;
 mod restart;
@@ -69,6 +70,7 @@ mod warm;
 pub use active::{ActiveConstraint, ActiveKind, Side, active_constraints};
 pub use consistency::{ConsistencyCheck, OdeConsistency, StateMismatch, check_consistency};
 pub use fault::OdeFault;
+pub use multistart::MultiStart;
 pub use observe::{
     AttemptCallback, AttemptStart, IterateCallback, IterationCallback, SetupCallback, SetupInfo,
 };
@@ -147,7 +149,10 @@ pub fn run_problem_since(
         return Ok(r);
     }
     let mut r = match &settings.refine {
-        None => recover::solve(oc.problem_mut(), &*solver, &settings_for, settings, t_start)?,
+        None => multistart::solve(oc, &*solver, &settings_for, settings, t_start)?,
+        Some(_) if settings.multi_start.starts > 0 => {
+            return Err(DymosError::MultiStartAndRefine);
+        }
         Some(ro) => drive::refine_oc(oc, &*solver, &settings_for, settings, ro, t_start)?,
     };
     if !r.is_success() {
@@ -205,6 +210,7 @@ pub fn run_model(
         (settings.warm_start.is_some(), "warm_start"),
         (settings.refine.is_some(), "refine"),
         (settings.simulate.is_some(), "simulate"),
+        (settings.multi_start.starts > 0, "multi_start"),
     ];
     if let Some((_, what)) = refused.iter().find(|(on, _)| *on) {
         return Err(DymosError::NeedsPhases { setting: what });

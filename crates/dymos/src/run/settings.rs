@@ -2,6 +2,7 @@
 //! (restart, grid refinement, simulation), with the observers that watch it.
 
 use super::consistency::ConsistencyCheck;
+use super::multistart::MultiStart;
 use super::observe::{AttemptCallback, IterateCallback, IterationCallback, SetupCallback};
 use super::recover::Recovery;
 use super::restart::RestartGuess;
@@ -94,6 +95,11 @@ pub struct RunSettings {
     /// naming the phase and state. It runs after the solve and never changes it, so
     /// answers and iteration counts are the same with and without it.
     pub consistency_check: Option<ConsistencyCheck>,
+    /// Solve from this many more starts after the user's guess, each the guess with its
+    /// free parts redrawn within the bounds, and keep the best verified success (default
+    /// none; see [`MultiStart`]): a global strategy for problems whose solves end
+    /// `optimal` at different local optima, which recovery cannot see.
+    pub multi_start: MultiStart,
 }
 
 impl Default for RunSettings {
@@ -116,6 +122,7 @@ impl Default for RunSettings {
             recovery: Recovery::Default,
             stall_detection: Some(StallDetection::default()),
             consistency_check: Some(ConsistencyCheck::default()),
+            multi_start: MultiStart::off(),
         }
     }
 }
@@ -210,6 +217,11 @@ impl RunSettings {
     /// check; see [`consistency_check`](Self::consistency_check)).
     pub fn consistency_check(mut self, opts: Option<ConsistencyCheck>) -> Self {
         self.consistency_check = opts;
+        self
+    }
+    /// Solve from extra starts and keep the best (see [`MultiStart`]).
+    pub fn multi_start(mut self, ms: MultiStart) -> Self {
+        self.multi_start = ms;
         self
     }
     /// Retry failed solves as `recovery` says (see [`Recovery`]).

@@ -33,6 +33,7 @@ mod gauss_lobatto;
 mod hermite;
 mod lagrange;
 mod linkage_expression;
+mod multistart;
 mod nodes;
 mod readme_options;
 mod recovery;

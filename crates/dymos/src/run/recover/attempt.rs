@@ -39,12 +39,20 @@ pub struct Attempt {
     pub error: Option<String>,
     /// Whether this attempt's result is the one the run returns.
     pub kept: bool,
+    /// Which start of a multi-start run ([`MultiStart`](crate::run::MultiStart)) it
+    /// belongs to: 0 for the user's guess (and in every run without multi-start), `k` for
+    /// the `k`-th drawn start.
+    pub multi_start: usize,
 }
 
 impl Attempt {
     /// A short description: `first attempt`, `L-BFGS Hessian from the best point`, ...
     pub fn describe(&self) -> String {
-        describe(&self.change, self.start, self.hessian, &self.options)
+        let d = describe(&self.change, self.start, self.hessian, &self.options);
+        match self.multi_start {
+            0 => d,
+            k => format!("start {k}: {d}"),
+        }
     }
 
     /// The attempts' ranking key: success first, then lower infeasibility (any violation
@@ -143,6 +151,7 @@ pub(super) fn attempt(
         time_s: d.result.time.solve,
         error: None,
         kept: false,
+        multi_start: 0,
     }
 }
 
@@ -161,5 +170,6 @@ pub(super) fn refused(retry: &Retry, backend: &str, nlp: &NlpSettings, why: Stri
         time_s: 0.0,
         error: Some(why),
         kept: false,
+        multi_start: 0,
     }
 }

@@ -1,0 +1,250 @@
+//! Multi-start: a global strategy for problems with several local optima (issue 14).
+//!
+//! Recovery ([`Recovery`](super::Recovery)) reacts to a failed solve. A solve that ends
+//! `optimal` at a worse local optimum is no failure, so nothing reacts to it: the energy
+//! climb ends at one of a dozen genuine KKT points (281.10 s, 281.46 s, 282.19 s, ...)
+//! depending on the guess, every one reported optimal (crates/dymos-nlp/SOLVER_NOTES.md,
+//! finding 6). The only general remedy is to look elsewhere: [`MultiStart`] solves the
+//! user's guess and `starts` more, each the user's guess with its free parts redrawn by a
+//! documented, seeded rule within the problem's bounds (the durations, the free state end
+//! values, the controls, the parameters; see [`draw`](self::draw)'s rule), and keeps the
+//! best.
+//!
+//! - Every start is solved as a run without multi-start would be: the run's settings,
+//!   recovery included.
+//! - **The best** is the lowest objective (in the sense the problem optimizes) among the
+//!   *verified* successes: optimal or acceptable, and passing the consistency check
+//!   against an explicit simulation ([`RunSettings::consistency_check`], on by default),
+//!   so that a start that exploits the grid's discretization error is never preferred.
+//!   Without a verified success, an unverified success; without any success, the best
+//!   failure (lowest infeasibility, then objective). A tie keeps the earlier start, so
+//!   the user's guess wins a tie.
+//! - **Every attempt** of every start is in [`RunResult::attempts`] in order, with
+//!   [`Attempt::multi_start`](super::Attempt::multi_start) saying which start it belongs
+//!   to (0: the user's guess) and only the kept one marked kept.
+//! - **Deterministic**: the starts run one after the other, on the problem the run was
+//!   given, so the result does not depend on the number of threads (a batch that solves
+//!   cases on rayon's threads keeps one solve per thread; no nested parallelism).
+//! - `starts = 0` (the default) is exactly the solve without multi-start.
+//!
+//! It costs about `starts + 1` solves. Measured on the convergence benchmark
+//! (BENCHMARKS.md, "Convergence from random guesses"); it is off by default.
+
+mod draw;
+
+use super::consistency::check_consistency;
+use super::observe::{AttemptCallback, AttemptStart};
+use super::recover;
+use super::result::RunResult;
+use super::settings::RunSettings;
+use crate::error::DymosError;
+use crate::problem::OptimalControlProblem;
+use dymos_nlp::{NlpSettings, NlpSolver};
+use std::time::Instant;
+
+/// How many extra starts a run makes, and the seed of their draws (see the
+/// [module docs](self)). The default, `starts = 0`, solves the user's guess alone.
+///
+/// ```
+/// use dymos::run::{MultiStart, RunSettings};
+/// let s = RunSettings::new().multi_start(MultiStart::new(4).seed(7));
+/// assert_eq!((s.multi_start.starts, s.multi_start.seed), (4, 7));
+/// assert_eq!(RunSettings::new().multi_start, MultiStart::off());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct MultiStart {
+    /// Extra starts after the user's guess (0: none).
+    pub starts: usize,
+    /// The seed of the draws: the same seed gives the same starts on every machine.
+    pub seed: u64,
+}
+
+impl MultiStart {
+    /// `starts` extra starts, seed 0.
+    pub fn new(starts: usize) -> Self {
+        MultiStart { starts, seed: 0 }
+    }
+    /// No extra start (the default).
+    pub fn off() -> Self {
+        Self::default()
+    }
+    /// Draw the starts from this seed.
+    pub fn seed(mut self, seed: u64) -> Self {
+        self.seed = seed;
+        self
+    }
+}
+
+/// Every design variable's values (unscaled): a guess or a solution to come back to.
+struct Snapshot(Vec<(String, Vec<f64>)>);
+
+impl Snapshot {
+    fn take(oc: &OptimalControlProblem) -> Result<Self, DymosError> {
+        let p = oc.problem();
+        let mut v = Vec::new();
+        for (path, _) in p.design_vars() {
+            v.push((path.clone(), p.get_val(path)?));
+        }
+        Ok(Snapshot(v))
+    }
+    fn restore(&self, oc: &mut OptimalControlProblem) -> Result<(), DymosError> {
+        for (path, v) in &self.0 {
+            oc.problem_mut().set_val(path, v)?;
+        }
+        Ok(())
+    }
+}
+
+/// How a start ranks (lower is better): verified success, then unverified success, then
+/// failure; then infeasibility (failures only) and the objective as minimized.
+fn rank(r: &RunResult, verified: bool, sign: f64) -> (u8, f64, f64) {
+    let class = match (r.is_success(), verified) {
+        (true, true) => 0,
+        (true, false) => 1,
+        (false, _) => 2,
+    };
+    let kept = r.attempts.iter().find(|a| a.kept);
+    let inf = match kept.map(|a| a.infeasibility) {
+        _ if class < 2 => 0.0,
+        Some(v) if !v.is_nan() => v,
+        _ => f64::INFINITY,
+    };
+    let obj = match sign * r.objective {
+        v if v.is_nan() => f64::INFINITY,
+        v => v,
+    };
+    (class, inf, obj)
+}
+
+/// The run's settings for start `k` whose attempts are numbered from `offset`: the
+/// observer of attempts sees them in the run's numbering, described with their start.
+fn settings_for_start(run: &RunSettings, k: usize, offset: usize) -> RunSettings {
+    let mut s = run.clone();
+    if let Some(cb) = run.on_attempt.clone() {
+        s.on_attempt = Some(AttemptCallback::new(move |a: &AttemptStart| {
+            cb.call(&AttemptStart {
+                index: a.index + offset,
+                description: match k {
+                    0 => a.description.clone(),
+                    k => format!("start {k}: {}", a.description),
+                },
+                ..a.clone()
+            })
+        }));
+    }
+    s
+}
+
+/// One solved start: its rank, number, the index of its kept attempt in the run's
+/// attempts, its result and its point.
+struct Start {
+    rank: (u8, f64, f64),
+    k: usize,
+    kept: usize,
+    result: RunResult,
+    point: Snapshot,
+}
+
+/// Solve start `k` from the problem's current guess, appending its attempts (numbered in
+/// the run, marked with their start, none kept yet) to `attempts`.
+#[allow(clippy::too_many_arguments)]
+fn solve_start(
+    oc: &mut OptimalControlProblem,
+    solver: &dyn NlpSolver,
+    settings_for: &dyn Fn(&str) -> NlpSettings,
+    run: &RunSettings,
+    t_start: Instant,
+    k: usize,
+    sign: f64,
+    attempts: &mut Vec<super::Attempt>,
+) -> Result<Start, DymosError> {
+    let offset = attempts.len();
+    let run_k = settings_for_start(run, k, offset);
+    let r = recover::solve(oc.problem_mut(), solver, settings_for, &run_k, t_start)?;
+    let point = Snapshot::take(oc)?;
+    let verified = match (r.is_success(), &run.consistency_check) {
+        (true, Some(check)) => check_consistency(oc, check).0.passed(),
+        _ => true,
+    };
+    let kept = offset + r.attempts.iter().position(|a| a.kept).unwrap_or(0);
+    for a in &r.attempts {
+        let mut a = a.clone();
+        a.multi_start = k;
+        a.kept = false;
+        attempts.push(a);
+    }
+    Ok(Start {
+        rank: rank(&r, verified, sign),
+        k,
+        kept,
+        result: r,
+        point,
+    })
+}
+
+/// Solve `oc` from the user's guess and, when `run.multi_start` asks for it, from the
+/// extra starts, keeping the best (see the [module docs](self)); the model is left at the
+/// kept point. Without extra starts this is the plain solve with recovery.
+pub(super) fn solve(
+    oc: &mut OptimalControlProblem,
+    solver: &dyn NlpSolver,
+    settings_for: &dyn Fn(&str) -> NlpSettings,
+    run: &RunSettings,
+    t_start: Instant,
+) -> Result<RunResult, DymosError> {
+    let ms = run.multi_start;
+    if ms.starts == 0 || run.setup_only {
+        return recover::solve(oc.problem_mut(), solver, settings_for, run, t_start);
+    }
+    let guess = Snapshot::take(oc)?;
+    let sign = match oc.problem().objective() {
+        Some((_, o)) if o.scaling.scaler < 0.0 => -1.0,
+        _ => 1.0,
+    };
+    let mut attempts = Vec::new();
+    let mut best = solve_start(
+        oc,
+        solver,
+        settings_for,
+        run,
+        t_start,
+        0,
+        sign,
+        &mut attempts,
+    )?;
+    for k in 1..=ms.starts {
+        guess.restore(oc)?;
+        draw::perturb(oc, &mut draw::Rng::for_start(ms.seed, k))?;
+        let s = solve_start(
+            oc,
+            solver,
+            settings_for,
+            run,
+            t_start,
+            k,
+            sign,
+            &mut attempts,
+        )?;
+        if s.rank < best.rank {
+            best = s;
+        }
+    }
+    let Start {
+        k,
+        kept,
+        result: mut r,
+        point: at,
+        ..
+    } = best;
+    if k != ms.starts {
+        // Put the model back at the kept start's point (and evaluate it there).
+        at.restore(oc)?;
+        oc.problem_mut().run_model()?;
+    }
+    if let Some(a) = attempts.get_mut(kept) {
+        a.kept = true;
+    }
+    r.attempts = attempts;
+    r.time.total = t_start.elapsed().as_secs_f64();
+    Ok(r)
+}
