@@ -114,6 +114,7 @@ pub fn json(attempts: &[Attempt]) -> serde_json::Value {
                 "time_s": a.time_s,
                 "error": a.error,
                 "kept": a.kept,
+                "multi_start": a.multi_start,
             })
         })
         .collect()

@@ -24,6 +24,7 @@ mod cli;
 mod coloring;
 mod field_goal;
 mod memory_limit;
+mod multi_start_cli;
 mod picard_cli;
 mod problem_file_flags;
 mod problem_files;

@@ -99,6 +99,7 @@ pub struct Args {
     seed: u64,
     only: Option<usize>,
     print_level: i32,
+    /// `--json FILE`: where every run is written.
     pub json: Option<String>,
     diagnose: bool,
 }

@@ -25,6 +25,10 @@
 //! - **Deterministic**: the starts run one after the other, on the problem the run was
 //!   given, so the result does not depend on the number of threads (a batch that solves
 //!   cases on rayon's threads keeps one solve per thread; no nested parallelism).
+//! - A drawn start that cannot be solved at all (the model fails to evaluate at its
+//!   guess: an error the plain run would return) is recorded as a failed attempt
+//!   (`evaluation_error`, with the error) and passed over; an error at the user's own
+//!   guess is the run's error, as without multi-start.
 //! - `starts = 0` (the default) is exactly the solve without multi-start.
 //!
 //! It costs about `starts + 1` solves. Measured on the convergence benchmark
@@ -75,15 +79,19 @@ impl MultiStart {
     }
 }
 
-/// Every design variable's values (unscaled): a guess or a solution to come back to.
+/// Every value of the model (each output, the design variables and the implicit states
+/// of its Newton solves included), unscaled: a guess or a solution to come back to. The
+/// implicit states matter: a Newton solve started from another start's solution need not
+/// converge at this one's point, and a start must not depend on the starts before it.
 struct Snapshot(Vec<(String, Vec<f64>)>);
 
 impl Snapshot {
     fn take(oc: &OptimalControlProblem) -> Result<Self, DymosError> {
         let p = oc.problem();
         let mut v = Vec::new();
-        for (path, _) in p.design_vars() {
-            v.push((path.clone(), p.get_val(path)?));
+        for name in p.output_names() {
+            let val = p.get_val(&name)?;
+            v.push((name, val));
         }
         Ok(Snapshot(v))
     }
@@ -182,6 +190,31 @@ fn solve_start(
     })
 }
 
+/// The record of drawn start `k` whose solve could not run (`e`).
+fn failed_start(
+    solver: &dyn NlpSolver,
+    settings_for: &dyn Fn(&str) -> NlpSettings,
+    k: usize,
+    e: DymosError,
+) -> super::Attempt {
+    let nlp = settings_for(solver.name());
+    super::Attempt {
+        change: None,
+        start: super::Start::Guess,
+        backend: solver.name().to_string(),
+        hessian: nlp.hessian,
+        options: nlp.options,
+        status: dymos_nlp::Status::EvaluationError,
+        iterations: 0,
+        objective: f64::NAN,
+        infeasibility: f64::NAN,
+        time_s: 0.0,
+        error: Some(e.to_string()),
+        kept: false,
+        multi_start: k,
+    }
+}
+
 /// Solve `oc` from the user's guess and, when `run.multi_start` asks for it, from the
 /// extra starts, keeping the best (see the [module docs](self)); the model is left at the
 /// kept point. Without extra starts this is the plain solve with recovery.
@@ -215,7 +248,7 @@ pub(super) fn solve(
     for k in 1..=ms.starts {
         guess.restore(oc)?;
         draw::perturb(oc, &mut draw::Rng::for_start(ms.seed, k))?;
-        let s = solve_start(
+        match solve_start(
             oc,
             solver,
             settings_for,
@@ -224,9 +257,12 @@ pub(super) fn solve(
             k,
             sign,
             &mut attempts,
-        )?;
-        if s.rank < best.rank {
-            best = s;
+        ) {
+            Ok(s) if s.rank < best.rank => best = s,
+            Ok(_) => {}
+            // A drawn start the model cannot evaluate (its guess is outside where the ODE
+            // is defined) is a failed start, not a failed run: recorded, and passed over.
+            Err(e) => attempts.push(failed_start(solver, settings_for, k, e)),
         }
     }
     let Start {
