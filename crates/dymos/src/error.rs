@@ -270,7 +270,7 @@ pub enum DymosError {
         "the '{setting}' setting applies to optimal-control problems only, and this model problem has no phases; drop it (RunSettings::{setting}, or --{setting} on the command line)"
     )]
     NeedsPhases {
-        /// The setting: `restart`, `refine` or `simulate`.
+        /// The setting: `restart`, `warm_start`, `refine`, `simulate` or `multi_start`.
         setting: &'static str,
     },
     /// Both a restart (Dymos' `restart`: the recording's values, fixed ones included) and a
