@@ -57,6 +57,8 @@ pub struct RunOptions {
     pub on_attempt: Option<dymos::run::AttemptCallback>,
     /// Threads inside one solve ([`RunSettings::parallelism`]).
     pub parallelism: dymos_model::Parallelism,
+    /// Extra starts, the best kept ([`RunSettings::multi_start`]; default none).
+    pub multi_start: dymos::run::MultiStart,
 }
 
 impl Default for RunOptions {
@@ -79,6 +81,7 @@ impl Default for RunOptions {
             scaling_report: false,
             on_attempt: None,
             parallelism: dymos_model::Parallelism::default(),
+            multi_start: dymos::run::MultiStart::off(),
         }
     }
 }
@@ -115,6 +118,7 @@ impl RunOptions {
             scaling_report: self.scaling_report,
             on_attempt: self.on_attempt.clone(),
             parallelism: self.parallelism,
+            multi_start: self.multi_start,
             ..RunSettings::default()
         }
     }

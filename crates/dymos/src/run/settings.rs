@@ -2,6 +2,7 @@
 //! (restart, grid refinement, simulation), with the observers that watch it.
 
 use super::consistency::ConsistencyCheck;
+use super::multistart::MultiStart;
 use super::observe::{AttemptCallback, IterateCallback, IterationCallback, SetupCallback};
 use super::recover::Recovery;
 use super::restart::RestartGuess;
@@ -100,6 +101,11 @@ pub struct RunSettings {
     /// inside a batch; [`Parallelism::serial`] forces one thread. The answer is
     /// bit-identical whatever is set.
     pub parallelism: Parallelism,
+    /// Solve from this many more starts after the user's guess, each the guess with its
+    /// free parts redrawn within the bounds, and keep the best verified success (default
+    /// none; see [`MultiStart`]): a global strategy for problems whose solves end
+    /// `optimal` at different local optima, which recovery cannot see.
+    pub multi_start: MultiStart,
 }
 
 impl Default for RunSettings {
@@ -123,6 +129,7 @@ impl Default for RunSettings {
             stall_detection: Some(StallDetection::default()),
             consistency_check: Some(ConsistencyCheck::default()),
             parallelism: Parallelism::default(),
+            multi_start: MultiStart::off(),
         }
     }
 }
@@ -223,6 +230,11 @@ impl RunSettings {
     /// [`parallelism`](Self::parallelism)).
     pub fn parallelism(mut self, p: Parallelism) -> Self {
         self.parallelism = p;
+        self
+    }
+    /// Solve from extra starts and keep the best (see [`MultiStart`]).
+    pub fn multi_start(mut self, ms: MultiStart) -> Self {
+        self.multi_start = ms;
         self
     }
     /// Retry failed solves as `recovery` says (see [`Recovery`]).
