@@ -120,3 +120,10 @@ pub(crate) fn state_interp(s: &str) -> String {
 pub(crate) fn continuity(s: &str) -> String {
     format!("continuity_{s}")
 }
+
+/// A phase's time column in the timeseries table, the simulation table and a recording
+/// (`<phase>.time`): the column a restart or a warm start lays the trajectory out by. Not
+/// a path inside the phase's group, but spelled here for the same reason.
+pub(crate) fn timeseries_time(phase: &str) -> String {
+    format!("{phase}.time")
+}

@@ -354,22 +354,17 @@ fn solve_case(
         }
     };
     match run() {
-        Ok(s) => CaseResult {
-            index: i,
-            status: s.status.as_str().to_string(),
-            success: s.status.is_success(),
-            objective: Some(s.objective),
-            iterations: Some(s.iterations),
-            seconds: t0.elapsed().as_secs_f64(),
-            message: s.message.clone(),
-            outputs: s.values.clone(),
+        Ok(s) => {
+            let keep = args.warm_start && s.status.is_success();
+            let mut r = CaseResult::from_run(i, s.result, t0.elapsed().as_secs_f64());
+            r.outputs = s.values;
             // Kept for the neighbours' warm start only (the batch drops it after).
-            timeseries: match args.warm_start && s.status.is_success() {
-                true => s.timeseries.clone(),
-                false => Vec::new(),
-            },
-            warm_from: warm.map(|n| n.index),
-        },
+            if !keep {
+                r.timeseries.clear();
+            }
+            r.warm_from = warm.map(|n| n.index);
+            r
+        }
         Err(e) => CaseResult::failed(i, "error", t0.elapsed().as_secs_f64(), crate::message(&e)),
     }
 }

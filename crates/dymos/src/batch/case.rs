@@ -119,6 +119,34 @@ impl CaseResult {
             warm_from: None,
         }
     }
+
+    /// The result of case `index` from its run `r`, which took `seconds`: the status, its
+    /// success, objective, iterations (all attempts of a recovery together, as the run
+    /// counts them) and message; as outputs the last value of every timeseries column;
+    /// and the timeseries itself (a neighbour's warm start). A caller with named results
+    /// of its own (a built-in's `t_f`) sets [`outputs`](Self::outputs), one that keeps no
+    /// timeseries clears it, and a warm-started case sets [`warm_from`](Self::warm_from).
+    /// The one conversion of a run into a case result, for the library's batch and the
+    /// CLI's sweeps (threads and MPI).
+    pub fn from_run(index: usize, r: crate::run::RunResult, seconds: f64) -> Self {
+        let outputs = r
+            .timeseries
+            .iter()
+            .filter_map(|(n, v)| v.last().map(|x| (n.clone(), *x)))
+            .collect();
+        CaseResult {
+            index,
+            status: r.status.as_str().to_string(),
+            success: r.is_success(),
+            objective: Some(r.objective),
+            iterations: Some(r.iterations),
+            seconds,
+            message: r.message,
+            outputs,
+            timeseries: r.timeseries,
+            warm_from: None,
+        }
+    }
 }
 
 /// The error a sink returns (the batch stops starting cases and returns it).

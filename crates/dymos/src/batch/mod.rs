@@ -262,20 +262,8 @@ impl Batch {
         });
         match solved {
             Ok(r) => CaseResult {
-                index: case.index(),
-                status: r.status.as_str().to_string(),
-                success: r.is_success(),
-                objective: Some(r.objective),
-                iterations: Some(r.iterations),
-                seconds: t0.elapsed().as_secs_f64(),
-                message: r.message.clone(),
-                outputs: r
-                    .timeseries
-                    .iter()
-                    .filter_map(|(n, v)| v.last().map(|x| (n.clone(), *x)))
-                    .collect(),
-                timeseries: r.timeseries,
                 warm_from: warm.map(|n| n.index),
+                ..CaseResult::from_run(case.index(), r, t0.elapsed().as_secs_f64())
             },
             Err(e) => CaseResult::failed(case.index(), "error", t0.elapsed().as_secs_f64(), e),
         }

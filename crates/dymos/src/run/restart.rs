@@ -39,7 +39,7 @@ pub fn apply_restart(
     };
     let mut set = 0;
     for phase in oc.phase_names() {
-        let time = column(&format!("{phase}.time"))
+        let time = column(&crate::paths::timeseries_time(&phase))
             .ok_or_else(|| fail(&phase, "the recording has no time column for it".into()))?;
         // The nodes at strictly increasing times (drops a duplicated segment boundary).
         let mut keep: Vec<usize> = Vec::with_capacity(time.len());

@@ -149,7 +149,7 @@ impl RunResult {
             return out;
         };
         for ph in &sim.phases {
-            out.push((format!("{}.time", ph.phase), ph.time.clone()));
+            out.push((crate::paths::timeseries_time(&ph.phase), ph.time.clone()));
             for (name, v) in &ph.states {
                 let size = v.len() / ph.time.len().max(1);
                 for e in 0..size {

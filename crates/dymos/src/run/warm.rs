@@ -58,7 +58,7 @@ pub fn apply_warm_start(
         if let Some((_, t)) = guess
             .columns
             .iter_mut()
-            .find(|(n, _)| *n == format!("{phase}.time"))
+            .find(|(n, _)| *n == crate::paths::timeseries_time(&phase))
         {
             remap_time(t, ti_fixed.then_some(ti), td_fixed.then_some(td));
         }
