@@ -44,6 +44,22 @@ const HEADER: [&str; 9] = [
     "",
 ];
 
+/// Whether any attempt is a grid refinement after a refuted solve.
+fn refined(attempts: &[Attempt]) -> bool {
+    attempts
+        .iter()
+        .any(|a| matches!(a.change, Some(dymos::run::Change::Refine { .. })))
+}
+
+/// The heading of the attempts table: why there is more than one solve.
+pub fn heading(attempts: &[Attempt]) -> &'static str {
+    if refined(attempts) {
+        "attempts (a solve failed or the explicit simulation refuted it; --recovery off solves a failure once, --consistency-passes 0 refines no refuted solve)"
+    } else {
+        "recovery (the first solve failed; --recovery off solves once)"
+    }
+}
+
 /// The attempts as an aligned text table (one line per attempt).
 pub fn table(attempts: &[Attempt]) -> String {
     let rows: Vec<[String; 9]> = attempts
@@ -74,9 +90,13 @@ pub fn table(attempts: &[Attempt]) -> String {
 
 /// The attempts as an HTML section body (the caller adds the heading).
 pub fn html(attempts: &[Attempt], esc: impl Fn(&str) -> String) -> String {
-    let mut h = String::from(
-        "<p>The first solve failed, so it was retried (other Hessian, other barrier update, other backend; each from the guess and from the best point). The result above is the kept attempt's.</p>\n<table class=\"log\"><tr>",
-    );
+    let why = if refined(attempts) {
+        "A solve failed and was retried (other Hessian, other barrier update, other backend; each from the guess and from the best point), or the explicit simulation refuted a successful solve and the grid of the refuted phases was refined and the problem solved again."
+    } else {
+        "The first solve failed, so it was retried (other Hessian, other barrier update, other backend; each from the guess and from the best point)."
+    };
+    let mut h =
+        format!("<p>{why} The result above is the kept attempt's.</p>\n<table class=\"log\"><tr>");
     for c in HEADER {
         h += &format!("<th>{}</th>", esc(c));
     }

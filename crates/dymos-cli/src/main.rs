@@ -9,6 +9,7 @@ mod cases;
 mod check;
 mod cli;
 mod coloring;
+mod consistency;
 mod files;
 mod output;
 mod preflight;

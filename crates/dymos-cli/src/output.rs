@@ -153,6 +153,9 @@ pub fn print_table(out: &Out, s: &RunSummary, verbose: bool) {
             ),
         ),
     ]);
+    if let Some(text) = crate::consistency::line(s) {
+        rows.push(("consistency".into(), text));
+    }
     if let Some((_, first)) = s.timeseries.first() {
         let names: Vec<&str> = s.timeseries.iter().map(|(n, _)| n.as_str()).collect();
         let text = format!("{} nodes: {}", first.len(), names.join(", "));
@@ -252,7 +255,10 @@ pub fn per_jacobian(s: &RunSummary) -> f64 {
 /// `n_cons`, `message` (the backend's), `fault` (a faulty ODE named, or null),
 /// `colors {fwd, rev, total}`, `time_s {setup, sparsity, coloring, solve, total}`,
 /// `coloring_source`, `solver`, `derivatives`, `hessian`, `values {name: number}`,
-/// `totals {evaluations, time_s, per_jacobian_s}`, and
+/// `totals {evaluations, time_s, per_jacobian_s}`, `setup_warnings` and `warnings` (the
+/// lines `dymos run` prints as `warning:`), `consistency` (the explicit
+/// simulation's verdict per phase, see [`crate::consistency::json`]; null for a plain
+/// NLP), and
 /// for optimal-control problems `timeseries {column: [value at each node]}`. Non-finite
 /// numbers become `null`.
 pub fn to_json(s: &RunSummary) -> Value {
@@ -282,6 +288,9 @@ pub fn to_json(s: &RunSummary) -> Value {
         "attempts": crate::attempts::json(&s.attempts),
         "message": s.message,
         "fault": s.fault.as_ref().map(|f| f.to_string()),
+        "consistency": crate::consistency::json(s),
+        "setup_warnings": s.setup_warnings,
+        "warnings": s.warnings,
         "values": values,
         "coloring_source": s.coloring_source,
         "totals": {

@@ -165,6 +165,9 @@ pub fn html(s: &RunSummary) -> Result<String> {
             format!("{} evaluations, {:.4} s", s.n_totals, s.totals_s),
         ),
     ];
+    if let Some(text) = crate::consistency::line(s) {
+        rows.push(("ODE consistency".into(), text));
+    }
     if let Some((_, first)) = s.timeseries.first() {
         rows.push(("timeseries nodes".into(), first.len().to_string()));
     }

@@ -119,6 +119,7 @@ pub fn run(mut args: RunArgs) -> Result<Outcome> {
         setup_only: false,
         refine: refine_options(&args)?,
         recovery: args.recovery.clone(),
+        consistency_passes: args.consistency_passes,
         auto_scale: args.auto_scale,
         // Only what prints it pays for the scaling report.
         scaling_report: args.verbose || args.scaling_report || args.report.is_some(),
@@ -174,7 +175,8 @@ pub fn run(mut args: RunArgs) -> Result<Outcome> {
         output::print_table(&out, &summary, args.verbose);
         if summary.attempts.len() > 1 {
             out.write(&format!(
-                "\nrecovery (the first solve failed; --recovery off solves once)\n{}",
+                "\n{}\n{}",
+                crate::attempts::heading(&summary.attempts),
                 crate::attempts::table(&summary.attempts)
             ));
         }

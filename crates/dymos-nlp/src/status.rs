@@ -32,6 +32,11 @@ pub enum Status {
     InvalidProblem,
     /// Any other ending the backend reported.
     SolverError,
+    /// The solver converged, but an explicit simulation of the solution does not follow
+    /// it (`dymos::run_problem`'s consistency check, after its grid-refinement passes):
+    /// the optimum is the grid's, not the ODE's. Never reported by a backend. The point is
+    /// the best one found (the smallest simulation error), not a trusted optimum.
+    Inconsistent,
 }
 
 impl Status {
@@ -55,6 +60,7 @@ impl Status {
             Status::UserStop => "user_stop",
             Status::InvalidProblem => "invalid_problem",
             Status::SolverError => "solver_error",
+            Status::Inconsistent => "inconsistent",
         }
     }
 }

@@ -49,6 +49,9 @@ pub struct RunOptions {
     pub refine: Option<dymos::refine::RefineOptions>,
     /// What to do when a solve fails (see [`dymos::run::Recovery`]; default: retry).
     pub recovery: dymos::run::Recovery,
+    /// Grid-refinement passes after a solve the consistency check refutes
+    /// ([`RunSettings::consistency_passes`]; 0 only flags it).
+    pub consistency_passes: usize,
     /// Automatic scaling before each solve ([`RunSettings::auto_scale`]).
     pub auto_scale: dymos_model::AutoScale,
     /// Build the scaling report ([`RunSettings::scaling_report`]).
@@ -73,6 +76,7 @@ impl Default for RunOptions {
             restart: None,
             warm_start: None,
             recovery: dymos::run::Recovery::Default,
+            consistency_passes: RunSettings::default().consistency_passes,
             auto_scale: dymos::scaling::DEFAULT_AUTO_SCALE,
             scaling_report: false,
             on_attempt: None,
@@ -108,6 +112,7 @@ impl RunOptions {
             on_iterate: self.on_iterate.clone(),
             on_setup: self.on_setup.clone(),
             recovery: self.recovery.clone(),
+            consistency_passes: self.consistency_passes,
             auto_scale: self.auto_scale,
             scaling_report: self.scaling_report,
             on_attempt: self.on_attempt.clone(),

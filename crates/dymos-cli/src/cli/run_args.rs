@@ -147,6 +147,18 @@ pub struct RunArgs {
     )]
     pub refine_max_passes: usize,
 
+    /// When the explicit simulation refutes a successful solve (the consistency check),
+    /// refine the refuted phases' grids and solve again, up to N times; a run that stays
+    /// refuted ends with status `inconsistent`. 0 only flags it.
+    #[arg(
+        long = "consistency-passes",
+        value_name = "N",
+        default_value_t = 3,
+        allow_negative_numbers = true,
+        value_parser = count("--consistency-passes", "passes")
+    )]
+    pub consistency_passes: usize,
+
     /// Solve once per derivative mode and print the paper's Table 2 (colors, times, largest
     /// difference between the modes' Jacobians).
     #[arg(long = "compare-derivatives")]

@@ -59,11 +59,14 @@ mod consistency;
 mod drive;
 mod fault;
 mod observe;
+mod physical;
 mod recover;
+mod regrid;
 mod restart;
 mod result;
 mod settings;
 mod stall;
+mod verdict;
 mod warm;
 
 pub use active::{ActiveConstraint, ActiveKind, Side, active_constraints};
@@ -77,6 +80,7 @@ pub use restart::{RestartGuess, apply_restart, warm_start_settings};
 pub use result::{RunResult, Timings};
 pub use settings::{RunSettings, collocation_settings};
 pub use stall::StallDetection;
+pub use verdict::{PhaseConsistency, Verdict};
 pub use warm::apply_warm_start;
 
 use crate::error::DymosError;
@@ -150,11 +154,20 @@ pub fn run_problem_since(
         None => recover::solve(oc.problem_mut(), &*solver, &settings_for, settings, t_start)?,
         Some(ro) => drive::refine_oc(oc, &*solver, &settings_for, settings, ro, t_start)?,
     };
+    // The check of a success against the ODE, refining the grid where it refutes it
+    // (regrid.rs); `oc` ends on the kept pass's grid.
+    let mut checked = None;
+    if let (true, Some(check)) = (r.is_success(), &settings.consistency_check) {
+        let c = regrid::check_and_refine(oc, &*solver, &settings_for, settings, check, r, t_start)?;
+        r = c.result;
+        checked = Some((c.consistency, c.note));
+    }
     if !r.is_success() {
         r.fault = fault::locate(oc, &r.message);
     }
     r.setup_warnings = oc.warnings().to_vec();
     r.warnings.extend(negative_durations(oc.problem()));
+    r.warnings.extend(physical::physical_range(oc));
     if let Some(s) = &mut r.scaling {
         crate::scaling::attach_phases(s, &oc.phase_names());
     }
@@ -182,9 +195,16 @@ pub fn run_problem_since(
     if let Some(opts) = &settings.simulate {
         r.simulation = Some(oc.simulate(opts)?);
     }
-    if let (true, Some(check)) = (r.is_success(), &settings.consistency_check) {
-        let (c, _) = check_consistency(oc, check);
+    if let Some((c, note)) = checked {
         r.warnings.extend(c.warning());
+        r.warnings.extend(
+            note.filter(|_| !c.passed())
+                .map(|n| format!("the grid refinement after the refuted solve stopped: {n}")),
+        );
+        // Not a trusted optimum: the solver's word is in the kept attempt.
+        if !c.passed() {
+            r.status = dymos_nlp::Status::Inconsistent;
+        }
         r.consistency = Some(c);
     }
     Ok(r)

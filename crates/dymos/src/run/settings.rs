@@ -87,12 +87,23 @@ pub struct RunSettings {
     /// iteration limit (default on, see [`StallDetection`]; `None` turns it off). A
     /// converging solve is never stopped, so solves that succeed are unchanged.
     pub stall_detection: Option<StallDetection>,
+    /// When the [`consistency_check`](Self::consistency_check) refutes a successful solve,
+    /// refine the grid of the refuted phases and solve again from the refined solution, up
+    /// to this many times (default 3; 0: only flag it). A solve the check confirms is
+    /// never refined, so consistent problems keep their answers and iteration counts. When
+    /// no pass is confirmed, the run keeps the pass with the smallest simulation error and
+    /// its status is [`Inconsistent`](dymos_nlp::Status::Inconsistent). Every pass's
+    /// solves are listed in [`RunResult::attempts`](super::RunResult::attempts). A run
+    /// with [`refine`](Self::refine) set does not add these passes.
+    pub consistency_passes: usize,
     /// After a successful solve of an optimal-control problem, simulate the solution
     /// explicitly and compare it with the collocated states (default on, see
     /// [`ConsistencyCheck`]; `None` turns it off): a success the ODE does not follow gets
     /// [`RunResult::consistency`](super::RunResult::consistency) failed and a warning
-    /// naming the phase and state. It runs after the solve and never changes it, so
-    /// answers and iteration counts are the same with and without it.
+    /// naming the phase and state, and (unless
+    /// [`consistency_passes`](Self::consistency_passes) is 0) a refined grid. It runs
+    /// after the solve and never changes a solve it confirms, so consistent answers and
+    /// iteration counts are the same with and without it.
     pub consistency_check: Option<ConsistencyCheck>,
 }
 
@@ -115,6 +126,7 @@ impl Default for RunSettings {
             on_attempt: None,
             recovery: Recovery::Default,
             stall_detection: Some(StallDetection::default()),
+            consistency_passes: 3,
             consistency_check: Some(ConsistencyCheck::default()),
         }
     }
@@ -204,6 +216,12 @@ impl RunSettings {
     /// Detect stalls with these options (`None`: run every solve to its own end).
     pub fn stall_detection(mut self, opts: Option<StallDetection>) -> Self {
         self.stall_detection = opts;
+        self
+    }
+    /// Refine and re-solve a refuted solve up to `passes` times (0: only flag it; see
+    /// [`consistency_passes`](Self::consistency_passes)).
+    pub fn consistency_passes(mut self, passes: usize) -> Self {
+        self.consistency_passes = passes;
         self
     }
     /// Check successful solves against their ODE with these options (`None`: do not

@@ -86,16 +86,26 @@ fn problem(segments: usize) -> OptimalControlProblem {
     oc
 }
 
+/// Solve; the solver must converge (the kept attempt's status: a run the check refutes
+/// ends `inconsistent`, see consistency_refine.rs).
 fn solve(oc: &mut OptimalControlProblem, settings: &RunSettings) -> RunResult {
     let r = dymos::run_problem(oc, settings).expect("run");
-    assert!(r.is_success(), "{}: {}", r.status, r.message);
+    let kept = r.attempts.iter().find(|a| a.kept).expect("a kept attempt");
+    assert!(kept.status.is_success(), "{}: {}", r.status, r.message);
     r
 }
 
 #[test]
 fn a_coarse_grid_success_that_the_ode_does_not_follow_is_flagged() {
     let mut oc = problem(1);
-    let r = solve(&mut oc, &RunSettings::new().recovery(Recovery::Off));
+    // Without the refinement passes (consistency_refine.rs), the refuted solve itself.
+    let r = solve(
+        &mut oc,
+        &RunSettings::new()
+            .recovery(Recovery::Off)
+            .consistency_passes(0),
+    );
+    assert_eq!(r.status, dymos_nlp::Status::Inconsistent);
     // The collocated optimum is the coarse grid's, 34.333333 (numpy, the module's
     // script), not the ODE's exp(4) = 54.59815.
     assert!(
@@ -173,7 +183,12 @@ fn the_same_problem_on_a_fine_grid_passes_the_check() {
 #[test]
 fn the_check_does_not_change_the_solve_and_can_be_turned_off() {
     let mut a = problem(1);
-    let on = solve(&mut a, &RunSettings::new().recovery(Recovery::Off));
+    let on = solve(
+        &mut a,
+        &RunSettings::new()
+            .recovery(Recovery::Off)
+            .consistency_passes(0),
+    );
     let mut b = problem(1);
     let off = solve(
         &mut b,

@@ -82,6 +82,20 @@ fn describe(
             option_str(options, "mu_strategy").unwrap_or("?")
         ),
         Some(Change::Backend(b)) => format!("backend {b}"),
+        Some(Change::Refine { phases, nodes }) => {
+            let start = match start {
+                Start::Guess => "the guess",
+                Start::Best => "the refined solution",
+            };
+            return format!(
+                "grid of {} refined ({nodes} nodes) from {start}",
+                phases
+                    .iter()
+                    .map(|p| format!("'{p}'"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            );
+        }
     };
     let from = match start {
         Start::Guess => "the guess",

@@ -114,6 +114,8 @@ fn retry_settings(
                 .push(("mu_strategy".into(), OptionValue::Str(other.into())));
             s
         }
+        // Refused before a solve (see `solve`); never a setting of its own.
+        Change::Refine { .. } => first.clone(),
         Change::Backend(b) if b == first_backend => first.clone(),
         Change::Backend(b) => NlpSettings {
             hessian: first.hessian,
@@ -169,6 +171,11 @@ pub(super) fn solve(
             continue;
         }
         if retry.change == Change::Hessian && !exact_available {
+            continue;
+        }
+        if let Change::Refine { .. } = retry.change {
+            let why = "a grid refinement is not a retry of the recovery plan: the run refines after a solve the explicit simulation refutes (RunSettings::consistency_passes)";
+            attempts.push(refused(&retry, first.name(), &nlp0, why.into()));
             continue;
         }
         let nlp = retry_settings(&retry.change, &nlp0, first.name(), settings_for);

@@ -12,6 +12,18 @@ pub enum Change {
     Barrier,
     /// This backend (`"pounce"`, `"ripopt"`, `"ipopt"`) instead of the first one.
     Backend(String),
+    /// Not a retry of the plan: the grid of these phases was refined after the explicit
+    /// simulation refuted a successful solve, and the problem, now of `nodes` nodes over
+    /// all phases, solved again from the refined interpolation of that solution
+    /// ([`RunSettings::consistency_passes`](crate::run::RunSettings::consistency_passes)).
+    /// Recorded in [`RunResult::attempts`](crate::run::RunResult::attempts); a
+    /// [`Recovery::Custom`] plan that lists it gets it refused.
+    Refine {
+        /// The refuted phases whose grids were refined.
+        phases: Vec<String>,
+        /// The nodes of the refined problem, over all phases.
+        nodes: usize,
+    },
     // HOOK(scaling): when RunSettings gains automatic scaling, a `Scaled` change that
     // toggles it goes here, and `Recovery::plan` puts it after the backends.
 }
