@@ -100,6 +100,15 @@ use std::time::Instant;
 /// [`Recovery`]); every attempt is listed in [`RunResult::attempts`]. Each refinement pass
 /// recovers the same way.
 ///
+/// A success is checked against an explicit simulation of its ODE
+/// ([`RunSettings::consistency_check`]); when the simulation refutes it, the refuted
+/// phases' grids are refined and the problem solved again, up to
+/// [`RunSettings::consistency_passes`] times, and a run that stays refuted ends
+/// [`Inconsistent`](dymos_nlp::Status::Inconsistent) (see [`RunResult::consistency`] and
+/// [`RunResult::consistency_by_phase`]). States outside their physical range (a negative
+/// mass, a temperature below absolute zero) and a negative duration nothing allowed are
+/// in [`RunResult::warnings`].
+///
 /// A solve that ends without converging is not an error: its [`RunResult::status`] says
 /// how it ended. Errors are an unknown backend, a refused solver option (named, with the
 /// backend's reason), a restart that does not fit the problem, or a failed model
