@@ -158,8 +158,10 @@ fn a_refinement_in_a_custom_recovery_plan_is_refused_not_ignored() {
     )]);
     let mut oc = problem();
     // One iteration: the first attempt fails, so the plan runs.
-    let mut nlp = dymos_nlp::NlpSettings::default();
-    nlp.max_iter = 1;
+    let nlp = dymos_nlp::NlpSettings {
+        max_iter: 1,
+        ..Default::default()
+    };
     let r = dymos::run_problem(&mut oc, &RunSettings::new().nlp(nlp).recovery(plan)).expect("run");
     assert_eq!(r.attempts.len(), 2, "{:?}", r.attempts);
     let why = r.attempts[1].error.as_deref().expect("refused");
