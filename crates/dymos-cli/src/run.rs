@@ -120,6 +120,7 @@ pub fn run(mut args: RunArgs) -> Result<Outcome> {
         refine: refine_options(&args)?,
         recovery: args.recovery.clone(),
         multi_start: dymos::run::MultiStart::new(args.multi_start).seed(args.seed),
+        consistency_passes: args.consistency_passes,
         auto_scale: args.auto_scale,
         // Only what prints it pays for the scaling report.
         scaling_report: args.verbose || args.scaling_report || args.report.is_some(),
@@ -178,10 +179,7 @@ pub fn run(mut args: RunArgs) -> Result<Outcome> {
         if summary.attempts.len() > 1 {
             out.write(&format!(
                 "\n{}\n{}",
-                match args.multi_start {
-                    0 => "recovery (the first solve failed; --recovery off solves once)",
-                    _ => "multi-start and recovery (every solve of the run)",
-                },
+                crate::attempts::heading(&summary.attempts),
                 crate::attempts::table(&summary.attempts)
             ));
         }

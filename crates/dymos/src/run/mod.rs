@@ -60,11 +60,14 @@ mod drive;
 mod fault;
 mod multistart;
 mod observe;
+mod physical;
 mod recover;
+mod regrid;
 mod restart;
 mod result;
 mod settings;
 mod stall;
+mod verdict;
 mod warm;
 
 pub use active::{ActiveConstraint, ActiveKind, Side, active_constraints};
@@ -79,6 +82,7 @@ pub use restart::{RestartGuess, apply_restart, warm_start_settings};
 pub use result::{RunResult, Timings};
 pub use settings::{RunSettings, collocation_settings};
 pub use stall::StallDetection;
+pub use verdict::{PhaseConsistency, Verdict};
 pub use warm::apply_warm_start;
 
 use crate::error::DymosError;
@@ -97,6 +101,15 @@ use std::time::Instant;
 /// update, the other backends, each from the guess and from the best point; see
 /// [`Recovery`]); every attempt is listed in [`RunResult::attempts`]. Each refinement pass
 /// recovers the same way.
+///
+/// A success is checked against an explicit simulation of its ODE
+/// ([`RunSettings::consistency_check`]); when the simulation refutes it, the refuted
+/// phases' grids are refined and the problem solved again, up to
+/// [`RunSettings::consistency_passes`] times, and a run that stays refuted ends
+/// [`Inconsistent`](dymos_nlp::Status::Inconsistent) (see [`RunResult::consistency`] and
+/// [`RunResult::consistency_by_phase`]). States outside their physical range (a negative
+/// mass, a temperature below absolute zero) and a negative duration nothing allowed are
+/// in [`RunResult::warnings`].
 ///
 /// A solve that ends without converging is not an error: its [`RunResult::status`] says
 /// how it ended. Errors are an unknown backend, a refused solver option (named, with the
@@ -155,11 +168,20 @@ pub fn run_problem_since(
         }
         Some(ro) => drive::refine_oc(oc, &*solver, &settings_for, settings, ro, t_start)?,
     };
+    // The check of a success against the ODE, refining the grid where it refutes it
+    // (regrid.rs); `oc` ends on the kept pass's grid.
+    let mut checked = None;
+    if let (true, Some(check)) = (r.is_success(), &settings.consistency_check) {
+        let c = regrid::check_and_refine(oc, &*solver, &settings_for, settings, check, r, t_start)?;
+        r = c.result;
+        checked = Some((c.consistency, c.note));
+    }
     if !r.is_success() {
         r.fault = fault::locate(oc, &r.message);
     }
     r.setup_warnings = oc.warnings().to_vec();
     r.warnings.extend(negative_durations(oc.problem()));
+    r.warnings.extend(physical::physical_range(oc));
     if let Some(s) = &mut r.scaling {
         crate::scaling::attach_phases(s, &oc.phase_names());
     }
@@ -187,9 +209,16 @@ pub fn run_problem_since(
     if let Some(opts) = &settings.simulate {
         r.simulation = Some(oc.simulate(opts)?);
     }
-    if let (true, Some(check)) = (r.is_success(), &settings.consistency_check) {
-        let (c, _) = check_consistency(oc, check);
+    if let Some((c, note)) = checked {
         r.warnings.extend(c.warning());
+        r.warnings.extend(
+            note.filter(|_| !c.passed())
+                .map(|n| format!("the grid refinement after the refuted solve stopped: {n}")),
+        );
+        // Not a trusted optimum: the solver's word is in the kept attempt.
+        if !c.passed() {
+            r.status = dymos_nlp::Status::Inconsistent;
+        }
         r.consistency = Some(c);
     }
     Ok(r)
