@@ -49,8 +49,8 @@ pub use problem::{
 };
 pub use problem::{
     Constraint, ConstraintMultiplier, DesignVar, DriverResult, HessianCheck, HessianSource,
-    Iterate, Objective, ObserverFn, PartialsCheck, PartialsRow, Problem, Scaling, SparseTotals,
-    TotalsCheck,
+    Iterate, Objective, ObserverFn, PartialsCheck, PartialsRow, Problem, Scaling, SetupTimes,
+    SparseTotals, TotalsCheck,
 };
 pub use solvers::{NewtonOptions, NlbgsOptions, NonlinearSolver};
 pub use vars::{Shape, VarSpec};

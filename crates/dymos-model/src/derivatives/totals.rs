@@ -10,6 +10,7 @@ use super::jacobian::Assembler;
 use super::linear_rows::LinearRows;
 use super::partials::linearize_comp;
 use crate::model::Model;
+use crate::solvers::SparseScratch;
 use crate::solvers::linear::LinearSolver;
 use dymos_sparse::{Coloring, ColoringMode, Pattern};
 use std::time::Instant;
@@ -267,6 +268,24 @@ impl TotalJac {
     ) -> Result<usize, String> {
         let n = self.asm.u_range.len();
         let groups = lin.lin_coloring.rev_groups();
+        if let Some(reach) = self.lu.transpose_reach() {
+            // Each seed reaches only what its rows depend on: a dense block's row costs its
+            // own entries, not a pass over all of `dR/du` (same bits as the dense solves).
+            let mut ssc = SparseScratch::default();
+            let mut seeds = Vec::new();
+            for g in groups {
+                seeds.clear();
+                seeds.extend(g.iter().map(|&i| lin.lin_u[i]));
+                self.lu.solve_transpose_sparse(&reach, &seeds, &mut ssc)?;
+                for &i in g {
+                    for &(j, k) in &lin.lin_row_entries[i] {
+                        values[k] = ssc.y[self.wrt_u[j]];
+                    }
+                }
+                ssc.clear();
+            }
+            return Ok(groups.len());
+        }
         for chunk in groups.chunks(BATCH) {
             let rhs = sc.rhs(n, chunk.len());
             for (c, g) in chunk.iter().enumerate() {

@@ -13,6 +13,7 @@ pub use check::{HessianCheck, PartialsCheck, PartialsRow, TotalsCheck};
 pub use driver::{DriverResult, HessianSource, Iterate, ObserverFn};
 pub use multipliers::ConstraintMultiplier;
 pub use options::{Constraint, DesignVar, Objective, Scaling};
+
 pub use scaling::{AutoScale, ScaleSource};
 pub use scaling_report::{
     LARGE_JACOBIAN, LARGE_VALUE, SMALL_JACOBIAN, ScaleKind, ScalingFlag, ScalingGroup,
@@ -24,6 +25,24 @@ use crate::error::ModelError;
 use crate::graph::Group;
 use crate::model::Model;
 use setup::Layout;
+
+/// Where [`Problem::setup`] spent its time, in seconds of wall time: to find which stage
+/// grows with the size of a model (BENCHMARKS.md measures them on Birkhoff phases).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SetupTimes {
+    /// The model graph: name resolution, connections, execution order, vector layout.
+    pub graph_s: f64,
+    /// The total-Jacobian sparsity pattern (the pattern of `dR/du` and its reachability).
+    pub sparsity_s: f64,
+    /// The total-Jacobian coloring (with the split of the linear rows), or reading it from
+    /// the [`crate::ColoringCache`].
+    pub coloring_s: f64,
+    /// The Hessian plan (the Lagrangian's sparsity and its coloring).
+    pub hessian_plan_s: f64,
+    /// The whole set-up (the stages above and the resolution of the design variables,
+    /// objective and constraints).
+    pub total_s: f64,
+}
 
 /// A model with an optimization problem on it.
 ///
@@ -60,6 +79,8 @@ pub struct Problem {
     mode: DerivMode,
     pub(crate) layout: Option<Layout>,
     setup_time_s: f64,
+    /// Seconds of [`Problem::setup`] spent on the model graph (before the layout).
+    graph_time_s: f64,
     /// The scaled constraint multipliers of the last solve.
     last_lambda: Option<Vec<f64>>,
 }
@@ -76,6 +97,7 @@ impl Problem {
             mode: DerivMode::Auto,
             layout: None,
             setup_time_s: 0.0,
+            graph_time_s: 0.0,
             last_lambda: None,
         }
     }
@@ -121,6 +143,7 @@ impl Problem {
             .take()
             .ok_or_else(|| ModelError::BadProblem("setup was already called".into()))?;
         self.model = Some(crate::graph::setup(root)?);
+        self.graph_time_s = t0.elapsed().as_secs_f64();
         self.build_layout()?;
         self.setup_time_s = t0.elapsed().as_secs_f64();
         Ok(())
@@ -276,6 +299,18 @@ impl Problem {
     /// Seconds spent in setup (including sparsity and coloring).
     pub fn setup_time_s(&self) -> f64 {
         self.setup_time_s
+    }
+
+    /// The seconds of the last [`Problem::setup`] by stage (after setup; zeros before).
+    pub fn setup_times(&self) -> SetupTimes {
+        let l = self.layout.as_ref();
+        SetupTimes {
+            graph_s: self.graph_time_s,
+            sparsity_s: l.map_or(0.0, |l| l.tj.sparsity_time_s),
+            coloring_s: l.map_or(0.0, |l| l.tj.coloring_time_s),
+            hessian_plan_s: l.map_or(0.0, |l| l.hess_plan_time_s),
+            total_s: self.setup_time_s,
+        }
     }
 
     /// Seconds spent computing the total-Jacobian coloring (or reading it from the

@@ -55,6 +55,8 @@ pub(crate) struct Layout {
     pub totals_time_s: f64,
     pub n_hess: usize,
     pub hess_time_s: f64,
+    /// Seconds spent on the Hessian plan at set-up.
+    pub hess_plan_time_s: f64,
 }
 
 impl Layout {
@@ -180,7 +182,9 @@ impl Layout {
                 jac_map.push((pos, r - 1, c));
             }
         }
+        let t_hess = std::time::Instant::now();
         let hess = HessianPlan::new(model, &tj);
+        let hess_plan_time_s = t_hess.elapsed().as_secs_f64();
         let x_source = x_scale.iter().map(ScaleSource::given).collect();
         let g_source = g_scale.iter().map(ScaleSource::given).collect();
         Ok(Layout {
@@ -217,6 +221,7 @@ impl Layout {
             totals_time_s: 0.0,
             n_hess: 0,
             hess_time_s: 0.0,
+            hess_plan_time_s,
         })
     }
 

@@ -6,8 +6,11 @@
 //! and transposed substitution then cost one pass over the nonzeros, with a small dense LU
 //! per coupled block; no global factorization is needed.
 
+mod sparse_transpose;
+
 use crate::graph::order::tarjan;
 use dymos_sparse::Pattern;
+pub(crate) use sparse_transpose::{SparseScratch, TransposeReach};
 
 /// A diagonal block that is not the identity: its range and dense LU.
 struct DiagBlock {
