@@ -85,25 +85,29 @@ fn reverse_coloring_is_cheap(p: &Pattern) -> bool {
     work <= MAX_MEAN_COLUMN_COUNT_COLORED * p.nnz().max(1)
 }
 
-/// The sub-pattern of `rows` of `full`, and the full position of each of its entries.
+/// The sub-pattern of `rows` (increasing) of `full`, and the full position of each of its
+/// entries. The rows keep their order, so the sub-pattern's CSC order is the full
+/// pattern's order restricted to them: the positions are those of the kept entries (no
+/// search per entry).
 fn sub_pattern(full: &Pattern, rows: &[usize]) -> (Pattern, Vec<usize>) {
+    debug_assert!(rows.windows(2).all(|w| w[0] < w[1]));
     let mut new_row = vec![usize::MAX; full.nrows()];
     for (k, &r) in rows.iter().enumerate() {
         new_row[r] = k;
     }
-    let entries: Vec<(usize, usize)> = full
-        .entries()
-        .filter(|&(r, _)| new_row[r] != usize::MAX)
-        .map(|(r, c)| (new_row[r], c))
-        .collect();
+    let (mut entries, mut pos) = (Vec::new(), Vec::new());
+    for (p, (r, c)) in full.entries().enumerate() {
+        if new_row[r] != usize::MAX {
+            entries.push((new_row[r], c));
+            pos.push(p);
+        }
+    }
     let sub = Pattern::new(rows.len(), full.ncols(), entries).expect("rows of a valid pattern");
-    let pos = sub
-        .entries()
-        .map(|(r, c)| {
-            full.position(rows[r], c)
-                .expect("an entry of the full pattern")
-        })
-        .collect();
+    debug_assert!(
+        sub.entries()
+            .zip(&pos)
+            .all(|((r, c), &p)| full.position(rows[r], c) == Some(p))
+    );
     (sub, pos)
 }
 

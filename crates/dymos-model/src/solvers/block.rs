@@ -10,7 +10,7 @@ mod sparse_transpose;
 
 use crate::graph::order::tarjan;
 use dymos_sparse::Pattern;
-pub(crate) use sparse_transpose::{SparseScratch, TransposeReach};
+pub(crate) use sparse_transpose::SparseScratch;
 
 /// A diagonal block that is not the identity: its range and dense LU.
 struct DiagBlock {

@@ -6,7 +6,7 @@ mod newton;
 mod nlbgs;
 mod run;
 
-pub(crate) use block::{SparseScratch, TransposeReach};
+pub(crate) use block::SparseScratch;
 pub(crate) use run::run_group;
 
 /// Options of the Newton solver.

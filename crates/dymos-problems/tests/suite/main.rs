@@ -19,6 +19,7 @@ mod lob;
 mod analytic_phase;
 mod balance_everywhere;
 mod birkhoff;
+mod birkhoff_setup;
 mod boundary_balance;
 mod compare_derivatives;
 mod consistency_builtins;

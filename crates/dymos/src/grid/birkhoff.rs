@@ -189,15 +189,34 @@ fn cgl_factors(n: usize) -> Result<Factors, GridError> {
 }
 
 /// `S C` as an `n` by `n` matrix (row-major accumulation, which vectorizes).
+///
+/// Rows of `S` are taken [`ROWS`] at a time and columns [`COLS`] at a time, so that each
+/// stretch of a row of `C` is read once for several rows of the product while their
+/// stretches stay in cache (the plain row-by-row product streams all of `C`, 8 MB at
+/// 1,000 nodes, once per row). Every entry still sums its terms in increasing `k`: the
+/// same bits as the plain product.
 fn product(s: &[Vec<f64>], c: &[Vec<f64>], n: usize) -> Matrix {
     let mut b = Matrix::zeros(n, n);
-    for (i, si) in s.iter().enumerate() {
-        let row = b.row_mut(i);
-        for (&a, ck) in si.iter().zip(c) {
-            for (r, &v) in row.iter_mut().zip(ck) {
-                *r += a * v;
+    for i0 in (0..n).step_by(ROWS) {
+        let i1 = (i0 + ROWS).min(n);
+        for j0 in (0..n).step_by(COLS) {
+            let j1 = (j0 + COLS).min(n);
+            for (k, ck) in c.iter().enumerate() {
+                let ck = &ck[j0..j1];
+                for (i, si) in s.iter().enumerate().take(i1).skip(i0) {
+                    let a = si[k];
+                    let row = &mut b.row_mut(i)[j0..j1];
+                    for (r, &v) in row.iter_mut().zip(ck) {
+                        *r += a * v;
+                    }
+                }
             }
         }
     }
     b
 }
+
+/// Rows of the product computed together (see [`product`]).
+const ROWS: usize = 8;
+/// Columns of the product computed together: `ROWS` stretches of 2 KB stay in L1.
+const COLS: usize = 256;
