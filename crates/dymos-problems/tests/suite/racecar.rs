@@ -356,6 +356,14 @@ fn without_the_brake_split_kink_the_default_solve_is_optimal() {
     let mut oc = racecar::problem(Track::oval(), grid(50), DerivMode::Auto).unwrap();
     oc.set_parameter(PHASE, "beta", &[0.0]).unwrap();
     let r = dymos::run_problem(&mut oc, &RunSettings::new().recovery(Recovery::Off)).unwrap();
+    // The car's lateral offset is unstable forward in time: an explicit simulation drifts
+    // away from the collocated lap on every grid (n: 2.5 m collocated, -36.5 m simulated),
+    // refinement does not shrink that, and the check says it cannot tell.
+    assert!(
+        r.warnings.iter().any(|w| w.contains("inconclusive")),
+        "{:?}",
+        r.warnings
+    );
     assert_eq!(r.status.to_string(), "optimal");
     // Braking with the rear wheels only is slower than Dymos' 62% front bias.
     let lap = oc.final_value(PHASE, "t").unwrap();

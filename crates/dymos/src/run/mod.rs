@@ -106,7 +106,9 @@ use std::time::Instant;
 /// ([`RunSettings::consistency_check`]); when the simulation refutes it, the refuted
 /// phases' grids are refined and the problem solved again, up to
 /// [`RunSettings::consistency_passes`] times, and a run that stays refuted ends
-/// [`Inconsistent`](dymos_nlp::Status::Inconsistent) (see [`RunResult::consistency`] and
+/// [`Inconsistent`](dymos_nlp::Status::Inconsistent), unless the refined grids did not
+/// shrink the simulation's error (then the check is inconclusive, the solver's status
+/// stands and a warning says so; see [`RunResult::consistency`] and
 /// [`RunResult::consistency_by_phase`]). States outside their physical range (a negative
 /// mass, a temperature below absolute zero) and a negative duration nothing allowed are
 /// in [`RunResult::warnings`].
@@ -174,7 +176,7 @@ pub fn run_problem_since(
     if let (true, Some(check)) = (r.is_success(), &settings.consistency_check) {
         let c = regrid::check_and_refine(oc, &*solver, &settings_for, settings, check, r, t_start)?;
         r = c.result;
-        checked = Some((c.consistency, c.note));
+        checked = Some((c.consistency, c.note, c.inconclusive));
     }
     if !r.is_success() {
         r.fault = fault::locate(oc, &r.message);
@@ -209,14 +211,23 @@ pub fn run_problem_since(
     if let Some(opts) = &settings.simulate {
         r.simulation = Some(oc.simulate(opts)?);
     }
-    if let Some((c, note)) = checked {
+    if let Some((c, note, inconclusive)) = checked {
         r.warnings.extend(c.warning());
         r.warnings.extend(
             note.filter(|_| !c.passed())
                 .map(|n| format!("the grid refinement after the refuted solve stopped: {n}")),
         );
-        // Not a trusted optimum: the solver's word is in the kept attempt.
-        if !c.passed() {
+        if inconclusive {
+            r.warnings.push(
+                "the refined grids did not shrink the explicit simulation's error, so the miss \
+                 is not the grid's discretization error but the simulation's own (an ODE \
+                 unstable forward in time drifts from any trajectory): the check is \
+                 inconclusive and the solver's status stands; compare with a finer grid \
+                 (RunSettings::refine, --refine) before trusting the answer"
+                    .to_string(),
+            );
+        } else if !c.passed() {
+            // Not a trusted optimum: the solver's word is in the kept attempt.
             r.status = dymos_nlp::Status::Inconsistent;
         }
         r.consistency = Some(c);

@@ -16,7 +16,11 @@
 //! confirms, at a solve that fails, or when the grid can no longer grow (the segment limit
 //! of [`RefineOptions::default`]); the kept pass is the confirmed one, otherwise the one
 //! with the smallest simulation error, and the run's status then says the check refuted
-//! it ([`Status::Inconsistent`](dymos_nlp::Status::Inconsistent)).
+//! it ([`Status::Inconsistent`](dymos_nlp::Status::Inconsistent)), unless the refined
+//! grids did not shrink the simulation error (the kept pass's error not below half the
+//! first's): then the miss is the simulation's own, not the grid's (an ODE unstable
+//! forward in time, such as a race car's lateral offset, drifts from any trajectory), the
+//! check is inconclusive and the solver's status stands, with a warning.
 //!
 //! Every solve of every pass is listed in [`RunResult::attempts`], the first of each pass
 //! as [`Change::Refine`] from [`Start::Best`] (the refined interpolation of the previous
@@ -42,6 +46,11 @@ pub(super) struct Checked {
     pub consistency: OdeConsistency,
     /// Why a refuted solution could not be refined further, when it could not.
     pub note: Option<String>,
+    /// The refined grids did not shrink the simulation error (the kept pass's largest
+    /// error is not below half the first pass's): the miss is not the grid's
+    /// discretization error but the simulation's own (an ODE unstable forward in time
+    /// drifts from any trajectory), so the check can neither confirm nor refute.
+    pub inconclusive: bool,
 }
 
 /// Check `first` (the solve of `oc`, a success), and when the check refutes it, refine and
@@ -62,6 +71,7 @@ pub(super) fn check_and_refine(
             result: first,
             consistency: c,
             note: None,
+            inconclusive: false,
         });
     }
     let mut attempts = first.attempts.clone();
@@ -135,6 +145,10 @@ pub(super) fn check_and_refine(
     if best > 0 {
         *oc = problems.swap_remove(best - 1);
     }
+    // Refinement that does not shrink the error is evidence against the grid as the cause.
+    let inconclusive = passes.len() > 1
+        && !passes[best].1.passed()
+        && !(rank(&passes[best].1) < 0.5 * rank(&passes[0].1));
     let (mut result, consistency, kept) = passes.swap_remove(best);
     for (k, a) in attempts.iter_mut().enumerate() {
         a.kept = k == kept;
@@ -145,6 +159,7 @@ pub(super) fn check_and_refine(
         result,
         consistency,
         note,
+        inconclusive,
     })
 }
 

@@ -93,7 +93,9 @@ pub struct RunSettings {
     /// to this many times (default 3; 0: only flag it). A solve the check confirms is
     /// never refined, so consistent problems keep their answers and iteration counts. When
     /// no pass is confirmed, the run keeps the pass with the smallest simulation error and
-    /// its status is [`Inconsistent`](dymos_nlp::Status::Inconsistent). Every pass's
+    /// its status is [`Inconsistent`](dymos_nlp::Status::Inconsistent), unless the
+    /// refined grids did not shrink the simulation's error (the simulation's own drift,
+    /// not the grid's: the solver's status stands, with a warning). Every pass's
     /// solves are listed in [`RunResult::attempts`](super::RunResult::attempts). A run
     /// with [`refine`](Self::refine) set does not add these passes.
     pub consistency_passes: usize,
