@@ -146,9 +146,8 @@ pub(super) fn check_and_refine(
         *oc = problems.swap_remove(best - 1);
     }
     // Refinement that does not shrink the error is evidence against the grid as the cause.
-    let inconclusive = passes.len() > 1
-        && !passes[best].1.passed()
-        && !(rank(&passes[best].1) < 0.5 * rank(&passes[0].1));
+    let shrank = rank(&passes[best].1) < 0.5 * rank(&passes[0].1);
+    let inconclusive = passes.len() > 1 && !passes[best].1.passed() && !shrank;
     let (mut result, consistency, kept) = passes.swap_remove(best);
     for (k, a) in attempts.iter_mut().enumerate() {
         a.kept = k == kept;
