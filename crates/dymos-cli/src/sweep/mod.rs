@@ -1,6 +1,6 @@
 //! `dymos sweep`: one problem solved once per case of a table, the cases in parallel on
-//! rayon threads, each result written to one SQLite file as it finishes by one writer
-//! thread (see [`store`]), then a CSV summary beside it.
+//! rayon threads, each result written to one SQLite file by one writer thread as it
+//! finishes (committed in groups, see [`store`]), then a CSV summary beside it.
 //!
 //! The batch itself runs in the library ([`dymos::batch::Batch::run_with`]): it takes a
 //! closure that solves one case (here: a built-in problem or a problem file with the
@@ -74,8 +74,13 @@ pub fn sweep(args: SweepArgs) -> Result<Outcome> {
         progress: progress::Progress::new(table.rows.len(), done.len(), args.quiet),
         table: &table,
     };
-    let summary = run_batch(&batch, solve, &mut sink)?;
+    let summary = run_batch(&batch, solve, &mut sink);
     sink.progress.finish();
+    // The last group is committed also when the batch stopped on an error (the batch's
+    // error is the one reported).
+    let flushed = store.flush();
+    let summary = summary?;
+    flushed?;
     finish(&args, &table, &store, &summary, t0, None)
 }
 
@@ -89,8 +94,9 @@ where
     Ok(batch.run_with(solve, sink)?)
 }
 
-/// Where each finished case goes: the results file (one SQLite transaction per case), then
-/// the progress display. One thread calls it, so the file has one writer.
+/// Where each finished case goes: the progress display, then the results file (its pending
+/// group, committed by [`store::Store::write`] when full). One thread calls it, so the file
+/// has one writer.
 struct Recorder<'a> {
     store: &'a mut store::Store,
     progress: progress::Progress,
@@ -99,8 +105,8 @@ struct Recorder<'a> {
 
 impl ResultSink for Recorder<'_> {
     fn record(&mut self, r: CaseResult) -> Result<(), SinkError> {
-        self.store.write(&r)?;
         self.progress.record(&r, &self.table.label(r.index));
+        self.store.write(r)?;
         Ok(())
     }
 }

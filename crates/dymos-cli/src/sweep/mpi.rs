@@ -1,7 +1,8 @@
 //! `mpirun -n N dymos sweep ...` (cargo feature `mpi`): the cases spread over the ranks
 //! with dynamic load balancing ([`dymos::batch::Batch::run_mpi_with`]). Rank 0 opens the
 //! results file (and, with `--resume`, skips the cases it already holds), hands out one case
-//! at a time to each other rank and writes each result as it comes back; ranks 1.. solve,
+//! at a time to each other rank and records each result as it comes back (committed to
+//! the file in groups, see [`super::store`]); ranks 1.. solve,
 //! one case at a time each, and never touch the file, so no two ranks write it. Rank 0 does
 //! not solve: `mpirun -n N` solves on `N - 1` ranks.
 //!
@@ -121,7 +122,10 @@ pub(super) fn sweep(
         progress: progress::Progress::new(table.rows.len(), done.len(), args.quiet),
         table,
     };
-    let summary = Batch::new(cases).run_mpi_with(world, solve, &mut sink)?;
+    let summary = Batch::new(cases).run_mpi_with(world, solve, &mut sink);
     sink.progress.finish();
+    let flushed = store.flush();
+    let summary = summary?;
+    flushed?;
     finish(args, table, &store, &summary, t0, Some(size))
 }

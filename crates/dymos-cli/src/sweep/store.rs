@@ -1,5 +1,13 @@
-//! The results file of a sweep: one SQLite file, written by one thread, one transaction per
-//! finished case (a killed batch leaves whole cases only), and the CSV summary beside it.
+//! The results file of a sweep: one SQLite file, written by one thread, and the CSV summary
+//! beside it.
+//!
+//! Finished cases are committed in groups, one transaction per group: when
+//! [`GROUP_CASES`] results are pending or [`GROUP_SECONDS`] have passed since the last
+//! commit, and always at the end ([`Store::flush`], also when the store is dropped on an
+//! error path). One commit costs about 2 ms (the journal's syncs), so a commit per case
+//! bounded rank 0 of a large MPI run (BENCHMARKS.md, "A 100,000-case run"). A killed batch
+//! still leaves whole cases only: the results of the group being collected are lost and
+//! solved again by `--resume`, never recorded twice.
 //!
 //! Tables: `sweep` (key/value: the problem, the settings every case shares, the format),
 //! `cases` (the case table: `case_index` and one column per swept option), `results`
@@ -13,6 +21,16 @@ use anyhow::{Context, Result, bail};
 use rusqlite::{Connection, params, types::Value};
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+/// Pending results that make a commit: a group of 64 costs one commit (about 2 ms) for
+/// what would take 64.
+pub const GROUP_CASES: usize = 64;
+
+/// Time since the last commit after which the next result commits its group, so that
+/// slow cases (more than this apart) are committed one by one as before and a kill loses
+/// at most this much of the batch's work plus the case that was solving.
+pub const GROUP_SECONDS: f64 = 0.5;
 
 /// The format written to the `sweep` table (a file of another format is not resumed).
 const FORMAT: &str = "dymos-sweep 2";
@@ -25,6 +43,10 @@ type ResultRow = (i64, String, Option<f64>, Option<i64>, f64);
 pub struct Store {
     conn: Connection,
     path: PathBuf,
+    /// Finished cases not yet committed, in arrival order.
+    pending: Vec<CaseResult>,
+    /// When the last group was committed (or the file opened).
+    last_commit: Instant,
 }
 
 /// What identifies a batch, so that `--resume` continues the same one: the problem, the
@@ -100,10 +122,7 @@ impl Store {
             }
         }
         tx.commit()?;
-        Ok(Store {
-            conn,
-            path: path.to_path_buf(),
-        })
+        Ok(Store::new(conn, path))
     }
 
     /// Open the results file of an earlier run of the same batch, and the cases it has
@@ -161,37 +180,66 @@ impl Store {
                 .map(|r| r.map(|i| i as usize))
                 .collect::<Result<BTreeSet<_>, _>>()?
         };
-        let store = Store {
-            conn,
-            path: path.to_path_buf(),
-        };
-        Ok((store, done))
+        Ok((Store::new(conn, path), done))
     }
 
-    /// Record one finished case, its result row and named outputs in one transaction.
-    pub fn write(&mut self, r: &CaseResult) -> Result<()> {
+    /// A store over an open file, nothing pending.
+    fn new(conn: Connection, path: &Path) -> Self {
+        Store {
+            conn,
+            path: path.to_path_buf(),
+            pending: Vec::new(),
+            last_commit: Instant::now(),
+        }
+    }
+
+    /// Record one finished case: it joins the pending group, which is committed when it
+    /// holds [`GROUP_CASES`] results or [`GROUP_SECONDS`] have passed since the last
+    /// commit. An error is the commit's (the group stays pending for [`flush`](Self::flush)).
+    pub fn write(&mut self, r: CaseResult) -> Result<()> {
+        self.pending.push(r);
+        if self.pending.len() >= GROUP_CASES
+            || self.last_commit.elapsed() >= Duration::from_secs_f64(GROUP_SECONDS)
+        {
+            self.flush()?;
+        }
+        Ok(())
+    }
+
+    /// Commit the pending results, each result row with its named outputs, in one
+    /// transaction (in case order, so the file's rows do not depend on the order the cases
+    /// finished in). On an error nothing of the group is written and it stays pending.
+    pub fn flush(&mut self) -> Result<()> {
+        if self.pending.is_empty() {
+            return Ok(());
+        }
+        self.pending.sort_by_key(|r| r.index);
         let tx = self.conn.transaction()?;
-        tx.execute(
-            "INSERT INTO results VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)",
-            params![
-                r.index as i64,
-                r.status,
-                r.success,
-                r.objective,
-                r.iterations.map(|n| n as i64),
-                r.seconds,
-                r.message,
-                r.warm_from.map(|n| n as i64)
-            ],
-        )?;
-        for (name, value) in &r.outputs {
-            tx.execute(
-                "INSERT INTO outputs VALUES (?1, ?2, ?3)",
-                params![r.index as i64, name, value],
-            )?;
+        {
+            let mut row =
+                tx.prepare("INSERT INTO results VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)")?;
+            let mut out = tx.prepare("INSERT INTO outputs VALUES (?1, ?2, ?3)")?;
+            for r in &self.pending {
+                row.execute(params![
+                    r.index as i64,
+                    r.status,
+                    r.success,
+                    r.objective,
+                    r.iterations.map(|n| n as i64),
+                    r.seconds,
+                    r.message,
+                    r.warm_from.map(|n| n as i64)
+                ])?;
+                for (name, value) in &r.outputs {
+                    out.execute(params![r.index as i64, name, value])?;
+                }
+            }
         }
         tx.commit()
-            .with_context(|| format!("writing {}", self.path.display()))
+            .with_context(|| format!("writing {}", self.path.display()))?;
+        self.pending.clear();
+        self.last_commit = Instant::now();
+        Ok(())
     }
 
     /// `(case, converged, objective)` of every finished case, in case order.
@@ -276,5 +324,14 @@ impl Store {
         }
         std::fs::write(csv, text).with_context(|| format!("writing {}", csv.display()))?;
         Ok(rows.len())
+    }
+}
+
+/// A store dropped with results pending (an error path that returned before
+/// [`Store::flush`]) commits them, so that what was solved is kept; an error here has no
+/// one to go to, and the group is then solved again by `--resume`.
+impl Drop for Store {
+    fn drop(&mut self) {
+        let _ = self.flush();
     }
 }

@@ -37,6 +37,7 @@ mod report;
 mod scaling;
 mod solve_segments_cli;
 mod sweep;
+mod sweep_groups;
 mod sweep_more;
 mod sweep_mpi;
 mod sweep_paths;
