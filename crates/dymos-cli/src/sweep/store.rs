@@ -4,10 +4,11 @@
 //! Finished cases are committed in groups, one transaction per group: when
 //! [`GROUP_CASES`] results are pending or [`GROUP_SECONDS`] have passed since the last
 //! commit, and always at the end ([`Store::flush`], also when the store is dropped on an
-//! error path). One commit costs about 2 ms (the journal's syncs), so a commit per case
-//! bounded rank 0 of a large MPI run (BENCHMARKS.md, "A 100,000-case run"). A killed batch
-//! still leaves whole cases only: the results of the group being collected are lost and
-//! solved again by `--resume`, never recorded twice.
+//! error path). One commit costs 2-25 ms (the journal's syncs; measured on a quiet and on a
+//! busy disk), so a commit per case bounded rank 0 of a large MPI run (BENCHMARKS.md,
+//! "Grouped commits"). A killed batch still leaves whole cases only: the results of the
+//! group being collected (fewer than [`GROUP_CASES`]) are lost and solved again by
+//! `--resume`, never recorded twice.
 //!
 //! Tables: `sweep` (key/value: the problem, the settings every case shares, the format),
 //! `cases` (the case table: `case_index` and one column per swept option), `results`
@@ -23,13 +24,13 @@ use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-/// Pending results that make a commit: a group of 64 costs one commit (about 2 ms) for
-/// what would take 64.
+/// Pending results that make a commit: a group of 64 costs one commit (2-25 ms) for what
+/// would take 64, and a kill loses fewer than 64 cases' work.
 pub const GROUP_CASES: usize = 64;
 
 /// Time since the last commit after which the next result commits its group, so that
-/// slow cases (more than this apart) are committed one by one as before and a kill loses
-/// at most this much of the batch's work plus the case that was solving.
+/// slow cases (more than this apart) are committed one by one as before: a kill then loses
+/// no finished case of theirs.
 pub const GROUP_SECONDS: f64 = 0.5;
 
 /// The format written to the `sweep` table (a file of another format is not resumed).

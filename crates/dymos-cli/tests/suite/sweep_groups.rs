@@ -54,9 +54,9 @@ fn rows(db: &Path) -> Rows {
     (rows, count("results"), count("outputs"))
 }
 
-/// 70 cases (more than one group of 64) on 2 threads: all 70 rows at the end, each case
-/// once, optimal, t_f increasing with x_f; with cases 10..40 dropped (a lost group),
-/// `--resume` solves those 30 only and ends with the same rows.
+/// 66 cases (more than one group of 64; Radau 5x3 to keep it short) on 2 threads: all 66
+/// rows at the end, each case once, optimal, t_f increasing with x_f; with cases 10..30
+/// dropped (a lost group), `--resume` solves those 20 only and ends with the same rows.
 #[test]
 fn a_batch_larger_than_a_group_keeps_every_row_at_the_end_and_after_a_resume() {
     let dir = scratch("sweep-groups");
@@ -64,30 +64,32 @@ fn a_batch_larger_than_a_group_keeps_every_row_at_the_end_and_after_a_resume() {
         vec![
             "brachistochrone",
             "--grid",
-            "x_f=5:15:70",
+            "x_f=5:15:66",
             "--out",
             out,
             "--jobs",
             "2",
+            "--segments",
+            "5",
         ]
     };
     sweep(&dir, &args("full.db"));
     let (full, n_results, n_outputs) = rows(&dir.join("full.db"));
     let cases: Vec<i64> = full.iter().map(|r| r.0).collect();
-    assert_eq!(cases, (0..70).collect::<Vec<_>>());
-    assert_eq!(n_results, 70);
-    assert_eq!(n_outputs % 70, 0, "{n_outputs} outputs for 70 cases");
+    assert_eq!(cases, (0..66).collect::<Vec<_>>());
+    assert_eq!(n_results, 66);
+    assert_eq!(n_outputs % 66, 0, "{n_outputs} outputs for 66 cases");
     assert!(full.iter().all(|r| r.1 == "optimal"), "{full:?}");
     let t_f: Vec<f64> = full.iter().map(|r| f64::from_bits(r.3)).collect();
     assert!(t_f.windows(2).all(|w| w[1] > w[0]), "{t_f:?}");
     let csv = std::fs::read_to_string(dir.join("full.csv")).unwrap();
-    assert_eq!(csv.lines().count(), 71, "{csv}");
+    assert_eq!(csv.lines().count(), 67, "{csv}");
 
     std::fs::copy(dir.join("full.db"), dir.join("part.db")).unwrap();
     let c = Connection::open(dir.join("part.db")).unwrap();
     c.execute_batch(
-        "DELETE FROM outputs WHERE case_index BETWEEN 10 AND 39;
-         DELETE FROM results WHERE case_index BETWEEN 10 AND 39;",
+        "DELETE FROM outputs WHERE case_index BETWEEN 10 AND 29;
+         DELETE FROM results WHERE case_index BETWEEN 10 AND 29;",
     )
     .unwrap();
     drop(c);
@@ -95,7 +97,7 @@ fn a_batch_larger_than_a_group_keeps_every_row_at_the_end_and_after_a_resume() {
     resume.push("--resume");
     let err = sweep(&dir, &resume);
     assert!(
-        err.contains("70 cases (40 already in part.db), 30 on 2 threads"),
+        err.contains("66 cases (46 already in part.db), 20 on 2 threads"),
         "{err}"
     );
     assert_eq!(
