@@ -163,18 +163,31 @@ pub fn run_problem_since(
         }
         return Ok(r);
     }
-    let mut r = match &settings.refine {
+    // A multi-start has checked its kept start already (`first_check`).
+    let (mut r, first_check) = match &settings.refine {
         None => multistart::solve(oc, &*solver, &settings_for, settings, t_start)?,
         Some(_) if settings.multi_start.starts > 0 => {
             return Err(DymosError::MultiStartAndRefine);
         }
-        Some(ro) => drive::refine_oc(oc, &*solver, &settings_for, settings, ro, t_start)?,
+        Some(ro) => (
+            drive::refine_oc(oc, &*solver, &settings_for, settings, ro, t_start)?,
+            None,
+        ),
     };
     // The check of a success against the ODE, refining the grid where it refutes it
     // (regrid.rs); `oc` ends on the kept pass's grid.
     let mut checked = None;
     if let (true, Some(check)) = (r.is_success(), &settings.consistency_check) {
-        let c = regrid::check_and_refine(oc, &*solver, &settings_for, settings, check, r, t_start)?;
+        let c = regrid::check_and_refine(
+            oc,
+            &*solver,
+            &settings_for,
+            settings,
+            check,
+            r,
+            first_check,
+            t_start,
+        )?;
         r = c.result;
         checked = Some((c.consistency, c.note, c.inconclusive));
     }

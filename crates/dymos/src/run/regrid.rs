@@ -27,7 +27,8 @@
 //! pass's solution).
 
 use super::consistency::{ConsistencyCheck, OdeConsistency, check_consistency};
-use super::recover::{Change, Start};
+use super::observe::{AttemptCallback, AttemptStart};
+use super::recover::{Change, Start, describe};
 use super::result::RunResult;
 use super::settings::RunSettings;
 use super::verdict::Verdict;
@@ -35,7 +36,7 @@ use crate::error::DymosError;
 use crate::grid::GridSpec;
 use crate::problem::OptimalControlProblem;
 use crate::refine::{RefineMethod, RefineOptions, Segments, estimate_errors, refine_segments};
-use dymos_nlp::{NlpSettings, NlpSolver};
+use dymos_nlp::{HessianMode, NlpSettings, NlpSolver};
 use std::time::Instant;
 
 /// What the check and its refinement passes end with.
@@ -54,7 +55,10 @@ pub(super) struct Checked {
 }
 
 /// Check `first` (the solve of `oc`, a success), and when the check refutes it, refine and
-/// re-solve as the module says; `oc` ends as the kept pass's problem.
+/// re-solve as the module says; `oc` ends as the kept pass's problem. `checked` is the
+/// check of `first` with `check` when the caller already made it (a multi-start checks
+/// every start it ranks): `first` is then not simulated again.
+#[allow(clippy::too_many_arguments)]
 pub(super) fn check_and_refine(
     oc: &mut OptimalControlProblem,
     solver: &dyn NlpSolver,
@@ -62,9 +66,13 @@ pub(super) fn check_and_refine(
     run: &RunSettings,
     check: &ConsistencyCheck,
     first: RunResult,
+    checked: Option<OdeConsistency>,
     t_start: Instant,
 ) -> Result<Checked, DymosError> {
-    let (c, _) = check_consistency(oc, check);
+    let c = match checked {
+        Some(c) => c,
+        None => check_consistency(oc, check).0,
+    };
     // A user's own refinement already chose the grid.
     if c.passed() || run.consistency_passes == 0 || run.refine.is_some() {
         return Ok(Checked {
@@ -78,6 +86,9 @@ pub(super) fn check_and_refine(
     // Each pass: its result (attempts attached later), its check, and the index of its
     // kept attempt in `attempts`.
     let kept0 = first.attempts.iter().position(|a| a.kept).unwrap_or(0);
+    // The passes refine the kept start's solution: under a multi-start, their attempts
+    // belong to that start.
+    let start_of_first = first.attempts.get(kept0).map_or(0, |a| a.multi_start);
     let mut passes: Vec<(RunResult, OdeConsistency, usize)> = vec![(first, c, kept0)];
     let mut problems: Vec<OptimalControlProblem> = Vec::new();
     let mut note = None;
@@ -108,17 +119,20 @@ pub(super) fn check_and_refine(
             .filter_map(|(_, g)| g.build().ok())
             .map(|g| g.num_nodes())
             .sum();
-        let r = super::recover::solve(next.problem_mut(), solver, settings_for, run, t_start)?;
+        let change = Change::Refine {
+            phases: refuted.clone(),
+            nodes,
+        };
         let offset = attempts.len();
+        let run_pass = settings_for_pass(run, offset, &change, start_of_first);
+        let r = super::recover::solve(next.problem_mut(), solver, settings_for, &run_pass, t_start)?;
         for (k, a) in r.attempts.iter().enumerate() {
             let mut a = a.clone();
             if k == 0 {
-                a.change = Some(Change::Refine {
-                    phases: refuted.clone(),
-                    nodes,
-                });
+                a.change = Some(change.clone());
                 a.start = Start::Best;
             }
+            a.multi_start = start_of_first;
             a.kept = false;
             attempts.push(a);
         }
@@ -160,6 +174,32 @@ pub(super) fn check_and_refine(
         note,
         inconclusive,
     })
+}
+
+/// The run's settings for a refinement pass whose attempts are numbered from `offset` in
+/// the run and belong to multi-start `start` (0 without one): the observer of attempts
+/// (a recorder) sees the pass's first solve as what [`RunResult::attempts`] lists it as,
+/// `change` from [`Start::Best`], not as the run's first attempt.
+fn settings_for_pass(run: &RunSettings, offset: usize, change: &Change, start: usize) -> RunSettings {
+    let mut s = run.clone();
+    if let Some(cb) = run.on_attempt.clone() {
+        let change = change.clone();
+        s.on_attempt = Some(AttemptCallback::new(move |a: &AttemptStart| {
+            let mut a = a.clone();
+            if a.index == 0 {
+                a.change = Some(change.clone());
+                a.start = Start::Best;
+                // The refinement's words need neither the Hessian nor the options.
+                a.description = describe(&a.change, a.start, HessianMode::Exact, &[]);
+            }
+            if start > 0 {
+                a.description = format!("start {start}: {}", a.description);
+            }
+            a.index += offset;
+            cb.call(&a)
+        }));
+    }
+    s
 }
 
 /// A pass's rank: 0 when confirmed, else its largest simulation error (infinite when the

@@ -167,3 +167,55 @@ fn a_refinement_in_a_custom_recovery_plan_is_refused_not_ignored() {
     let why = r.attempts[1].error.as_deref().expect("refused");
     assert!(why.contains("not a retry of the recovery plan"), "{why}");
 }
+
+/// What the observer of attempts (a recorder) is told when each solve starts, and the
+/// attempts of the run, as (index, description) pairs.
+fn announced_and_listed(settings: RunSettings) -> (Vec<(usize, String)>, Vec<(usize, String)>) {
+    use dymos::run::{AttemptCallback, AttemptStart};
+    use std::sync::{Arc, Mutex};
+    let seen = Arc::new(Mutex::new(Vec::new()));
+    let log = seen.clone();
+    let settings = settings.on_attempt(AttemptCallback::new(move |a: &AttemptStart| {
+        log.lock().unwrap().push((a.index, a.description.clone()));
+    }));
+    let r = dymos::run_problem(&mut problem(), &settings).expect("run");
+    let listed = r
+        .attempts
+        .iter()
+        .enumerate()
+        .map(|(k, a)| (k, a.describe()))
+        .collect();
+    let seen = seen.lock().unwrap().clone();
+    (seen, listed)
+}
+
+/// A recorder labels a refinement pass's first solve as the run's attempts list it (the
+/// grid refined, from the refined solution), at its index in the run, not as the run's
+/// "first attempt" at index 0.
+#[test]
+fn the_observer_sees_the_refinement_pass_as_the_attempts_list_it() {
+    let (seen, listed) = announced_and_listed(RunSettings::new().recovery(Recovery::Off));
+    assert_eq!(seen.len(), 2, "{seen:?}");
+    assert_eq!(seen, listed);
+    assert_eq!(seen[0].1, "first attempt");
+    assert_eq!(
+        seen[1].1,
+        "grid of 'grow' refined (7 nodes) from the refined solution"
+    );
+}
+
+/// The same under a multi-start (whose starts are all refuted on this grid, so the kept
+/// one is refined): every solve is announced at its index with its listed description.
+#[test]
+fn under_a_multi_start_the_observer_sees_every_solve_as_listed() {
+    use dymos::run::MultiStart;
+    let settings = RunSettings::new()
+        .recovery(Recovery::Off)
+        .multi_start(MultiStart::new(2).seed(5));
+    let (seen, listed) = announced_and_listed(settings);
+    assert_eq!(seen, listed);
+    assert!(
+        seen.last().is_some_and(|(_, d)| d.contains("grid of 'grow' refined")),
+        "{seen:?}"
+    );
+}

@@ -36,7 +36,7 @@
 
 mod draw;
 
-use super::consistency::check_consistency;
+use super::consistency::{OdeConsistency, check_consistency};
 use super::observe::{AttemptCallback, AttemptStart};
 use super::recover;
 use super::result::RunResult;
@@ -144,13 +144,15 @@ fn settings_for_start(run: &RunSettings, k: usize, offset: usize) -> RunSettings
 }
 
 /// One solved start: its rank, number, the index of its kept attempt in the run's
-/// attempts, its result and its point.
+/// attempts, its result, its point and its consistency check (when it was checked: a
+/// success with the check on).
 struct Start {
     rank: (u8, f64, f64),
     k: usize,
     kept: usize,
     result: RunResult,
     point: Snapshot,
+    check: Option<OdeConsistency>,
 }
 
 /// Solve start `k` from the problem's current guess, appending its attempts (numbered in
@@ -170,10 +172,11 @@ fn solve_start(
     let run_k = settings_for_start(run, k, offset);
     let r = recover::solve(oc.problem_mut(), solver, settings_for, &run_k, t_start)?;
     let point = Snapshot::take(oc)?;
-    let verified = match (r.is_success(), &run.consistency_check) {
-        (true, Some(check)) => check_consistency(oc, check).0.passed(),
-        _ => true,
+    let check = match (r.is_success(), &run.consistency_check) {
+        (true, Some(opts)) => Some(check_consistency(oc, opts).0),
+        _ => None,
     };
+    let verified = check.as_ref().is_none_or(OdeConsistency::passed);
     let kept = offset + r.attempts.iter().position(|a| a.kept).unwrap_or(0);
     for a in &r.attempts {
         let mut a = a.clone();
@@ -187,6 +190,7 @@ fn solve_start(
         kept,
         result: r,
         point,
+        check,
     })
 }
 
@@ -218,16 +222,22 @@ fn failed_start(
 /// Solve `oc` from the user's guess and, when `run.multi_start` asks for it, from the
 /// extra starts, keeping the best (see the [module docs](self)); the model is left at the
 /// kept point. Without extra starts this is the plain solve with recovery.
+///
+/// Also returns the kept start's consistency check when one was made (a multi-start
+/// checks every successful start to rank it): the run's own check of the kept result
+/// ([`regrid::check_and_refine`](super::regrid::check_and_refine)) takes it instead of
+/// simulating the same point again.
 pub(super) fn solve(
     oc: &mut OptimalControlProblem,
     solver: &dyn NlpSolver,
     settings_for: &dyn Fn(&str) -> NlpSettings,
     run: &RunSettings,
     t_start: Instant,
-) -> Result<RunResult, DymosError> {
+) -> Result<(RunResult, Option<OdeConsistency>), DymosError> {
     let ms = run.multi_start;
     if ms.starts == 0 || run.setup_only {
-        return recover::solve(oc.problem_mut(), solver, settings_for, run, t_start);
+        let r = recover::solve(oc.problem_mut(), solver, settings_for, run, t_start)?;
+        return Ok((r, None));
     }
     let guess = Snapshot::take(oc)?;
     let sign = match oc.problem().objective() {
@@ -270,6 +280,7 @@ pub(super) fn solve(
         kept,
         result: mut r,
         point: at,
+        check,
         ..
     } = best;
     if k != ms.starts {
@@ -282,5 +293,5 @@ pub(super) fn solve(
     }
     r.attempts = attempts;
     r.time.total = t_start.elapsed().as_secs_f64();
-    Ok(r)
+    Ok((r, check))
 }

@@ -72,8 +72,9 @@ impl Attempt {
     }
 }
 
-/// What an attempt is: `change` from `start` with the Hessian and options it uses.
-fn describe(
+/// What an attempt is: `change` from `start` with the Hessian and options it uses (the
+/// words of [`Attempt::describe`], also given to the observers of attempts).
+pub(in crate::run) fn describe(
     change: &Option<Change>,
     start: Start,
     hessian: HessianMode,

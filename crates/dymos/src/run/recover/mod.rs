@@ -47,6 +47,7 @@ use super::drive;
 use super::result::RunResult;
 use super::settings::RunSettings;
 use crate::error::DymosError;
+pub(super) use attempt::describe;
 use attempt::{announce, attempt, option_str, refused};
 use dymos_model::Problem;
 use dymos_nlp::{HessianMode, Nlp, NlpSettings, NlpSolver, OptionValue, Status};
