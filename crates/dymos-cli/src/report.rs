@@ -183,7 +183,7 @@ pub fn html(s: &RunSummary) -> Result<String> {
         body += "</ul>\n";
     }
     if s.attempts.len() > 1 {
-        body += "<h2>Recovery</h2>\n";
+        body += "<h2>Attempts</h2>\n";
         body += &crate::attempts::html(&s.attempts, esc);
     }
     if !s.phases.is_empty() {

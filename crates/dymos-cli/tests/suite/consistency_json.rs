@@ -12,7 +12,7 @@ use crate::common;
 use serde_json::Value;
 
 /// The growth problem on `segments` Radau segments of order 3.
-fn growth(segments: usize) -> String {
+pub(crate) fn growth(segments: usize) -> String {
     format!(
         r#"name = "growth"
 description = "x' = x + u from x(0) = 1 over 4 s, minimize x(4)"

@@ -15,6 +15,7 @@
 // Helpers shared by several files.
 mod common;
 
+mod attempt_labels;
 mod bad_input;
 mod bad_input_options;
 mod bad_input_restart;

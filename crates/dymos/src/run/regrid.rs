@@ -125,7 +125,8 @@ pub(super) fn check_and_refine(
         };
         let offset = attempts.len();
         let run_pass = settings_for_pass(run, offset, &change, start_of_first);
-        let r = super::recover::solve(next.problem_mut(), solver, settings_for, &run_pass, t_start)?;
+        let r =
+            super::recover::solve(next.problem_mut(), solver, settings_for, &run_pass, t_start)?;
         for (k, a) in r.attempts.iter().enumerate() {
             let mut a = a.clone();
             if k == 0 {
@@ -180,7 +181,12 @@ pub(super) fn check_and_refine(
 /// the run and belong to multi-start `start` (0 without one): the observer of attempts
 /// (a recorder) sees the pass's first solve as what [`RunResult::attempts`] lists it as,
 /// `change` from [`Start::Best`], not as the run's first attempt.
-fn settings_for_pass(run: &RunSettings, offset: usize, change: &Change, start: usize) -> RunSettings {
+fn settings_for_pass(
+    run: &RunSettings,
+    offset: usize,
+    change: &Change,
+    start: usize,
+) -> RunSettings {
     let mut s = run.clone();
     if let Some(cb) = run.on_attempt.clone() {
         let change = change.clone();

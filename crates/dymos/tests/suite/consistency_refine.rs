@@ -215,7 +215,8 @@ fn under_a_multi_start_the_observer_sees_every_solve_as_listed() {
     let (seen, listed) = announced_and_listed(settings);
     assert_eq!(seen, listed);
     assert!(
-        seen.last().is_some_and(|(_, d)| d.contains("grid of 'grow' refined")),
+        seen.last()
+            .is_some_and(|(_, d)| d.contains("grid of 'grow' refined")),
         "{seen:?}"
     );
 }
