@@ -1,6 +1,7 @@
 //! The two-burn orbit raise's false infeasibility (issue 14, SOLVER_NOTES.md finding 10):
 //! draw 6 of the convergence benchmark's `two-burn-orbit-raise` case (seed 14), solved
-//! once without recovery, on a grid and by a backend of your choice.
+//! once (no recovery, no refinement after a refuted solve), on a grid and by a backend of
+//! your choice.
 //!
 //! ```sh
 //! cargo run --release -p dymos-problems --example orbit_false_infeasible -- \
@@ -67,7 +68,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let mut s = RunSettings::new()
         .solver(arg("--backend").as_deref().unwrap_or("pounce"))
-        .recovery(Recovery::Off);
+        .recovery(Recovery::Off)
+        .consistency_passes(0);
     s.nlp.hessian = match arg("--hessian").as_deref() {
         Some("lbfgs") => HessianMode::LimitedMemory,
         _ => HessianMode::Exact,

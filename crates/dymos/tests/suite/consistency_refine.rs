@@ -168,9 +168,12 @@ fn a_refinement_in_a_custom_recovery_plan_is_refused_not_ignored() {
     assert!(why.contains("not a retry of the recovery plan"), "{why}");
 }
 
+/// Attempts as (index, description) pairs.
+type Labels = Vec<(usize, String)>;
+
 /// What the observer of attempts (a recorder) is told when each solve starts, and the
-/// attempts of the run, as (index, description) pairs.
-fn announced_and_listed(settings: RunSettings) -> (Vec<(usize, String)>, Vec<(usize, String)>) {
+/// attempts of the run.
+fn announced_and_listed(settings: RunSettings) -> (Labels, Labels) {
     use dymos::run::{AttemptCallback, AttemptStart};
     use std::sync::{Arc, Mutex};
     let seen = Arc::new(Mutex::new(Vec::new()));
