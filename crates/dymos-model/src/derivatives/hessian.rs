@@ -7,7 +7,8 @@
 //! `H = Z^T W Z`. Every product has its structure planned once; each evaluation only
 //! refreshes values.
 
-use super::totals::{SolveScratch, TotalJac, keep, reach};
+use super::reach::{can_reach, reach_within};
+use super::totals::{SolveScratch, TotalJac, keep};
 use crate::component::{Vals, ValsMut};
 use crate::model::{CompKind, Model, catch};
 use dymos_sparse::{Coloring, Pattern};
@@ -47,8 +48,17 @@ pub(crate) struct HessianPlan {
 
 impl HessianPlan {
     /// Plan the Hessian, or explain which component cannot give second derivatives.
+    ///
+    /// Linear in the declared second derivatives and the entries of `dR/du`: the entries
+    /// of `W` and of `T = W Z` are numbered by counting sorts, not hash maps (a dense
+    /// interpolation declares `n^2` of them), and `Z`'s search enters only the outputs
+    /// from which a second derivative is reachable. The numbering of `W`'s and `T`'s
+    /// entries is internal; the order of every sum, and the Hessian's structure and its
+    /// order, are those of the plain plan.
     pub fn new(model: &Model, tj: &TotalJac) -> Result<Self, String> {
-        let mut w_index: HashMap<(usize, usize), u32> = HashMap::default();
+        // Every declared second derivative's `W` entry (larger u, smaller u), numbered
+        // below by the rank of its key.
+        let mut keys: Vec<(usize, usize)> = Vec::new();
         let mut comps = Vec::new();
         for (c, comp) in model.comps.iter().enumerate() {
             let Some(h) = &comp.hessian else {
@@ -77,11 +87,9 @@ impl HessianPlan {
             let mut map = Vec::with_capacity(h.len());
             for &(a, b) in h {
                 let ((ua, fa), (ub, fb)) = (local_u(a), local_u(b));
-                let key = (ua.max(ub), ua.min(ub));
-                let next = w_index.len() as u32;
-                let wi = *w_index.entry(key).or_insert(next);
                 let mult = if a != b && ua == ub { 2.0 } else { 1.0 };
-                map.push((wi, mult * fa * fb));
+                map.push((keys.len() as u32, mult * fa * fb));
+                keys.push((ua.max(ub), ua.min(ub)));
             }
             comps.push(CompHess {
                 comp: c,
@@ -89,45 +97,58 @@ impl HessianPlan {
                 buf: vec![0.0; h.len()],
             });
         }
-        let mut w_entries: Vec<((usize, usize), u32)> = w_index.into_iter().collect();
-        w_entries.sort_unstable();
-        let mut support: Vec<usize> = w_entries.iter().flat_map(|((p, q), _)| [*p, *q]).collect();
-        support.sort_unstable();
-        support.dedup();
         let n = model.n_u();
+        // W's entries in key order; `wi` is the rank.
+        let (w_entries, w_rank) = rank_pairs(&keys, n, n);
+        drop(keys);
+        for ch in &mut comps {
+            ch.map.iter_mut().for_each(|m| m.0 = w_rank[m.0 as usize]);
+        }
+        let mut in_support = vec![false; n];
+        for &(p, q) in &w_entries {
+            in_support[p] = true;
+            in_support[q] = true;
+        }
+        let support: Vec<usize> = (0..n).filter(|&u| in_support[u]).collect();
         let mut sup_row = vec![usize::MAX; n];
         for (r, &u) in support.iter().enumerate() {
             sup_row[u] = r;
         }
-        // Z pattern: support rows reachable from each design variable.
+        // Z pattern: support rows reachable from each design variable, column by column.
         let a = &tj.asm.pattern;
-        let (mut stamp, mut seen, mut z_entries) = (vec![usize::MAX; n], Vec::new(), Vec::new());
+        let wanted = can_reach(a, support.iter().copied());
+        let (mut stamp, mut seen) = (vec![usize::MAX; n], Vec::new());
+        let nx = tj.wrt_u.len();
+        let (mut col_ptr, mut row_idx) = (Vec::with_capacity(nx + 1), Vec::new());
+        col_ptr.push(0);
         for (j, &w) in tj.wrt_u.iter().enumerate() {
-            reach(a, w, &mut stamp, j, &mut seen);
-            z_entries.extend(
+            reach_within(a, w, &wanted, &mut stamp, j, &mut seen);
+            let start = row_idx.len();
+            row_idx.extend(
                 seen.iter()
                     .filter(|&&u| sup_row[u] != usize::MAX)
-                    .map(|&u| (sup_row[u], j)),
+                    .map(|&u| sup_row[u]),
             );
+            row_idx[start..].sort_unstable();
+            col_ptr.push(row_idx.len());
         }
-        let nx = tj.wrt_u.len();
-        let z_pattern = Pattern::new(support.len(), nx, z_entries).map_err(|e| e.to_string())?;
+        let z_pattern =
+            Pattern::from_csc(support.len(), nx, col_ptr, row_idx).map_err(|e| e.to_string())?;
         let z_coloring = Coloring::forward(&z_pattern);
         // Z rows as (col, z index).
         let mut z_rows: Vec<Vec<(usize, usize)>> = vec![Vec::new(); support.len()];
         for (k, (r, c)) in z_pattern.entries().enumerate() {
             z_rows[r].push((c, k));
         }
-        // T = W Z with W symmetric.
-        let mut t_index: HashMap<(usize, usize), u32> = HashMap::default();
-        let mut t_plan = Vec::new();
-        for &((p, q), wi) in &w_entries {
+        // T = W Z with W symmetric: the products in the order they are summed, each with
+        // its T entry (row, col), numbered by rank below.
+        let (mut t_keys, mut t_plan) = (Vec::new(), Vec::new());
+        for (wi, &(p, q)) in w_entries.iter().enumerate() {
             let (rp, rq) = (sup_row[p], sup_row[q]);
             let mut add = |row: usize, col_src: usize| {
                 for &(b, zk) in &z_rows[col_src] {
-                    let next = t_index.len() as u32;
-                    let ti = *t_index.entry((row, b)).or_insert(next);
-                    t_plan.push((ti, wi, zk as u32));
+                    t_keys.push((row, b));
+                    t_plan.push((0, wi as u32, zk as u32));
                 }
             };
             add(rp, rq);
@@ -135,13 +156,16 @@ impl HessianPlan {
                 add(rq, rp);
             }
         }
-        let mut t_rows: Vec<Vec<(usize, u32)>> = vec![Vec::new(); support.len()];
-        for (&(r, b), &ti) in &t_index {
-            t_rows[r].push((b, ti));
+        let (t_entries, t_rank) = rank_pairs(&t_keys, support.len(), nx);
+        drop(t_keys);
+        for (e, t) in t_plan.iter_mut().enumerate() {
+            t.0 = t_rank[e];
         }
-        // In column order, so that the Hessian's structure (the order of its entries, and
-        // with it the backend's KKT matrix) does not depend on the hash map's iteration.
-        t_rows.iter_mut().for_each(|r| r.sort_unstable());
+        // Each T row's (col, t index), in column order (the ranks follow the keys).
+        let mut t_rows: Vec<Vec<(usize, u32)>> = vec![Vec::new(); support.len()];
+        for (ti, &(r, b)) in t_entries.iter().enumerate() {
+            t_rows[r].push((b, ti as u32));
+        }
         // H = Z^T T, lower triangle.
         let mut h_index: HashMap<(usize, usize), u32> = HashMap::default();
         let mut h_plan = Vec::new();
@@ -167,7 +191,7 @@ impl HessianPlan {
             z_vals: vec![0.0; z_pattern.nnz()],
             z_coloring,
             t_plan,
-            t_len: t_index.len(),
+            t_len: t_entries.len(),
             values: vec![0.0; structure.len()],
             h_plan,
             structure,
@@ -247,4 +271,43 @@ impl HessianPlan {
         }
         Ok(())
     }
+}
+
+/// The distinct pairs of `keys` (first `< n0`, second `< n1`) in increasing order, and
+/// each key's rank among them: two stable counting sorts (by the second, then by the
+/// first), linear in the keys and the ranges.
+fn rank_pairs(keys: &[(usize, usize)], n0: usize, n1: usize) -> (Vec<(usize, usize)>, Vec<u32>) {
+    let all: Vec<u32> = (0..keys.len() as u32).collect();
+    let by_second = counting_sort(&all, n1, |e| keys[e as usize].1);
+    drop(all);
+    let order = counting_sort(&by_second, n0, |e| keys[e as usize].0);
+    drop(by_second);
+    let mut unique = Vec::new();
+    let mut rank = vec![0u32; keys.len()];
+    for &e in &order {
+        let k = keys[e as usize];
+        if unique.last() != Some(&k) {
+            unique.push(k);
+        }
+        rank[e as usize] = (unique.len() - 1) as u32;
+    }
+    (unique, rank)
+}
+
+/// `items` stably sorted by `key` (each `< n`).
+fn counting_sort(items: &[u32], n: usize, key: impl Fn(u32) -> usize) -> Vec<u32> {
+    let mut next = vec![0usize; n + 1];
+    for &e in items {
+        next[key(e) + 1] += 1;
+    }
+    for k in 0..n {
+        next[k + 1] += next[k];
+    }
+    let mut out = vec![0u32; items.len()];
+    for &e in items {
+        let k = key(e);
+        out[next[k]] = e;
+        next[k] += 1;
+    }
+    out
 }

@@ -28,10 +28,12 @@ pub(crate) struct LinearRows {
     pub lin_coloring: Coloring,
     /// For each entry of the linear sub-pattern (CSC order), its position in the full pattern.
     pub lin_pos: Vec<usize>,
-    /// Per linear row, its entries as (column, position in the linear sub-pattern's CSC
-    /// order): each reverse product is scattered into the values as soon as it is solved,
-    /// so only one batch of products is ever held (not one `ncols` vector per row).
-    pub lin_row_entries: Vec<Vec<(usize, usize)>>,
+    /// Per linear row `i`, its entries `lin_row_ptr[i]..lin_row_ptr[i + 1]` of
+    /// `lin_row_entries` as (column, position in the linear sub-pattern's CSC order): each
+    /// reverse product is scattered into the values as soon as it is solved, so only one
+    /// batch of products is ever held (not one `ncols` vector per row).
+    lin_row_ptr: Vec<usize>,
+    lin_row_entries: Vec<(u32, u32)>,
     /// The linear rows' values, once computed.
     pub lin_values: Option<Vec<f64>>,
     /// The nonlinear rows' values of the last evaluation (a buffer kept between them).
@@ -87,28 +89,55 @@ fn reverse_coloring_is_cheap(p: &Pattern) -> bool {
 
 /// The sub-pattern of `rows` (increasing) of `full`, and the full position of each of its
 /// entries. The rows keep their order, so the sub-pattern's CSC order is the full
-/// pattern's order restricted to them: the positions are those of the kept entries (no
-/// search per entry).
+/// pattern's order restricted to them: it is built column by column, already sorted, and
+/// the positions are those of the kept entries (no sort and no search per entry).
 fn sub_pattern(full: &Pattern, rows: &[usize]) -> (Pattern, Vec<usize>) {
     debug_assert!(rows.windows(2).all(|w| w[0] < w[1]));
     let mut new_row = vec![usize::MAX; full.nrows()];
     for (k, &r) in rows.iter().enumerate() {
         new_row[r] = k;
     }
-    let (mut entries, mut pos) = (Vec::new(), Vec::new());
-    for (p, (r, c)) in full.entries().enumerate() {
-        if new_row[r] != usize::MAX {
-            entries.push((new_row[r], c));
-            pos.push(p);
+    let (mut row_idx, mut pos) = (Vec::new(), Vec::new());
+    let mut col_ptr = Vec::with_capacity(full.ncols() + 1);
+    col_ptr.push(0);
+    for j in 0..full.ncols() {
+        for (p, &r) in full.col_range(j).zip(full.col(j)) {
+            if new_row[r] != usize::MAX {
+                row_idx.push(new_row[r]);
+                pos.push(p);
+            }
         }
+        col_ptr.push(row_idx.len());
     }
-    let sub = Pattern::new(rows.len(), full.ncols(), entries).expect("rows of a valid pattern");
+    let sub = Pattern::from_csc(rows.len(), full.ncols(), col_ptr, row_idx)
+        .expect("rows of a valid pattern, in order");
     debug_assert!(
         sub.entries()
             .zip(&pos)
             .all(|((r, c), &p)| full.position(rows[r], c) == Some(p))
     );
     (sub, pos)
+}
+
+/// The entries of `p` row by row, as (column, CSC position): the row pointers and the
+/// entries (a counting sort by row; columns increase within a row).
+fn by_rows(p: &Pattern) -> (Vec<usize>, Vec<(u32, u32)>) {
+    let mut ptr = vec![0usize; p.nrows() + 1];
+    for &r in p.row_idx() {
+        ptr[r + 1] += 1;
+    }
+    for i in 0..p.nrows() {
+        ptr[i + 1] += ptr[i];
+    }
+    let mut next = ptr.clone();
+    let mut entries = vec![(0u32, 0u32); p.nnz()];
+    for j in 0..p.ncols() {
+        for (k, &r) in p.col_range(j).zip(p.col(j)) {
+            entries[next[r]] = (j as u32, k as u32);
+            next[r] += 1;
+        }
+    }
+    (ptr, entries)
 }
 
 impl LinearRows {
@@ -128,10 +157,7 @@ impl LinearRows {
         let (lin_rows, nl_rows): (Vec<usize>, Vec<usize>) = (0..of_u.len()).partition(|&r| lin[r]);
         let (nl_pattern, nl_pos) = sub_pattern(full, &nl_rows);
         let (lin_pattern, lin_pos) = sub_pattern(full, &lin_rows);
-        let mut lin_row_entries = vec![Vec::new(); lin_pattern.nrows()];
-        for (k, (r, c)) in lin_pattern.entries().enumerate() {
-            lin_row_entries[r].push((c, k));
-        }
+        let (lin_row_ptr, lin_row_entries) = by_rows(&lin_pattern);
         // Rows that share no column share a reverse solve. Each segment's block of a
         // segmented pseudospectral defect touches only its own columns, so its rows color
         // in a number of colors independent of the number of segments (the solves, once,
@@ -150,9 +176,17 @@ impl LinearRows {
             lin_u: lin_rows.iter().map(|&r| of_u[r]).collect(),
             lin_coloring,
             lin_pos,
+            lin_row_ptr,
             lin_row_entries,
             lin_values: None,
             nl_values: Vec::new(),
         })
+    }
+
+    /// Linear row `i`'s entries as (column, position in the linear sub-pattern's values).
+    pub fn row_entries(&self, i: usize) -> impl Iterator<Item = (usize, usize)> + '_ {
+        self.lin_row_entries[self.lin_row_ptr[i]..self.lin_row_ptr[i + 1]]
+            .iter()
+            .map(|&(j, k)| (j as usize, k as usize))
     }
 }

@@ -5,6 +5,7 @@ mod hessian;
 mod jacobian;
 mod linear_rows;
 mod partials;
+mod reach;
 mod totals;
 
 pub use coloring_cache::{COLORING_FORMAT, ColoringCache, ColoringSource};

@@ -9,6 +9,7 @@ use super::coloring_cache::{ColoringCache, ColoringSource};
 use super::jacobian::Assembler;
 use super::linear_rows::LinearRows;
 use super::partials::linearize_comp;
+use super::reach::{can_reach, reach_within};
 use crate::model::Model;
 use crate::solvers::SparseScratch;
 use crate::solvers::linear::LinearSolver;
@@ -117,30 +118,6 @@ pub(crate) fn keep(products: &mut Vec<Vec<f64>>, slot: usize, values: impl Itera
     y.extend(values);
 }
 
-/// The `u` indices reachable from `start` in the graph of `dR/du` (including itself).
-pub(crate) fn reach(
-    p: &Pattern,
-    start: usize,
-    stamp: &mut [usize],
-    tag: usize,
-    out: &mut Vec<usize>,
-) {
-    out.clear();
-    stamp[start] = tag;
-    out.push(start);
-    let mut k = 0;
-    while k < out.len() {
-        let j = out[k];
-        for &i in p.col(j) {
-            if stamp[i] != tag {
-                stamp[i] = tag;
-                out.push(i);
-            }
-        }
-        k += 1;
-    }
-}
-
 impl TotalJac {
     /// Structure and coloring for these design-variable and response `u` indices;
     /// `declared_linear` (parallel to `of_u`) marks the rows declared linear.
@@ -159,18 +136,30 @@ impl TotalJac {
         for (i, &u) in of_u.iter().enumerate() {
             rows_of_u[u].push(i);
         }
-        let mut entries = Vec::new();
+        // Column by column: the rows reached from each design variable (each `u` is
+        // reached once and each row belongs to one `u`, so the rows are unique), sorted
+        // only where the search did not meet them in order. The search does not enter the
+        // outputs from which no response can be reached (the control rates feed nothing
+        // in most phases, and a dense interpolation reaches all of them).
+        let wanted = can_reach(a, of_u.iter().copied());
+        let (mut col_ptr, mut row_idx) = (Vec::with_capacity(wrt_u.len() + 1), Vec::new());
+        col_ptr.push(0);
         let mut stamp = vec![usize::MAX; n];
         let mut seen = Vec::new();
         for (j, &w) in wrt_u.iter().enumerate() {
-            reach(a, w, &mut stamp, j, &mut seen);
+            reach_within(a, w, &wanted, &mut stamp, j, &mut seen);
+            let start = row_idx.len();
             for &u in &seen {
-                for &i in &rows_of_u[u] {
-                    entries.push((i, j));
-                }
+                row_idx.extend_from_slice(&rows_of_u[u]);
             }
+            let col = &mut row_idx[start..];
+            if !col.is_sorted() {
+                col.sort_unstable();
+            }
+            col_ptr.push(row_idx.len());
         }
-        let pattern = Pattern::new(of_u.len(), wrt_u.len(), entries).expect("in range");
+        let pattern = Pattern::from_csc(of_u.len(), wrt_u.len(), col_ptr, row_idx)
+            .expect("unique rows in range");
         let sparsity_time_s = t0.elapsed().as_secs_f64();
         let t1 = Instant::now();
         let m = coloring_mode(mode);
@@ -278,7 +267,7 @@ impl TotalJac {
                 seeds.extend(g.iter().map(|&i| lin.lin_u[i]));
                 self.lu.solve_transpose_sparse(&reach, &seeds, &mut ssc)?;
                 for &i in g {
-                    for &(j, k) in &lin.lin_row_entries[i] {
+                    for (j, k) in lin.row_entries(i) {
                         values[k] = ssc.y[self.wrt_u[j]];
                     }
                 }
@@ -296,7 +285,7 @@ impl TotalJac {
             self.lu.solve_columns(rhs, chunk.len(), true)?;
             for (c, g) in chunk.iter().enumerate() {
                 for &i in g {
-                    for &(j, k) in &lin.lin_row_entries[i] {
+                    for (j, k) in lin.row_entries(i) {
                         values[k] = sc.rhs[c * n + self.wrt_u[j]];
                     }
                 }

@@ -16,7 +16,7 @@ pub(crate) fn layout_partials(
 ) -> Result<(Vec<BlockLayout>, Vec<f64>), ModelError> {
     let implicit = matches!(kind, CompKind::Implicit(_));
     let mut expanded: Vec<PartialDecl> = Vec::new();
-    for d in &setup.partials {
+    for d in std::mem::take(&mut setup.partials) {
         let bad = |reason: String| ModelError::BadPartials {
             component: path.to_string(),
             of: d.of.clone(),
@@ -56,16 +56,26 @@ pub(crate) fn layout_partials(
                 "a sparse structure needs one 'of' and one 'wrt', not a pattern".into(),
             ));
         }
-        for of in &ofs {
-            for wrt in &wrts {
-                let mut e = d.clone();
-                e.of = (*of).clone();
-                e.wrt = (*wrt).clone();
-                if let Some(prev) = expanded.iter_mut().find(|p| p.of == e.of && p.wrt == e.wrt) {
-                    *prev = e; // a later declaration replaces an earlier one
-                } else {
-                    expanded.push(e);
-                }
+        // Each (of, wrt) pair's declaration; the last pair takes `d` itself (a sparse
+        // block is one pair, and its `n^2` entries are not copied).
+        let pairs: Vec<(String, String)> = ofs
+            .iter()
+            .flat_map(|of| wrts.iter().map(move |wrt| ((*of).clone(), (*wrt).clone())))
+            .collect();
+        let last = pairs.len() - 1;
+        let mut d = Some(d);
+        for (k, (of, wrt)) in pairs.into_iter().enumerate() {
+            let mut e = if k == last {
+                d.take().expect("taken once")
+            } else {
+                d.clone().expect("not taken yet")
+            };
+            e.of = of;
+            e.wrt = wrt;
+            if let Some(prev) = expanded.iter_mut().find(|p| p.of == e.of && p.wrt == e.wrt) {
+                *prev = e; // a later declaration replaces an earlier one
+            } else {
+                expanded.push(e);
             }
         }
     }

@@ -173,7 +173,7 @@ impl Layout {
         let mut declared_linear = vec![false];
         declared_linear.extend(&g_linear);
         let tj = TotalJac::new(model, x_u.clone(), of_u, &declared_linear, mode);
-        let mut jac_map = Vec::new();
+        let mut jac_map = Vec::with_capacity(tj.pattern.nnz());
         let mut grad_map = Vec::new();
         for (pos, (r, c)) in tj.pattern.entries().enumerate() {
             if r == 0 {
