@@ -442,6 +442,8 @@ impl<F: AdFunction> ExplicitComponent for AdComponent<F> {
         let mut jac = vec![0.0; n_out * n_in];
         let n = self.n_nodes;
         let mut xr = vec![0.0f64; n_in];
+        let offsets = self.block_offsets(partials);
+        let data = partials.data_mut();
         let at = Cell::new(0);
         fault::catch_node(&at, || {
             for k in 0..n {
@@ -456,9 +458,7 @@ impl<F: AdFunction> ExplicitComponent for AdComponent<F> {
                             continue;
                         }
                         let irng = self.in_node.range(iv);
-                        let dst = partials
-                            .get_mut(&self.out_names[ov], &self.in_names[iv])
-                            .expect("declared in setup");
+                        let dst = &mut data[offsets[ov * self.in_names.len() + iv]..];
                         let base = k * local.len();
                         for (e, &(r, c)) in local.iter().enumerate() {
                             let v = jac[(orng.start + r) * n_in + irng.start + c];

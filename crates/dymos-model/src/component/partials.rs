@@ -26,6 +26,19 @@ impl<'a> Partials<'a> {
         let b = self.blocks.iter().find(|b| b.of == of && b.wrt == wrt)?;
         Some(&mut self.data[b.offset..b.offset + b.len])
     }
+    /// Where the block `d of / d wrt` starts in [`Self::data_mut`], or `None` if it was
+    /// not declared: a component that writes the same blocks at every node looks each one
+    /// up once per evaluation instead of once per node (a name search each time).
+    pub(crate) fn offset_of(&self, of: &str, wrt: &str) -> Option<usize> {
+        self.blocks
+            .iter()
+            .find(|b| b.of == of && b.wrt == wrt)
+            .map(|b| b.offset)
+    }
+    /// Every block's values, flat, at the offsets of [`Self::offset_of`].
+    pub(crate) fn data_mut(&mut self) -> &mut [f64] {
+        self.data
+    }
     /// Set the block `d of / d wrt`; panics with a clear message if it was not declared
     /// or the length is wrong.
     pub fn set(&mut self, of: &str, wrt: &str, values: &[f64]) {

@@ -132,6 +132,8 @@ impl<F: AdFunction> AdComponent<F> {
     ) -> Result<(), NodeFault> {
         let (values, fault) = join(split.map(|_, r| self.partials_chunk(flat_in, r)));
         let mut it = values.into_iter();
+        let offsets = self.block_offsets(partials);
+        let data = partials.data_mut();
         'nodes: for k in 0..self.n_nodes {
             for ov in 0..self.out_names.len() {
                 for iv in 0..self.in_names.len() {
@@ -139,9 +141,7 @@ impl<F: AdFunction> AdComponent<F> {
                     if local.is_empty() {
                         continue;
                     }
-                    let dst = partials
-                        .get_mut(&self.out_names[ov], &self.in_names[iv])
-                        .expect("declared in setup");
+                    let dst = &mut data[offsets[ov * self.in_names.len() + iv]..];
                     let base = k * local.len();
                     for e in 0..local.len() {
                         let Some(v) = it.next() else { break 'nodes };
@@ -151,6 +151,23 @@ impl<F: AdFunction> AdComponent<F> {
             }
         }
         fault.map_or(Ok(()), Err)
+    }
+
+    /// Each declared block's offset in `partials`' flat values, indexed `ov * n_in + iv`
+    /// (0 for a block this component does not write): looked up by name once per
+    /// evaluation, not once per node.
+    pub(super) fn block_offsets(&self, partials: &Partials) -> Vec<usize> {
+        let mut offsets = vec![0; self.out_names.len() * self.in_names.len()];
+        for ov in 0..self.out_names.len() {
+            for iv in 0..self.in_names.len() {
+                if !self.block_entries[ov][iv].is_empty() {
+                    offsets[ov * self.in_names.len() + iv] = partials
+                        .offset_of(&self.out_names[ov], &self.in_names[iv])
+                        .expect("declared in setup");
+                }
+            }
+        }
+        offsets
     }
 
     /// [`compute_hessian`](crate::ExplicitComponent::compute_hessian)'s loop over the
